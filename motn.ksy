@@ -583,8 +583,18 @@ types:
       after the rig word, then `num_frames` frames of `len_frame` bytes from
       record offset 0x0E. The record is therefore exactly
       `0x0E + num_frames * len_frame` bytes (9 of 9 in the retail file).
-      What the mask and the fields after the root position mean is not
-      known.
+
+      The header holds a 48-bit bone mask (`mask_bones_0_31`, then
+      `mask_bones_32_47`; bit n = bone n). A frame is the root position (3
+      binary16 words, metres), the root rotation (3 int16 angles, 0x10000 =
+      360 degrees), then for every bone whose mask bit is set, in id order,
+      3 int16 angles x, y, z, or 1 int16 angle for the hinge bones 7, 14, 28
+      and 34. This layout consumes every frame of the retail file exactly
+      (`check_len_frame`), and the angles of the standard-rig records equal
+      those of their keyframed `*_NEW_ST` counterparts (docs/SEMANTICS.md has
+      the figures). Not decided by the file: which axis a hinge angle turns
+      about, the Euler order of the triples, and whether `unknown_0c` holds
+      mask bits 48-63.
     seq:
       - id: len_frame
         type: u2
@@ -592,41 +602,110 @@ types:
           min: 6
         -orig-id: stride
         doc: |
-          Bytes per frame (32 or 98 in the retail file). A frame starts with
-          the root position (3 binary16 words), so it has at least 6 bytes.
-      - id: channel_mask
+          Bytes per frame (32 or 98 in the retail file): 2 bytes per word of
+          the layout the mask selects.
+      - id: mask_bones_0_31
         type: u4
         doc: |
-          A 32-bit mask at record offset 0x06, perhaps of the channels
-          present (0x80000000 for the standard rig, 0xd62552a2 for rig 0xd
-          in the retail file); meaning unknown.
-      - id: unknown_0a
+          Bones 0-31 present in each frame, bit n = bone n (0x80000000 = bone
+          31 for the standard rig, 0xd62552a2 for rig 0xd in the retail file).
+      - id: mask_bones_32_47
         type: u2
-        doc: The word at record offset 0x0A; 21 in every sampled record of the retail file.
+        doc: |
+          Bones 32-47 present in each frame, bit n = bone 32 + n (21 = bones
+          32, 34 and 36 in every sampled record of the retail file).
       - id: unknown_0c
         type: u2
-        doc: The word at record offset 0x0C; 0 in every sampled record of the retail file.
+        doc: |
+          0 in every sampled record of the retail file; by its place possibly
+          the mask of bones 48-63, which the frame layout does not read.
+      - id: check_len_frame
+        size: 0
+        if: len_frame != 2 * num_words
+        valid:
+          eq: '[0]'
+        doc: |
+          Never valid; present only when `len_frame` is not twice the number
+          of words the mask selects (`num_words`), so frames would not be
+          consumed exactly.
       - id: frames
         type: sampled_frame
         size: len_frame
         repeat: expr
         repeat-expr: _parent.num_frames
         doc: One frame of `len_frame` bytes per frame, from record offset 0x0E.
+    instances:
+      num_words:
+        value: 6 + bones_words.last.total
+        doc: Words per frame the mask selects; `len_frame` must be twice this.
+      bones_words:
+        type: 'sampled_mask_count(_index, _index == 0 ? 0 : bones_words[_index - 1].total)'
+        repeat: expr
+        repeat-expr: 48
+        doc: Running count of the words the mask selects, bone by bone.
+  sampled_mask_count:
+    doc: One step of the running word count of a sampled record's mask (reads no bytes).
+    params:
+      - id: bone_id
+        type: u1
+        doc: Bone id, 0-47.
+      - id: words_before
+        type: u2
+        doc: Words the mask selects for the bones below this one.
+    instances:
+      is_present:
+        value: >-
+          (bone_id < 32 ? (_parent.mask_bones_0_31 >> bone_id) & 1
+          : (_parent.mask_bones_32_47 >> (bone_id - 32)) & 1) != 0
+        doc: The mask bit of this bone is set.
+      is_hinge:
+        value: bone_id == 7 or bone_id == 14 or bone_id == 28 or bone_id == 34
+        doc: A hinge bone (one angle per frame).
+      total:
+        value: 'words_before + (is_present ? (is_hinge ? 1 : 3) : 0)'
+        doc: Words of the bones 0 .. bone_id.
   sampled_frame:
-    doc: One frame of a sampled record.
+    doc: |
+      One frame of a sampled record: the root, then the masked bones in id
+      order. Each bone slot 0-47 is listed; a slot whose mask bit is clear
+      reads nothing.
     seq:
       - id: root_position
         type: u2
         repeat: expr
         repeat-expr: 3
         doc: |
-          Root position x, y, z as binary16 metres (y is about 1.1, the hip
-          height, in the retail file). Inferred from the values.
-      - id: data
-        size-eos: true
+          Root position x, y, z, binary16 metres (y is about 1.1, the hip
+          height, in the retail file).
+      - id: root_rotation
+        type: s2
+        repeat: expr
+        repeat-expr: 3
+        doc: Root rotation x, y, z, int16 angles (0x10000 = 360 degrees).
+      - id: bones
+        type: sampled_bone(_index)
+        repeat: expr
+        repeat-expr: 48
+        doc: Bone slots 0-47; slot n holds bone n's angles if its mask bit is set.
+  sampled_bone:
+    doc: One bone slot of a sampled frame.
+    params:
+      - id: bone_id
+        type: u1
+        doc: Bone id, 0-47.
+    seq:
+      - id: angles
+        type: s2
+        repeat: expr
+        repeat-expr: 'mask.is_hinge ? 1 : 3'
+        if: mask.is_present
         doc: |
-          The rest of the frame: binary16 values and 16-bit angles (0x10000
-          = 360 degrees) mixed in a layout that is not known; kept opaque.
+          Angles x, y, z (int16, 0x10000 = 360 degrees); one angle for a
+          hinge bone (7, 14, 28, 34), whose axis the file does not decide.
+    instances:
+      mask:
+        value: _parent._parent.bones_words[bone_id]
+        doc: This bone's mask bit and hinge flag.
   prop_body:
     doc: |
       A prop/object record (rig word 0xffff): an 8-byte header after the

@@ -2072,8 +2072,18 @@ var Motn = (function() {
    * after the rig word, then `num_frames` frames of `len_frame` bytes from
    * record offset 0x0E. The record is therefore exactly
    * `0x0E + num_frames * len_frame` bytes (9 of 9 in the retail file).
-   * What the mask and the fields after the root position mean is not
-   * known.
+   * 
+   * The header holds a 48-bit bone mask (`mask_bones_0_31`, then
+   * `mask_bones_32_47`; bit n = bone n). A frame is the root position (3
+   * binary16 words, metres), the root rotation (3 int16 angles, 0x10000 =
+   * 360 degrees), then for every bone whose mask bit is set, in id order,
+   * 3 int16 angles x, y, z, or 1 int16 angle for the hinge bones 7, 14, 28
+   * and 34. This layout consumes every frame of the retail file exactly
+   * (`check_len_frame`), and the angles of the standard-rig records equal
+   * those of their keyframed `*_NEW_ST` counterparts (docs/SEMANTICS.md has
+   * the figures). Not decided by the file: which axis a hinge angle turns
+   * about, the Euler order of the triples, and whether `unknown_0c` holds
+   * mask bits 48-63.
    */
 
   var SampledBody = Motn.SampledBody = (function() {
@@ -2089,9 +2099,15 @@ var Motn = (function() {
       if (!(this.lenFrame >= 6)) {
         throw new KaitaiStream.ValidationLessThanError(6, this.lenFrame, this._io, "/types/sampled_body/seq/0");
       }
-      this.channelMask = this._io.readU4le();
-      this.unknown0a = this._io.readU2le();
+      this.maskBones031 = this._io.readU4le();
+      this.maskBones3247 = this._io.readU2le();
       this.unknown0c = this._io.readU2le();
+      if (this.lenFrame != 2 * this.numWords) {
+        this.checkLenFrame = this._io.readBytes(0);
+        if (!((KaitaiStream.byteArrayCompare(this.checkLenFrame, new Uint8Array([0])) == 0))) {
+          throw new KaitaiStream.ValidationNotEqualError(new Uint8Array([0]), this.checkLenFrame, this._io, "/types/sampled_body/seq/4");
+        }
+      }
       this._raw_frames = [];
       this.frames = [];
       for (var i = 0; i < this._parent.numFrames; i++) {
@@ -2102,22 +2118,56 @@ var Motn = (function() {
     }
 
     /**
-     * Bytes per frame (32 or 98 in the retail file). A frame starts with
-     * the root position (3 binary16 words), so it has at least 6 bytes.
+     * Running count of the words the mask selects, bone by bone.
+     */
+    Object.defineProperty(SampledBody.prototype, 'bonesWords', {
+      get: function() {
+        if (this._m_bonesWords !== undefined)
+          return this._m_bonesWords;
+        this._m_bonesWords = [];
+        for (var i = 0; i < 48; i++) {
+          this._m_bonesWords.push(new SampledMaskCount(this._io, this, this._root, i, (i == 0 ? 0 : this.bonesWords[i - 1].total)));
+        }
+        return this._m_bonesWords;
+      }
+    });
+
+    /**
+     * Words per frame the mask selects; `len_frame` must be twice this.
+     */
+    Object.defineProperty(SampledBody.prototype, 'numWords', {
+      get: function() {
+        if (this._m_numWords !== undefined)
+          return this._m_numWords;
+        this._m_numWords = 6 + this.bonesWords[this.bonesWords.length - 1].total;
+        return this._m_numWords;
+      }
+    });
+
+    /**
+     * Bytes per frame (32 or 98 in the retail file): 2 bytes per word of
+     * the layout the mask selects.
      */
 
     /**
-     * A 32-bit mask at record offset 0x06, perhaps of the channels
-     * present (0x80000000 for the standard rig, 0xd62552a2 for rig 0xd
-     * in the retail file); meaning unknown.
+     * Bones 0-31 present in each frame, bit n = bone n (0x80000000 = bone
+     * 31 for the standard rig, 0xd62552a2 for rig 0xd in the retail file).
      */
 
     /**
-     * The word at record offset 0x0A; 21 in every sampled record of the retail file.
+     * Bones 32-47 present in each frame, bit n = bone 32 + n (21 = bones
+     * 32, 34 and 36 in every sampled record of the retail file).
      */
 
     /**
-     * The word at record offset 0x0C; 0 in every sampled record of the retail file.
+     * 0 in every sampled record of the retail file; by its place possibly
+     * the mask of bones 48-63, which the frame layout does not read.
+     */
+
+    /**
+     * Never valid; present only when `len_frame` is not twice the number
+     * of words the mask selects (`num_words`), so frames would not be
+     * consumed exactly.
      */
 
     /**
@@ -2128,7 +2178,55 @@ var Motn = (function() {
   })();
 
   /**
-   * One frame of a sampled record.
+   * One bone slot of a sampled frame.
+   */
+
+  var SampledBone = Motn.SampledBone = (function() {
+    function SampledBone(_io, _parent, _root, boneId) {
+      this._io = _io;
+      this._parent = _parent;
+      this._root = _root;
+      this.boneId = boneId;
+
+      this._read();
+    }
+    SampledBone.prototype._read = function() {
+      if (this.mask.isPresent) {
+        this.angles = [];
+        for (var i = 0; i < (this.mask.isHinge ? 1 : 3); i++) {
+          this.angles.push(this._io.readS2le());
+        }
+      }
+    }
+
+    /**
+     * This bone's mask bit and hinge flag.
+     */
+    Object.defineProperty(SampledBone.prototype, 'mask', {
+      get: function() {
+        if (this._m_mask !== undefined)
+          return this._m_mask;
+        this._m_mask = this._parent._parent.bonesWords[this.boneId];
+        return this._m_mask;
+      }
+    });
+
+    /**
+     * Angles x, y, z (int16, 0x10000 = 360 degrees); one angle for a
+     * hinge bone (7, 14, 28, 34), whose axis the file does not decide.
+     */
+
+    /**
+     * Bone id, 0-47.
+     */
+
+    return SampledBone;
+  })();
+
+  /**
+   * One frame of a sampled record: the root, then the masked bones in id
+   * order. Each bone slot 0-47 is listed; a slot whose mask bit is clear
+   * reads nothing.
    */
 
   var SampledFrame = Motn.SampledFrame = (function() {
@@ -2144,20 +2242,94 @@ var Motn = (function() {
       for (var i = 0; i < 3; i++) {
         this.rootPosition.push(this._io.readU2le());
       }
-      this.data = this._io.readBytesFull();
+      this.rootRotation = [];
+      for (var i = 0; i < 3; i++) {
+        this.rootRotation.push(this._io.readS2le());
+      }
+      this.bones = [];
+      for (var i = 0; i < 48; i++) {
+        this.bones.push(new SampledBone(this._io, this, this._root, i));
+      }
     }
 
     /**
-     * Root position x, y, z as binary16 metres (y is about 1.1, the hip
-     * height, in the retail file). Inferred from the values.
+     * Root position x, y, z, binary16 metres (y is about 1.1, the hip
+     * height, in the retail file).
      */
 
     /**
-     * The rest of the frame: binary16 values and 16-bit angles (0x10000
-     * = 360 degrees) mixed in a layout that is not known; kept opaque.
+     * Root rotation x, y, z, int16 angles (0x10000 = 360 degrees).
+     */
+
+    /**
+     * Bone slots 0-47; slot n holds bone n's angles if its mask bit is set.
      */
 
     return SampledFrame;
+  })();
+
+  /**
+   * One step of the running word count of a sampled record's mask (reads no bytes).
+   */
+
+  var SampledMaskCount = Motn.SampledMaskCount = (function() {
+    function SampledMaskCount(_io, _parent, _root, boneId, wordsBefore) {
+      this._io = _io;
+      this._parent = _parent;
+      this._root = _root;
+      this.boneId = boneId;
+      this.wordsBefore = wordsBefore;
+
+      this._read();
+    }
+    SampledMaskCount.prototype._read = function() {
+    }
+
+    /**
+     * A hinge bone (one angle per frame).
+     */
+    Object.defineProperty(SampledMaskCount.prototype, 'isHinge', {
+      get: function() {
+        if (this._m_isHinge !== undefined)
+          return this._m_isHinge;
+        this._m_isHinge =  ((this.boneId == 7) || (this.boneId == 14) || (this.boneId == 28) || (this.boneId == 34)) ;
+        return this._m_isHinge;
+      }
+    });
+
+    /**
+     * The mask bit of this bone is set.
+     */
+    Object.defineProperty(SampledMaskCount.prototype, 'isPresent', {
+      get: function() {
+        if (this._m_isPresent !== undefined)
+          return this._m_isPresent;
+        this._m_isPresent = (this.boneId < 32 ? this._parent.maskBones031 >>> this.boneId & 1 : this._parent.maskBones3247 >>> this.boneId - 32 & 1) != 0;
+        return this._m_isPresent;
+      }
+    });
+
+    /**
+     * Words of the bones 0 .. bone_id.
+     */
+    Object.defineProperty(SampledMaskCount.prototype, 'total', {
+      get: function() {
+        if (this._m_total !== undefined)
+          return this._m_total;
+        this._m_total = this.wordsBefore + (this.isPresent ? (this.isHinge ? 1 : 3) : 0);
+        return this._m_total;
+      }
+    });
+
+    /**
+     * Bone id, 0-47.
+     */
+
+    /**
+     * Words the mask selects for the bones below this one.
+     */
+
+    return SampledMaskCount;
   })();
 
   /**

@@ -1642,8 +1642,18 @@ class Motn(KaitaiStruct):
         after the rig word, then `num_frames` frames of `len_frame` bytes from
         record offset 0x0E. The record is therefore exactly
         `0x0E + num_frames * len_frame` bytes (9 of 9 in the retail file).
-        What the mask and the fields after the root position mean is not
-        known.
+        
+        The header holds a 48-bit bone mask (`mask_bones_0_31`, then
+        `mask_bones_32_47`; bit n = bone n). A frame is the root position (3
+        binary16 words, metres), the root rotation (3 int16 angles, 0x10000 =
+        360 degrees), then for every bone whose mask bit is set, in id order,
+        3 int16 angles x, y, z, or 1 int16 angle for the hinge bones 7, 14, 28
+        and 34. This layout consumes every frame of the retail file exactly
+        (`check_len_frame`), and the angles of the standard-rig records equal
+        those of their keyframed `*_NEW_ST` counterparts (docs/SEMANTICS.md has
+        the figures). Not decided by the file: which axis a hinge angle turns
+        about, the Euler order of the triples, and whether `unknown_0c` holds
+        mask bits 48-63.
         """
         def __init__(self, _io, _parent=None, _root=None):
             super(Motn.SampledBody, self).__init__(_io)
@@ -1655,9 +1665,15 @@ class Motn(KaitaiStruct):
             self.len_frame = self._io.read_u2le()
             if not self.len_frame >= 6:
                 raise kaitaistruct.ValidationLessThanError(6, self.len_frame, self._io, u"/types/sampled_body/seq/0")
-            self.channel_mask = self._io.read_u4le()
-            self.unknown_0a = self._io.read_u2le()
+            self.mask_bones_0_31 = self._io.read_u4le()
+            self.mask_bones_32_47 = self._io.read_u2le()
             self.unknown_0c = self._io.read_u2le()
+            if self.len_frame != 2 * self.num_words:
+                pass
+                self.check_len_frame = self._io.read_bytes(0)
+                if not self.check_len_frame == b"\x00":
+                    raise kaitaistruct.ValidationNotEqualError(b"\x00", self.check_len_frame, self._io, u"/types/sampled_body/seq/4")
+
             self._raw_frames = []
             self.frames = []
             for i in range(self._parent.num_frames):
@@ -1669,14 +1685,87 @@ class Motn(KaitaiStruct):
 
         def _fetch_instances(self):
             pass
+            if self.len_frame != 2 * self.num_words:
+                pass
+
             for i in range(len(self.frames)):
                 pass
                 self.frames[i]._fetch_instances()
 
+            _ = self.bones_words
+            if hasattr(self, '_m_bones_words'):
+                pass
+                for i in range(len(self._m_bones_words)):
+                    pass
+                    self._m_bones_words[i]._fetch_instances()
+
+
+
+        @property
+        def bones_words(self):
+            """Running count of the words the mask selects, bone by bone."""
+            if hasattr(self, '_m_bones_words'):
+                return self._m_bones_words
+
+            self._m_bones_words = []
+            for i in range(48):
+                self._m_bones_words.append(Motn.SampledMaskCount(i, (0 if i == 0 else self.bones_words[i - 1].total), self._io, self, self._root))
+
+            return getattr(self, '_m_bones_words', None)
+
+        @property
+        def num_words(self):
+            """Words per frame the mask selects; `len_frame` must be twice this."""
+            if hasattr(self, '_m_num_words'):
+                return self._m_num_words
+
+            self._m_num_words = 6 + self.bones_words[-1].total
+            return getattr(self, '_m_num_words', None)
+
+
+    class SampledBone(KaitaiStruct):
+        """One bone slot of a sampled frame."""
+        def __init__(self, bone_id, _io, _parent=None, _root=None):
+            super(Motn.SampledBone, self).__init__(_io)
+            self._parent = _parent
+            self._root = _root
+            self.bone_id = bone_id
+            self._read()
+
+        def _read(self):
+            if self.mask.is_present:
+                pass
+                self.angles = []
+                for i in range((1 if self.mask.is_hinge else 3)):
+                    self.angles.append(self._io.read_s2le())
+
+
+
+
+        def _fetch_instances(self):
+            pass
+            if self.mask.is_present:
+                pass
+                for i in range(len(self.angles)):
+                    pass
+
+
+
+        @property
+        def mask(self):
+            """This bone's mask bit and hinge flag."""
+            if hasattr(self, '_m_mask'):
+                return self._m_mask
+
+            self._m_mask = self._parent._parent.bones_words[self.bone_id]
+            return getattr(self, '_m_mask', None)
 
 
     class SampledFrame(KaitaiStruct):
-        """One frame of a sampled record."""
+        """One frame of a sampled record: the root, then the masked bones in id
+        order. Each bone slot 0-47 is listed; a slot whose mask bit is clear
+        reads nothing.
+        """
         def __init__(self, _io, _parent=None, _root=None):
             super(Motn.SampledFrame, self).__init__(_io)
             self._parent = _parent
@@ -1688,7 +1777,14 @@ class Motn(KaitaiStruct):
             for i in range(3):
                 self.root_position.append(self._io.read_u2le())
 
-            self.data = self._io.read_bytes_full()
+            self.root_rotation = []
+            for i in range(3):
+                self.root_rotation.append(self._io.read_s2le())
+
+            self.bones = []
+            for i in range(48):
+                self.bones.append(Motn.SampledBone(i, self._io, self, self._root))
+
 
 
         def _fetch_instances(self):
@@ -1696,6 +1792,58 @@ class Motn(KaitaiStruct):
             for i in range(len(self.root_position)):
                 pass
 
+            for i in range(len(self.root_rotation)):
+                pass
+
+            for i in range(len(self.bones)):
+                pass
+                self.bones[i]._fetch_instances()
+
+
+
+    class SampledMaskCount(KaitaiStruct):
+        """One step of the running word count of a sampled record's mask (reads no bytes)."""
+        def __init__(self, bone_id, words_before, _io, _parent=None, _root=None):
+            super(Motn.SampledMaskCount, self).__init__(_io)
+            self._parent = _parent
+            self._root = _root
+            self.bone_id = bone_id
+            self.words_before = words_before
+            self._read()
+
+        def _read(self):
+            pass
+
+
+        def _fetch_instances(self):
+            pass
+
+        @property
+        def is_hinge(self):
+            """A hinge bone (one angle per frame)."""
+            if hasattr(self, '_m_is_hinge'):
+                return self._m_is_hinge
+
+            self._m_is_hinge =  ((self.bone_id == 7) or (self.bone_id == 14) or (self.bone_id == 28) or (self.bone_id == 34)) 
+            return getattr(self, '_m_is_hinge', None)
+
+        @property
+        def is_present(self):
+            """The mask bit of this bone is set."""
+            if hasattr(self, '_m_is_present'):
+                return self._m_is_present
+
+            self._m_is_present = (self._parent.mask_bones_0_31 >> self.bone_id & 1 if self.bone_id < 32 else self._parent.mask_bones_32_47 >> self.bone_id - 32 & 1) != 0
+            return getattr(self, '_m_is_present', None)
+
+        @property
+        def total(self):
+            """Words of the bones 0 .. bone_id."""
+            if hasattr(self, '_m_total'):
+                return self._m_total
+
+            self._m_total = self.words_before + ((1 if self.is_hinge else 3) if self.is_present else 0)
+            return getattr(self, '_m_total', None)
 
 
     class TrackCodes(KaitaiStruct):
