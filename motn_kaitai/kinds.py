@@ -1,35 +1,59 @@
 """Decoded views of the two non-keyframed record kinds: sampled and prop.
 
-Both are pure functions of a record's bytes (as in ``Record.raw``): the
-structure comes from the generated parser of motn.ksy (``sampled_body`` and
-``prop_body``), the arrays are numpy arrays in real units.
+Both are pure functions of a record's bytes (as in ``Record.raw``), with an
+exact inverse (``encode_sampled``, ``encode_prop``: decoded arrays -> record
+bytes; ``encode(decode(raw)) == raw`` for every record of the retail file).
+The layouts are those of ``sampled_body`` and ``prop_body`` in motn.ksy; the
+evidence behind them is in docs/SEMANTICS.md.
 
     from motn_kaitai.kinds import decode_prop
     prop = decode_prop(record.raw)
     prop.nodes[1].rotations      # (frames + 1, 3) radians
 
-Units: int16 angles are 16-bit turns (0x10000 = 360 degrees) and become
-radians; binary16 words become floats (scales as factors, positions in
-metres).
+Both views offer ``tracks``: :class:`FrameTrack` objects, one key per frame,
+with the attributes of a keyframed :class:`~motn_kaitai.model.Track` (so the
+exports treat every kind alike), and ``set_values`` to change the data.
+
+Units: int16 angles are 16-bit turns (0x10000 = 360 degrees); binary16 words
+are floats (scales as factors, positions in metres). Like keyframed tracks,
+angles come in radians unless a ``unit`` ("rad", "deg", "rev") says otherwise.
+
+Not decided by the file (and so not guessed silently):
+
+- the axis of a sampled hinge bone (7, 14, 28, 34 store one angle): reported
+  as ``axis="x"`` with ``hinge=True``; x is a guess (the keyframed foot pitch,
+  in the same leg plane, is rx);
+- the Euler order of the angle triples (the keyframed records' order is not
+  known either);
+- whether the sampled word at 0x0C holds mask bits 48-63 (0 in the retail
+  file; the frame layout does not read it).
 """
 from __future__ import annotations
 
 import math
+import struct
 from dataclasses import dataclass
-from io import BytesIO
 
 import numpy as np
-from kaitaistruct import KaitaiStream
 
 from .checks import record_kind
 from .errors import MotnError
-from .spec import Motn, wrap_kaitai_error
+from .model import Track, rotation_scale
 
-__all__ = ["SampledRecord", "PropNode", "PropRecord", "decode_sampled", "decode_prop",
-           "decode_kind", "ANGLE_TO_RADIANS"]
+__all__ = ["SampledRecord", "PropNode", "PropRecord", "FrameTrack", "Column", "decode_sampled",
+           "decode_prop", "decode_kind", "encode_sampled", "encode_prop", "encode_kind",
+           "sampled_columns", "prop_extent", "angle_words", "half_words", "ANGLE_TO_RADIANS", "HINGE_BONES",
+           "MASK_BONES"]
 
 #: Radians per unit of a 16-bit angle (0x10000 = 360 degrees).
 ANGLE_TO_RADIANS = 2.0 * math.pi / 65536.0
+#: Bones whose sampled frames hold one angle, not three (knees 7/14, elbows 28/34 by their
+#: place between the leg and arm bones; docs/SEMANTICS.md).
+HINGE_BONES = frozenset({7, 14, 28, 34})
+#: Bones the sampled mask covers (32 bits at 0x06, 16 at 0x0A).
+MASK_BONES = 48
+#: Per-frame angle, binary16 word: the two encodings of a FrameTrack.
+ENCODINGS = ("angle16", "binary16")
 
 
 def _half(words) -> np.ndarray:
@@ -37,19 +61,120 @@ def _half(words) -> np.ndarray:
     return np.asarray(words, dtype="<u2").view("<f2").astype(np.float64)
 
 
-def _parse(raw: bytes, expected: str, frame_count: int | None):
-    """The generated record parsed from ``raw`` (record offset 0), checked to be of ``expected`` kind."""
-    try:
-        record = Motn.Record(0, KaitaiStream(BytesIO(bytes(raw))), None, None)
-    except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
-        raise wrap_kaitai_error(exc) from exc
-    if record.kind.name != expected:
-        raise MotnError(f"record is {record.kind.name}, not {expected} (rig word 0x{record.rig_info:04x})",
-                        offset=0, field="record.rig_info")
-    if frame_count is not None and frame_count != record.num_frames:
-        raise MotnError(f"record has {record.num_frames} frames, expected {frame_count}",
-                        offset=0, field="record.frame_info")
-    return record, record._io.pos()
+def half_words(values) -> np.ndarray:
+    """Floats as binary16 bit patterns (uint16), round to nearest even; MotnError if a
+    finite value does not fit binary16."""
+    v = np.asarray(values, dtype=np.float64)
+    with np.errstate(over="ignore"):
+        h = v.astype(np.float16)
+    bad = np.isfinite(v) & ~np.isfinite(h)
+    if bad.any():
+        raise MotnError(f"value {v[bad][0]!r} is too large for binary16 (max 65504)")
+    return h.view(np.uint16).copy()
+
+
+def angle_words(radians) -> np.ndarray:
+    """Angles in radians as int16 16-bit turns (rounded, wrapped to [-180, 180) degrees)."""
+    turns = np.rint(np.asarray(radians, dtype=np.float64) / ANGLE_TO_RADIANS)
+    if not np.isfinite(turns).all():
+        raise MotnError("an angle is not finite")
+    return ((turns.astype(np.int64) + 0x8000) % 0x10000 - 0x8000).astype(np.int16)
+
+
+def _check_unit(unit: str) -> float:
+    return rotation_scale(unit) / (2.0 * math.pi)  # radians -> unit
+
+
+@dataclass(eq=False, repr=False)
+class FrameTrack(Track):
+    """One channel of a sampled or prop record: one key per frame, no slopes.
+
+    It has a keyframed :class:`~motn_kaitai.model.Track`'s attributes, read
+    as follows: ``frames`` is 0, 1, 2, ...; ``flags`` is 1 for every key (one
+    stored word, the value); ``words`` holds one 16-bit word per key, an
+    int16 angle (``encoding="angle16"``, 0x10000 = 360 degrees) or a binary16
+    float (``"binary16"``); slopes are 0. A constant channel of a prop node
+    repeats its one stored word.
+
+    Extra attributes:
+        encoding:   ``"angle16"`` or ``"binary16"``.
+        hinge:      a sampled hinge bone (7, 14, 28, 34): one angle whose axis
+                    the file does not decide; ``axis`` is ``"x"`` by convention.
+        node_index: for prop records, the node's index in the record (then
+                    ``bone_id`` is -1: prop nodes are not skeleton bones);
+                    None for sampled records.
+        constant:   the channel is one stored constant, not a per-frame array.
+    """
+
+    encoding: str = "angle16"
+    hinge: bool = False
+    node_index: int | None = None
+    constant: bool = False
+
+    @property
+    def bone_name(self) -> str | None:
+        if self.node_index is not None:
+            return None
+        return super().bone_name
+
+    def values_in(self, unit: str = "rad") -> np.ndarray:
+        """Per-key values: rotations in ``unit`` ("rad", "deg", "rev"), positions in
+        metres, scales as factors."""
+        factor = rotation_scale(unit)
+        if self.encoding == "angle16":
+            return np.asarray(self.words, dtype=np.uint16).view(np.int16).astype(np.float64) \
+                * (factor / 65536.0)
+        return _half(self.words)
+
+    def slopes_in(self, unit: str = "rad") -> tuple[np.ndarray, np.ndarray]:
+        """Zero slopes (a sampled channel has none)."""
+        rotation_scale(unit)
+        n = len(self.frames)
+        return np.zeros(n), np.zeros(n)
+
+    def __repr__(self) -> str:
+        who = f"node={self.node_index}" if self.node_index is not None else f"bone_id={self.bone_id}"
+        return (f"FrameTrack({who}, channel={self.channel!r}, axis={self.axis!r}"
+                f"{', hinge' if self.hinge else ''}, keys={self.num_keys})")
+
+
+def _frame_track(bone_id: int, channel: str, axis: str, words: np.ndarray, encoding: str, rig: int,
+                 **extra) -> FrameTrack:
+    n = len(words)
+    return FrameTrack(bone_id, channel, axis, np.arange(n, dtype=np.int64),
+                      np.ones(n, dtype=np.uint8), words, np.arange(n + 1, dtype=np.int64), rig,
+                      encoding=encoding, **extra)
+
+
+# --- sampled --------------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Column:
+    """One 16-bit word of a sampled frame: which bone, channel and axis it is.
+
+    ``encoding`` is "binary16" for the root position and "angle16" otherwise;
+    ``hinge`` marks the one-angle bones (axis undecided, reported as "x")."""
+
+    bone_id: int
+    channel: str
+    axis: str
+    encoding: str
+    hinge: bool = False
+
+
+def sampled_columns(mask: int) -> list[Column]:
+    """The words of a sampled frame for a 48-bit bone mask (bit n = bone n): root
+    position x, y, z (binary16), root rotation x, y, z, then per masked bone in id
+    order 3 angles, or 1 for a hinge bone."""
+    cols = [Column(0, "pos", a, "binary16") for a in "xyz"]
+    cols += [Column(0, "rot", a, "angle16") for a in "xyz"]
+    for bone in range(MASK_BONES):
+        if mask >> bone & 1:
+            if bone in HINGE_BONES:
+                cols.append(Column(bone, "rot", "x", "angle16", hinge=True))
+            else:
+                cols += [Column(bone, "rot", a, "angle16") for a in "xyz"]
+    return cols
 
 
 @dataclass(eq=False)
@@ -57,107 +182,214 @@ class SampledRecord:
     """A sampled record (rig word 0x8000 | rig): one fixed-size frame per frame.
 
     Attributes:
-        frame_count:  number of frames.
-        rig:          rig id (bits 0-14 of the rig word).
-        len_frame:    bytes per frame (the stride at record offset 0x04).
-        channel_mask: the 32-bit mask at 0x06 (meaning unknown).
-        unknown_0a:   the word at 0x0A (21 in the retail file).
-        unknown_0c:   the word at 0x0C (0 in the retail file).
-        frames:       uint8 array (frame_count, len_frame), the frames' bytes.
-        len_record:   bytes the record occupies: 0x0E + frame_count * len_frame.
+        frame_count: number of frames.
+        rig:         rig id (bits 0-14 of the rig word).
+        mask:        the 48-bit bone mask (bits 0-31 from 0x06, 32-47 from 0x0A).
+        unknown_0c:  the word at 0x0C (0 in the retail file; perhaps mask bits 48-63).
+        words:       uint16 array (frame_count, n_columns): each frame's words,
+                     column j described by ``columns[j]``. Edit it (or use
+                     :meth:`set_values`) and the writer writes the change.
+        trailing:    bytes after the record's frames in the given raw bytes (kept so
+                     writing is exact; empty for every record of the retail file).
     """
 
     frame_count: int
     rig: int
-    len_frame: int
-    channel_mask: int
-    unknown_0a: int
+    mask: int
     unknown_0c: int
-    frames: np.ndarray
-    len_record: int
+    words: np.ndarray
+    trailing: bytes = b""
+
+    @property
+    def columns(self) -> list[Column]:
+        """What each word of a frame is (see :func:`sampled_columns`)."""
+        return sampled_columns(self.mask)
+
+    @property
+    def bone_ids(self) -> list[int]:
+        """The masked bones in id order (bone 0, the root, is always there)."""
+        return [b for b in range(MASK_BONES) if self.mask >> b & 1]
+
+    @property
+    def len_frame(self) -> int:
+        return 2 * self.words.shape[1]
+
+    @property
+    def len_record(self) -> int:
+        """Bytes the record occupies: 0x0E + frame_count * len_frame."""
+        return 0x0E + self.frame_count * self.len_frame
 
     @property
     def root_position(self) -> np.ndarray:
-        """(frame_count, 3) float array: the first three binary16 words of each
-        frame, root x, y, z in metres (inferred from the values: y is about the
-        hip height)."""
-        words = self.frames[:, :6].copy().view("<u2")
-        return _half(words).reshape(self.frame_count, 3)
+        """(frame_count, 3) root x, y, z in metres (y is about the hip height)."""
+        return _half(self.words[:, :3])
 
     @property
-    def words(self) -> np.ndarray:
-        """(frame_count, len_frame // 2) uint16 array: each frame as 16-bit words
-        (their layout after the root position is not known)."""
-        n = self.len_frame // 2
-        return self.frames[:, :2 * n].copy().view("<u2").reshape(self.frame_count, n)
+    def tracks(self) -> list[FrameTrack]:
+        """One track per column, in frame order (root px, py, pz, rx, ry, rz, then the
+        masked bones); each track's ``words`` is a view of :attr:`words`."""
+        return [_frame_track(c.bone_id, c.channel, c.axis, self.words[:, j], c.encoding, self.rig,
+                             hinge=c.hinge) for j, c in enumerate(self.columns)]
+
+    def values(self, unit: str = "rad") -> np.ndarray:
+        """(n_columns, frame_count) float array: positions in metres, angles in ``unit``."""
+        factor = rotation_scale(unit)
+        out = self.words.view(np.int16).astype(np.float64).T * (factor / 65536.0)
+        out[:3] = _half(self.words[:, :3]).T
+        return out
+
+    def set_values(self, column: int, values, unit: str = "rad") -> None:
+        """Set column ``column`` (an index into :attr:`columns`) to ``values``, one
+        per frame: metres for the root position, angles in ``unit`` otherwise."""
+        v = np.asarray(values, dtype=np.float64)
+        if v.shape != (self.frame_count,):
+            raise ValueError(f"need {self.frame_count} values, got shape {v.shape}")
+        if self.columns[column].encoding == "binary16":
+            self.words[:, column] = half_words(v)
+        else:
+            self.words[:, column] = angle_words(v / _check_unit(unit)).view(np.uint16)
 
     def to_dict(self) -> dict:
-        """JSON-ready data (for ``motn dump``): header fields, root positions in
-        metres and each frame's words."""
+        """The header fields, for ``motn dump`` (the frames are the tracks)."""
         return {"kind": "sampled", "frame_count": self.frame_count, "rig": self.rig,
-                "len_frame": self.len_frame, "channel_mask": self.channel_mask,
-                "unknown_0a": self.unknown_0a, "unknown_0c": self.unknown_0c,
-                "root_position": self.root_position.tolist(),
-                "frame_words": self.words.tolist()}
+                "len_frame": self.len_frame, "mask": self.mask, "bone_ids": self.bone_ids,
+                "hinge_bones": sorted(HINGE_BONES & set(self.bone_ids)),
+                "unknown_0c": self.unknown_0c}
 
     def __repr__(self) -> str:
-        return f"SampledRecord(frames={self.frame_count}, rig={self.rig}, len_frame={self.len_frame})"
+        return (f"SampledRecord(frames={self.frame_count}, rig={self.rig}, "
+                f"bones={self.bone_ids}, len_frame={self.len_frame})")
 
 
-def decode_sampled(raw: bytes, frame_count: int | None = None) -> SampledRecord:
-    """Decode a sampled record from its bytes (trailing bytes are ignored).
+def decode_sampled(raw: bytes, frame_count: int | None = None, *, base: int = 0) -> SampledRecord:
+    """Decode a sampled record from its bytes.
 
-    ``frame_count``, if given, must match the record's. Raises MotnError.
+    ``frame_count``, if given, must match the record's. ``base`` is the record's
+    absolute offset, for the offsets in errors. Raises MotnError naming the field.
     """
-    record, end = _parse(raw, "sampled", frame_count)
-    body = record.body
-    fc = record.num_frames
-    frames = np.frombuffer(bytes(raw), dtype=np.uint8, count=fc * body.len_frame,
-                           offset=0x0E).reshape(fc, body.len_frame)
-    return SampledRecord(frame_count=fc, rig=record.rig_id, len_frame=body.len_frame,
-                         channel_mask=body.channel_mask, unknown_0a=body.unknown_0a,
-                         unknown_0c=body.unknown_0c, frames=frames, len_record=end)
+    raw = bytes(raw)
+    if len(raw) < 0x0E:
+        raise MotnError(f"a sampled record needs a 14-byte header, got {len(raw)} bytes",
+                        offset=base, field="sampled_body.unknown_0c")
+    fi, ri, stride, m_lo, m_hi, w0c = struct.unpack_from("<3HI2H", raw)
+    if record_kind(ri) != "sampled":
+        raise MotnError(f"record is {record_kind(ri)}, not sampled (rig word 0x{ri:04x})",
+                        offset=base + 2, field="record.rig_info")
+    fc = fi & 0x7FFF
+    if frame_count is not None and frame_count != fc:
+        raise MotnError(f"record has {fc} frames, expected {frame_count}", offset=base,
+                        field="record.frame_info")
+    mask = m_lo | m_hi << 32
+    n_cols = len(sampled_columns(mask))
+    if stride != 2 * n_cols:
+        raise MotnError(f"len_frame is {stride}, but the mask 0x{mask:012x} selects {n_cols} "
+                        f"words ({2 * n_cols} bytes) per frame", offset=base + 4,
+                        field="sampled_body.check_len_frame")
+    end = 0x0E + fc * stride
+    if len(raw) < end:
+        raise MotnError(f"{fc} frames of {stride} bytes need {end} bytes, the record has "
+                        f"{len(raw)}", offset=base + len(raw), field="sampled_body.frames")
+    words = np.frombuffer(raw, dtype="<u2", count=fc * n_cols, offset=0x0E) \
+        .astype(np.uint16).reshape(fc, n_cols)
+    return SampledRecord(frame_count=fc, rig=ri & 0x7FFF, mask=mask, unknown_0c=w0c,
+                         words=words, trailing=raw[end:])
 
+
+def encode_sampled(view: SampledRecord) -> bytes:
+    """The bytes of a sampled record (the inverse of :func:`decode_sampled`)."""
+    words = np.asarray(view.words)
+    n_cols = len(sampled_columns(view.mask))
+    if words.ndim != 2 or words.shape != (view.frame_count, n_cols):
+        raise MotnError(f"words must be ({view.frame_count}, {n_cols}) for mask "
+                        f"0x{view.mask:012x}, got {words.shape}", field="sampled_body.frames")
+    if not 0 <= view.mask < 1 << MASK_BONES or not 1 <= view.frame_count <= 0x7FFF:
+        raise MotnError("mask or frame count out of range", field="sampled_body.mask_bones_0_31")
+    if 2 * n_cols > 0xFFFF:
+        raise MotnError("frame too long", field="sampled_body.len_frame")
+    head = struct.pack("<3HI2H", view.frame_count, 0x8000 | view.rig, 2 * n_cols,
+                       view.mask & 0xFFFFFFFF, view.mask >> 32, view.unknown_0c)
+    return head + words.astype("<u2").tobytes() + bytes(view.trailing)
+
+
+# --- prop -----------------------------------------------------------------------------------------
 
 @dataclass(eq=False)
 class PropNode:
-    """One node of a prop record.
+    """One node of a prop record, as stored (raw words; properties give real units).
 
     Attributes:
-        scale:        (3,) constant scale x, y, z.
-        scales:       (frame_count + 1, 3) per-frame scales, or None if the
-                      node has no scale array.
-        angle:        (3,) constant angles x, y, z in radians.
-        angle_arrays: per axis, the (frame_count + 1,) per-frame angles in
-                      radians, or None where the axis has no array.
-        position:     (3,) constant position x, y, z in metres.
-        num_samples:  samples per array, the record's frame_count + 1.
+        scale_words:       (3,) uint16, constant scale x, y, z (binary16).
+        scale_array_words: (num_samples, 3) uint16 per-frame scales, or None.
+        angle_words:       (3,) int16 constant angles x, y, z.
+        angle_array_words: per axis, a (num_samples,) int16 array or None.
+        position_words:    (3,) uint16 constant position x, y, z (binary16 metres).
+        num_samples:       samples per array, the record's frame_count + 1.
     """
 
-    scale: np.ndarray
-    scales: np.ndarray | None
-    angle: np.ndarray
-    angle_arrays: list[np.ndarray | None]
-    position: np.ndarray
+    scale_words: np.ndarray
+    scale_array_words: np.ndarray | None
+    angle_words: np.ndarray
+    angle_array_words: list[np.ndarray | None]
+    position_words: np.ndarray
     num_samples: int
 
     @property
+    def scale(self) -> np.ndarray:
+        return _half(self.scale_words)
+
+    @property
+    def scales(self) -> np.ndarray | None:
+        return None if self.scale_array_words is None else _half(self.scale_array_words)
+
+    @property
+    def angle(self) -> np.ndarray:
+        """(3,) constant angles in radians."""
+        return np.asarray(self.angle_words, dtype=np.float64) * ANGLE_TO_RADIANS
+
+    @property
+    def angle_arrays(self) -> list[np.ndarray | None]:
+        """Per axis the (num_samples,) angles in radians, or None."""
+        return [None if a is None else np.asarray(a, dtype=np.float64) * ANGLE_TO_RADIANS
+                for a in self.angle_array_words]
+
+    @property
+    def position(self) -> np.ndarray:
+        return _half(self.position_words)
+
+    @property
     def rotations(self) -> np.ndarray:
-        """(frame_count + 1, 3) radians: each axis's array, or its constant where it has none."""
+        """(num_samples, 3) radians: each axis's array, or its constant where it has none."""
         return np.stack([a if a is not None else np.full(self.num_samples, self.angle[i])
                          for i, a in enumerate(self.angle_arrays)], axis=1)
 
+    def channel_words(self, channel: str, axis: int) -> tuple[np.ndarray, bool]:
+        """The per-sample uint16 words of one channel and whether it is a constant."""
+        n = self.num_samples
+        if channel == "pos":
+            return np.full(n, self.position_words[axis], dtype=np.uint16), True
+        if channel == "rot":
+            a = self.angle_array_words[axis]
+            if a is None:
+                return np.full(n, np.uint16(np.int16(self.angle_words[axis]).view(np.uint16))), True
+            return np.asarray(a, dtype=np.int16).view(np.uint16), False
+        if self.scale_array_words is None:
+            return np.full(n, self.scale_words[axis], dtype=np.uint16), True
+        return np.asarray(self.scale_array_words[:, axis], dtype=np.uint16), False
+
     def to_dict(self) -> dict:
-        """JSON-ready data: constants, which axes have arrays, per-frame rotations and scales."""
-        return {"scale": self.scale.tolist(), "angle": self.angle.tolist(),
-                "position": self.position.tolist(),
-                "animated_axes": ["xyz"[i] for i, a in enumerate(self.angle_arrays) if a is not None],
-                "rotations": self.rotations.tolist(),
-                "scales": None if self.scales is None else self.scales.tolist()}
+        """Which channels have arrays (the values are the tracks)."""
+        return {"animated_axes": ["xyz"[i] for i, a in enumerate(self.angle_array_words)
+                                  if a is not None],
+                "has_scale_array": self.scale_array_words is not None}
 
     def __repr__(self) -> str:
-        animated = "".join("xyz"[i] for i, a in enumerate(self.angle_arrays) if a is not None)
-        return f"PropNode(rot arrays={animated or '-'}, scales={'yes' if self.scales is not None else 'no'})"
+        animated = "".join("xyz"[i] for i, a in enumerate(self.angle_array_words) if a is not None)
+        return (f"PropNode(rot arrays={animated or '-'}, "
+                f"scales={'yes' if self.scale_array_words is not None else 'no'})")
+
+
+#: Track order within a prop node: position, rotation, scale; x, y, z each.
+PROP_CHANNELS = ("pos", "rot", "scale")
 
 
 @dataclass(eq=False)
@@ -165,60 +397,229 @@ class PropRecord:
     """A prop/object record (rig word 0xffff).
 
     Attributes:
-        frame_count: number of frames; arrays have frame_count + 1 samples.
+        frame_count: number of frames; arrays have frame_count + 1 samples
+                     (frames 0 .. frame_count).
         unknown_04:  the word at 0x04 (0x3c00, binary16 1.0, in the retail file).
+        unknown_06:  the word at 0x06 (0 in the retail file).
+        unknown_0a:  the word at 0x0A (0 in the retail file).
         nodes:       the nodes in file order.
-        len_record:  bytes the record occupies.
+        trailing:    bytes after the record's arrays in the given raw bytes.
     """
 
     frame_count: int
     unknown_04: int
     nodes: list[PropNode]
-    len_record: int
+    unknown_06: int = 0
+    unknown_0a: int = 0
+    trailing: bytes = b""
+
+    @property
+    def num_samples(self) -> int:
+        return self.frame_count + 1
+
+    @property
+    def len_record(self) -> int:
+        """Bytes the record occupies."""
+        n = 12 + 32 * len(self.nodes)
+        for node in self.nodes:
+            n += (6 if node.scale_array_words is not None else 0) * self.num_samples
+            n += sum(2 * self.num_samples for a in node.angle_array_words if a is not None)
+        return n
+
+    @property
+    def tracks(self) -> list[FrameTrack]:
+        """Per node, 9 tracks: pos x/y/z (constants, binary16 metres), rot x/y/z
+        (int16 angles), scale x/y/z (binary16 factors); ``num_samples`` keys each
+        (frames 0 .. frame_count). ``node_index`` names the node; ``bone_id`` is -1."""
+        out = []
+        for i, node in enumerate(self.nodes):
+            for channel in PROP_CHANNELS:
+                for a in range(3):
+                    words, const = node.channel_words(channel, a)
+                    out.append(_frame_track(-1, channel, "xyz"[a], words,
+                                            "angle16" if channel == "rot" else "binary16", 0x7FFF,
+                                            node_index=i, constant=const))
+        return out
+
+    def values(self, unit: str = "rad") -> np.ndarray:
+        """(9 * n_nodes, num_samples) float array in track order (see :attr:`tracks`)."""
+        tracks = self.tracks
+        if not tracks:
+            return np.zeros((0, self.num_samples))
+        return np.stack([t.values_in(unit) for t in tracks])
+
+    def set_values(self, node: int, channel: str, axis: str, values, unit: str = "rad") -> None:
+        """Set one channel of node ``node`` to ``values`` (``num_samples`` of them):
+        angles in ``unit``, scales as factors. An angle or scale array is created
+        where the node had a constant. Positions are constants only (the format's
+        position arrays are not known), so they take one value."""
+        n = self.nodes[node]
+        a = "xyz".index(axis)
+        v = np.asarray(values, dtype=np.float64)
+        if channel == "pos":
+            if v.size != 1 and not (v.size and np.all(v == v.flat[0])):
+                raise MotnError("a prop node's position is a constant (no position arrays are "
+                                "known); pass one value", field="prop_position_axis.ofs_positions")
+            n.position_words[a] = half_words(v.flat[0])
+            return
+        if v.shape != (self.num_samples,):
+            raise ValueError(f"need {self.num_samples} values (frames 0..{self.frame_count}), "
+                             f"got shape {v.shape}")
+        if channel == "rot":
+            n.angle_array_words[a] = angle_words(v / _check_unit(unit))
+        elif channel == "scale":
+            if n.scale_array_words is None:
+                n.scale_array_words = np.tile(n.scale_words, (self.num_samples, 1)).astype(np.uint16)
+            n.scale_array_words[:, a] = half_words(v)
+        else:
+            raise ValueError(f"channel must be one of {PROP_CHANNELS}, not {channel!r}")
 
     def to_dict(self) -> dict:
-        """JSON-ready data (for ``motn dump``): per node the constants and the
-        per-frame rotations (radians) and scales."""
-        return {"kind": "prop", "frame_count": self.frame_count, "unknown_04": self.unknown_04,
-                "nodes": [node.to_dict() for node in self.nodes]}
+        """The header fields and which node channels are arrays (values are the tracks)."""
+        return {"kind": "prop", "frame_count": self.frame_count, "num_samples": self.num_samples,
+                "unknown_04": self.unknown_04, "nodes": [node.to_dict() for node in self.nodes]}
 
     def __repr__(self) -> str:
         return f"PropRecord(frames={self.frame_count}, nodes={len(self.nodes)})"
 
 
-def decode_prop(raw: bytes, frame_count: int | None = None) -> PropRecord:
-    """Decode a prop record from its bytes (trailing bytes are ignored).
+def decode_prop(raw: bytes, frame_count: int | None = None, *, base: int = 0) -> PropRecord:
+    """Decode a prop record from its bytes (``base``: its absolute offset, for errors).
 
-    ``frame_count``, if given, must match the record's. Raises MotnError.
+    ``frame_count``, if given, must match the record's. Raises MotnError naming
+    the offset and the motn.ksy field.
     """
-    record, end = _parse(raw, "prop", frame_count)
-    body = record.body
+    raw = bytes(raw)
+    if len(raw) < 12:
+        raise MotnError(f"a prop record needs a 12-byte header, got {len(raw)} bytes",
+                        offset=base, field="prop_body.num_nodes")
+    fi, ri, u04, u06, n_nodes, u0a = struct.unpack_from("<6H", raw)
+    if record_kind(ri) != "prop":
+        raise MotnError(f"record is {record_kind(ri)}, not prop (rig word 0x{ri:04x})",
+                        offset=base + 2, field="record.rig_info")
+    fc = fi & 0x7FFF
+    if frame_count is not None and frame_count != fc:
+        raise MotnError(f"record has {fc} frames, expected {frame_count}", offset=base,
+                        field="record.frame_info")
+    ns = fc + 1
+    if len(raw) < 12 + 32 * n_nodes:
+        raise MotnError(f"{n_nodes} node records need {12 + 32 * n_nodes} bytes, the record has "
+                        f"{len(raw)}", offset=base + 8, field="prop_body.nodes")
+    pos = 12 + 32 * n_nodes
     nodes = []
-    for node, arrays in zip(body.nodes, body.arrays):
-        scales = None
-        if node.ofs_scales:
-            scales = _half(arrays.scales).reshape(-1, 3)
-        angle_arrays = [np.asarray(a.samples, dtype=np.float64) * ANGLE_TO_RADIANS
-                        if a.ofs_angles else None for a in arrays.angles]
+
+    def take(ofs: int, count: int, dtype: str, what: str, at: int) -> np.ndarray:
+        nonlocal pos
+        if ofs != pos:
+            raise MotnError(f"node {k}'s {what} array offset is 0x{ofs:x}, but its arrays "
+                            f"continue at 0x{pos:x}", offset=base + at,
+                            field="prop_node_arrays.check_scales_start" if what == "scale"
+                            else "prop_angle_array.check_start")
+        end = pos + 2 * count
+        if end > len(raw):
+            raise MotnError(f"node {k}'s {what} array runs past the record's end",
+                            offset=base + pos, field="prop_node_arrays.scales" if what == "scale"
+                            else "prop_angle_array.samples")
+        a = np.frombuffer(raw, dtype=dtype, count=count, offset=pos).copy()
+        pos = end
+        return a
+
+    for k in range(n_nodes):
+        at = 12 + 32 * k
+        w = struct.unpack_from("<16H", raw, at)
+        if w[10] or w[12] or w[14]:
+            raise MotnError(f"node {k} has a position array offset; position arrays are not "
+                            f"known", offset=base + at + 20, field="prop_node_arrays.check_position_array")
+        scales = take(w[0], 3 * ns, "<u2", "scale", at).astype(np.uint16).reshape(ns, 3) \
+            if w[0] else None
+        arrays: list[np.ndarray | None] = []
+        for i in range(3):
+            ofs = w[4 + 2 * i]
+            arrays.append(take(ofs, ns, "<i2", "xyz"[i] + " angle", at + 8 + 4 * i)
+                          .astype(np.int16) if ofs else None)
         nodes.append(PropNode(
-            scale=_half(node.scale),
-            scales=scales,
-            angle=np.array([r.angle for r in node.rotation], dtype=np.float64) * ANGLE_TO_RADIANS,
-            angle_arrays=angle_arrays,
-            position=_half([p.position for p in node.position]),
-            num_samples=body.num_samples))
-    return PropRecord(frame_count=record.num_frames, unknown_04=body.unknown_04, nodes=nodes,
-                      len_record=end)
+            scale_words=np.array(w[1:4], dtype=np.uint16), scale_array_words=scales,
+            angle_words=np.array(w[5:10:2], dtype=np.uint16).view(np.int16),
+            angle_array_words=arrays,
+            position_words=np.array(w[11:16:2], dtype=np.uint16), num_samples=ns))
+    return PropRecord(frame_count=fc, unknown_04=u04, nodes=nodes, unknown_06=u06, unknown_0a=u0a,
+                      trailing=raw[pos:])
 
 
-def decode_kind(raw: bytes, frame_count: int | None = None) -> SampledRecord | PropRecord | None:
+def prop_extent(data: bytes, ofs: int) -> int | None:
+    """End of the prop record at ``ofs`` by the size formula (node records, then the
+    arrays they name), or None when its header or node records do not fit in ``data``."""
+    if ofs + 12 > len(data):
+        return None
+    fc, _, _, _, n_nodes, _ = struct.unpack_from("<6H", data, ofs)
+    ns = (fc & 0x7FFF) + 1
+    end = ofs + 12 + 32 * n_nodes
+    if end > len(data):
+        return None
+    nodes = np.frombuffer(data, dtype="<u2", count=16 * n_nodes, offset=ofs + 12).reshape(-1, 16)
+    end += int(np.count_nonzero(nodes[:, 0])) * 6 * ns
+    end += int(np.count_nonzero(nodes[:, 4:10:2])) * 2 * ns
+    return end if end <= len(data) else None
+
+
+def encode_prop(view: PropRecord) -> bytes:
+    """The bytes of a prop record (the inverse of :func:`decode_prop`): node records,
+    then each node's arrays in node order (scales, then x, y, z angles)."""
+    ns = view.num_samples
+    if not 1 <= view.frame_count <= 0x7FFF:
+        raise MotnError(f"frame count {view.frame_count} is outside 1..32767", field="record.frame_info")
+    pos = 12 + 32 * len(view.nodes)
+    heads, arrays = [], []
+    for k, node in enumerate(view.nodes):
+        fields = [0] * 16
+        if node.scale_array_words is not None:
+            sa = np.asarray(node.scale_array_words, dtype=np.uint16)
+            if sa.shape != (ns, 3):
+                raise MotnError(f"node {k}: scale array must be ({ns}, 3), got {sa.shape}",
+                                field="prop_node_arrays.scales")
+            fields[0] = pos
+            arrays.append(sa.astype("<u2").tobytes())
+            pos += 6 * ns
+        fields[1:4] = [int(x) for x in node.scale_words]
+        for i in range(3):
+            fields[5 + 2 * i] = int(np.int16(node.angle_words[i]).view(np.uint16))
+            a = node.angle_array_words[i]
+            if a is not None:
+                a = np.asarray(a, dtype=np.int16)
+                if a.shape != (ns,):
+                    raise MotnError(f"node {k}: {'xyz'[i]} angle array must have {ns} samples, "
+                                    f"got {a.shape}", field="prop_angle_array.samples")
+                fields[4 + 2 * i] = pos
+                arrays.append(a.astype("<i2").tobytes())
+                pos += 2 * ns
+        fields[11:16:2] = [int(x) for x in node.position_words]
+        if pos > 0xFFFF and k < len(view.nodes) - 1:
+            raise MotnError("prop arrays past offset 0xffff cannot be addressed",
+                            field="prop_node.ofs_scales")
+        heads.append(struct.pack("<16H", *fields))
+    head = struct.pack("<6H", view.frame_count, 0xFFFF, view.unknown_04, view.unknown_06,
+                       len(view.nodes), view.unknown_0a)
+    return head + b"".join(heads) + b"".join(arrays) + bytes(view.trailing)
+
+
+def decode_kind(raw: bytes, frame_count: int | None = None, *, base: int = 0
+                ) -> SampledRecord | PropRecord | None:
     """The decoded view of a sampled or prop record; None for a keyframed one."""
     if len(raw) < 4:
-        raise MotnError(f"record is {len(raw)} bytes, shorter than its 4-byte start", offset=0,
+        raise MotnError(f"record is {len(raw)} bytes, shorter than its 4-byte start", offset=base,
                         field="record.rig_info")
     kind = record_kind(int.from_bytes(bytes(raw[2:4]), "little"))
     if kind == "prop":
-        return decode_prop(raw, frame_count)
+        return decode_prop(raw, frame_count, base=base)
     if kind == "sampled":
-        return decode_sampled(raw, frame_count)
+        return decode_sampled(raw, frame_count, base=base)
     return None
+
+
+def encode_kind(view: SampledRecord | PropRecord) -> bytes:
+    """:func:`encode_sampled` or :func:`encode_prop`, by the view's type."""
+    if isinstance(view, SampledRecord):
+        return encode_sampled(view)
+    if isinstance(view, PropRecord):
+        return encode_prop(view)
+    raise TypeError(f"expected a SampledRecord or PropRecord, got {type(view).__name__}")

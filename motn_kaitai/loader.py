@@ -81,6 +81,8 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
     get_extra = extra_by_ofs.get
     sequences = list(map(Sequence, names, map(by_ofs.__getitem__, abs_ofs),
                          [get_extra(eo, b"") for eo in extra_ofs], range(len(names))))
+    for seq, eo in zip(sequences, extra_ofs):
+        seq.extra_ofs = eo
     for i, err in entry_errors.items():
         sequences[i].error = err
     last_name_end = max(name_ends, default=header.ofs_name_table + 4 * len(names))
@@ -194,7 +196,10 @@ def _extent(data: bytes, ofs: int, kind: str) -> int | None:
         frame_info, _, stride = struct.unpack_from("<3H", data, ofs)
         end = ofs + 0x0E + (frame_info & 0x7FFF) * stride
         return end if end <= len(data) else None
-    return None  # prop records: the extent needs the node arrays (see the coverage issue)
+    if kind == "prop":
+        from .kinds import prop_extent
+        return prop_extent(data, ofs)
+    return None
 
 
 _CODE_SUM32 = decode.CODE_SUM.astype(np.int32)
@@ -223,7 +228,9 @@ def _headers(data: bytes, starts: list[int]) -> tuple[list[int], list[int], list
     sampled = (ri & 0x8000 != 0) & (ri != 0xFFFF) & full
     sp_end = S + 0x0E + (fi & 0x7FFF) * b2  # b2 is the frame stride in a sampled record
     ends = np.where(ok, kf_end, np.where(sampled & (sp_end <= n), sp_end, -1)).tolist()
-    return fi.tolist(), ri.tolist(), [None if e < 0 else e for e in ends]
+    for i in np.flatnonzero(ri == 0xFFFF).tolist():  # prop records: few, sized by their nodes
+        ends[i] = _extent(data, int(S[i]), "prop")
+    return fi.tolist(), ri.tolist(), [None if e is None or e < 0 else e for e in ends]
 
 
 def _walk_records(data: bytes, ofs_data: int, starts: set[int],
@@ -336,8 +343,10 @@ def _make_record(data: bytes, start: int, end: int, kind: str, ofs_data: int, pa
     if frame_info is None or rig_info is None:
         frame_info, rig_info = struct.unpack_from("<2H", data, start)
     if kind != "keyframed":
-        return Record(kind, frame_info & 0x7FFF, rig_info=rig_info, raw=data[start:end],
-                      data_ofs=start - ofs_data)
+        rec = Record(kind, frame_info & 0x7FFF, rig_info=rig_info, raw=data[start:end],
+                     data_ofs=start - ofs_data)
+        rec._span = (start, end)  # for absolute offsets in the kind view's errors
+        return rec
     decoder = parser
     rec = Record(kind, frame_info & 0x7FFF, rig_info=rig_info,
                  wide_key_counts=bool(frame_info & 0x8000), data_ofs=start - ofs_data,

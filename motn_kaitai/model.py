@@ -197,13 +197,15 @@ class Record:
 
     @property
     def tracks(self) -> list[Track]:
-        """The tracks of a keyframed record, decoded on first access."""
+        """The tracks: a keyframed record's, decoded on first access; for a sampled or
+        prop record one :class:`motn_kaitai.kinds.FrameTrack` per channel (one key per
+        frame), made from :attr:`sampled` / :attr:`prop`."""
         if self.error is not None:
             raise self.error
+        if self.kind != "keyframed" and self._tracks is None:
+            return self._kind_view(self.kind).tracks
         if self._tracks is None:
-            if self.kind != "keyframed":
-                self._tracks = []
-            elif self._decoder is None:
+            if self._decoder is None:
                 raise MotnError("record has no tracks and nothing to decode them from")
             else:
                 try:
@@ -215,14 +217,16 @@ class Record:
 
     @property
     def sampled(self):
-        """A sampled record decoded (:class:`motn_kaitai.kinds.SampledRecord`:
-        root positions, frames); None for the other kinds. Raises MotnError if damaged."""
+        """A sampled record decoded (:class:`motn_kaitai.kinds.SampledRecord`: bone
+        mask, per-frame words by column); None for the other kinds. Raises MotnError if
+        damaged. Changes made to it (``words``, ``set_values``) are what the writer writes."""
         return self._kind_view("sampled")
 
     @property
     def prop(self):
         """A prop record decoded (:class:`motn_kaitai.kinds.PropRecord`: nodes with
-        angles in radians, scales, positions); None for the other kinds. Raises MotnError if damaged."""
+        angles, scales, positions); None for the other kinds. Raises MotnError if damaged.
+        Changes made to it (``set_values``, the node arrays) are what the writer writes."""
         return self._kind_view("prop")
 
     def _kind_view(self, kind: str):
@@ -236,8 +240,9 @@ class Record:
             if self.raw is None:
                 raise MotnError(f"{kind} record has no bytes to decode")
             decode = kinds.decode_sampled if kind == "sampled" else kinds.decode_prop
+            base = getattr(self, "_span", (0,))[0]
             try:
-                view = self._view = decode(self.raw, self.frame_count)
+                view = self._view = decode(self.raw, self.frame_count, base=base)
             except MotnError as exc:
                 self.error = exc
                 raise
@@ -259,6 +264,8 @@ class Sequence:
         index:  position in the sequence table.
         error:  a MotnError if the entry itself is damaged (its name or
                 extra-data pointer); touching ``tracks`` or ``sample`` raises it.
+        extra_ofs: absolute offset of the extra block when loaded from a file
+                (for error messages; the writer lays blocks out afresh).
     """
 
     name: str
@@ -266,6 +273,7 @@ class Sequence:
     extra: bytes = b"\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0"
     index: int = -1
     error: MotnError | None = None
+    extra_ofs: int | None = None
 
     @property
     def kind(self) -> str:
@@ -311,19 +319,58 @@ class Sequence:
             raise exc.with_context(sequence=self.name) from None
 
     def sample(self, *, code0: str = "zero", unit: str = "rad") -> np.ndarray:
-        """Every track at every frame: a float array (n_tracks, frame_count).
+        """Every track at every frame: a float array (n_tracks, frame_count), rows in
+        :attr:`tracks` order; positions in metres, rotations in ``unit`` ("rad",
+        "deg", "rev"), prop scales as factors.
 
-        Cubic Hermite between keys with the stored slopes, steps at repeated
-        frames, hold after the last key; see :func:`motn_kaitai.evaluate.sample`
-        for ``code0`` ("zero" or "skip") and ``unit`` ("rad", "deg", "rev").
+        Keyframed: cubic Hermite between keys with the stored slopes, steps at
+        repeated frames, hold after the last key; see
+        :func:`motn_kaitai.evaluate.sample_record` for ``code0`` ("zero" or "skip").
+        Sampled and prop records store every frame, so this is their stored
+        values (``code0`` does not apply). A prop array has one sample more
+        (frame ``frame_count``), which is in its tracks but not here. Not decided
+        by the file for sampled records: the axis of a hinge bone's one angle
+        (row axis "x", track ``hinge=True``) and the Euler order of the triples.
         """
         from .evaluate import sample_record
         if self.error is not None:
             raise self.error
         try:
-            return sample_record(self.record, code0=code0, unit=unit)
+            if self.kind == "keyframed":
+                return sample_record(self.record, code0=code0, unit=unit)
+            from .evaluate import CODE0_RULES
+            if code0 not in CODE0_RULES:
+                raise ValueError(f"code0 must be one of {CODE0_RULES}, not {code0!r}")
+            view = self.sampled if self.kind == "sampled" else self.prop
+            return view.values(unit)[:, :self.frame_count]
         except MotnError as exc:
             raise exc.with_context(sequence=self.name) from None
+
+    @property
+    def extra_data(self):
+        """This entry's extra-data block decoded (:class:`motn_kaitai.extra.ExtraBlock`:
+        header words, commands, events), decoded afresh on each access: to change it,
+        edit the result and pass it to :meth:`set_extra`. Raises MotnError if damaged."""
+        from .extra import decode_extra
+        if self.error is not None:
+            raise self.error
+        try:
+            return decode_extra(self.extra, base=self.extra_ofs or 0)
+        except MotnError as exc:
+            raise exc.with_context(sequence=self.name) from None
+
+    @property
+    def events(self) -> list:
+        """The events of this entry's extra block (:class:`motn_kaitai.extra.ExtraEvent`:
+        frame, type, param, args); empty when it has no event list."""
+        return list(self.extra_data.events or [])
+
+    def set_extra(self, block) -> None:
+        """Give this entry the extra block ``block`` (an ExtraBlock, e.g. ``extra_data``
+        after editing its events); the writer writes it (as a block of its own if other
+        entries shared the old one)."""
+        from .extra import encode_extra
+        self.extra = encode_extra(block)
 
     def __repr__(self) -> str:
         return f"Sequence(#{self.index} {self.name!r}, {self.record!r})"

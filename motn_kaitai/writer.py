@@ -290,8 +290,10 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
 def encode_record(record: Record, *, sequence: str | int | None = None, strict: bool = True) -> bytes:
     """The bytes of one record.
 
-    Keyframed records are laid out from their tracks; other kinds, and
-    damaged records (``record.error`` set), are written from ``record.raw``
+    Keyframed records are laid out from their tracks; sampled and prop
+    records from their decoded view once it has been touched (``record.sampled``,
+    ``record.prop``, ``tracks``; see :mod:`motn_kaitai.kinds`), else from
+    ``record.raw``; damaged records (``record.error`` set) from ``record.raw``
     as they are.
     """
     if not isinstance(record, Record):
@@ -307,6 +309,18 @@ def encode_record(record: Record, *, sequence: str | int | None = None, strict: 
         except MotnError as exc:
             if record.error is None:  # a decoding failure marks the record damaged: fall back to raw
                 raise exc.with_context(sequence=sequence)
+    view = getattr(record, "_view", None)
+    if record.kind != "keyframed" and record.error is None and view is not None:
+        # Decoded (and maybe changed through the API): written from the view, which
+        # encodes an unchanged record to exactly its original bytes.
+        from .kinds import encode_kind
+        if view.frame_count != frame_count:
+            raise _err(f"the {record.kind} view has {view.frame_count} frames, the record says "
+                       f"{frame_count}", sequence=sequence, field="record.frame_info")
+        try:
+            return encode_kind(view)
+        except MotnError as exc:
+            raise exc.with_context(sequence=sequence) from None
     if record.raw is None:
         what = "damaged" if record.error is not None else record.kind
         raise _err(f"a {what} record is written from its raw bytes, but raw is None",
