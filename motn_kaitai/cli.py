@@ -185,7 +185,7 @@ def _info_file(inp: Input) -> int:
     kinds: dict[str, int] = {}
     for rec in referenced.values():
         kinds[rec.kind] = kinds.get(rec.kind, 0) + 1
-    n_tracks = n_keys = 0
+    n_tracks = n_keys = n_frame_tracks = n_samples = 0
     bad = []
     seen: set[int] = set()
     for seq in progress(f.sequences, "info"):
@@ -196,8 +196,12 @@ def _info_file(inp: Input) -> int:
             continue
         if id(seq.record) not in seen:
             seen.add(id(seq.record))
-            n_tracks += len(tracks)
-            n_keys += sum(t.num_keys for t in tracks)
+            if seq.kind == "keyframed":
+                n_tracks += len(tracks)
+                n_keys += sum(t.num_keys for t in tracks)
+            else:
+                n_frame_tracks += len(tracks)
+                n_samples += sum(t.num_keys for t in tracks)
     lines = [f"file            {inp.label} ({len(inp.data):,} bytes)",
              f"entries         {len(f.sequences):,}",
              f"records         {len(referenced):,} distinct referenced"
@@ -206,6 +210,9 @@ def _info_file(inp: Input) -> int:
              f"extra blocks    {len(f.extra_blocks):,}",
              f"tracks          {n_tracks:,} ({n_keys:,} keys)"
              + (" in the readable records" if bad else "")]
+    if n_frame_tracks:
+        lines.append(f"per-frame       {n_frame_tracks:,} tracks ({n_samples:,} samples) in the "
+                     "sampled and prop records")
     if bad:
         plural = "s" if len(bad) != 1 else ""
         lines.append(f"damaged         {len(bad):,} sequence{plural} (warnings below)")
@@ -225,7 +232,7 @@ def _fmt_range(track) -> str:
     if track.channel == "rot":
         lo, hi, unit = np.degrees(vals.min()), np.degrees(vals.max()), "deg"
     else:
-        lo, hi, unit = vals.min(), vals.max(), "m"
+        lo, hi, unit = vals.min(), vals.max(), "" if track.channel == "scale" else "m"
     return f"{lo:9.3f} .. {hi:9.3f} {unit}"
 
 
@@ -249,22 +256,42 @@ def _info_sequence(inp: Input, key: str) -> int:
         return EXIT_DAMAGED
     if seq.kind == "sampled":
         view = seq.sampled
-        lines.append(f"a sampled record: {view.frame_count} frames of {view.len_frame} bytes "
-                     f"(`motn dump` writes them; the layout is partly unknown, see docs/FORMAT.md)")
+        lines.append(f"a sampled record: one {view.len_frame}-byte frame per frame, bones "
+                     f"{', '.join(map(str, view.bone_ids))} (hinge bones: one angle, axis "
+                     f"undecided, shown as x; see docs/SEMANTICS.md)")
     elif seq.kind == "prop":
-        view = seq.prop
-        lines.append(f"a prop record: {len(view.nodes)} nodes (`motn dump` writes their "
-                     "positions, rotations and scales; see docs/FORMAT.md)")
-    else:
-        lines.append(f"{len(tracks)} tracks, {sum(t.num_keys for t in tracks)} keys; "
-                     "key value ranges (positions in metres, rotations in degrees):")
-        lines.append(f"  {'bone':>4}  {'name':<20}  {'chan':<4} {'axis':<4}  {'keys':>4}  range")
-        last_bone = None
-        for t in tracks:
-            bone = f"{t.bone_id:>4}  {(t.bone_name or '?'):<20}" if t.bone_id != last_bone \
-                else f"{'':>4}  {'':<20}"
-            last_bone = t.bone_id
-            lines.append(f"  {bone}  {t.channel:<4} {t.axis:<4}  {t.num_keys:>4}  {_fmt_range(t)}")
+        lines.append(f"a prop record: {len(seq.prop.nodes)} nodes, {seq.frame_count + 1} samples "
+                     "per channel (tracks by node index, not bone; see docs/SEMANTICS.md)")
+    unit_note = "positions in metres, rotations in degrees" + (
+        ", scales as factors" if seq.kind == "prop" else "")
+    what = "key" if seq.kind == "keyframed" else "sample"
+    lines.append(f"{len(tracks)} tracks, {sum(t.num_keys for t in tracks)} {what}s; "
+                 f"{what} value ranges ({unit_note}):")
+    head = "node" if seq.kind == "prop" else "bone"
+    lines.append(f"  {head:>4}  {'name':<20}  {'chan':<5} {'axis':<4}  {'keys':>4}  range")
+    last_bone = None
+    for t in tracks:
+        who = t.node_index if seq.kind == "prop" else t.bone_id
+        name = "-" if seq.kind == "prop" else (t.bone_name or "?")
+        if getattr(t, "hinge", False):
+            name += " (hinge)"
+        bone = f"{who:>4}  {name:<20}" if who != last_bone else f"{'':>4}  {'':<20}"
+        last_bone = who
+        lines.append(f"  {bone}  {t.channel:<5} {t.axis:<4}  {t.num_keys:>4}  {_fmt_range(t)}")
+    try:
+        block = seq.extra_data
+    except MotnError as exc:
+        emit("\n".join(lines) + "\n", None)
+        _warn(str(exc))
+        return EXIT_DAMAGED
+    events = block.events or []
+    tail = "" if block.tail is None else f"; {len(block.tail)} bytes after it not decoded"
+    lines.append(f"extra data: {len(block.commands)} commands, {len(events)} events{tail}"
+                 + (" (frame, type, param, args as u16; meanings in docs/SEMANTICS.md):"
+                    if events else ""))
+    for e in events:
+        lines.append(f"  frame {e.frame:>4}  type 0x{e.event_type:02x}  param {e.param:>3}  "
+                     f"args {' '.join(f'0x{a:04x}' for a in e.args) or '-'}")
     emit("\n".join(lines) + "\n", None)
     return EXIT_OK
 
@@ -320,6 +347,9 @@ def _sampled(seq):
 
 def channel_label(track) -> str:
     """A column label for a track, e.g. ``9:RightFoot.rot.x``."""
+    node = getattr(track, "node_index", None)
+    if node is not None:  # a prop node, not a skeleton bone
+        return f"node{node}.{track.channel}.{track.axis}"
     name = track.bone_name or "bone"
     return f"{track.bone_id}:{name}.{track.channel}.{track.axis}"
 
@@ -329,9 +359,6 @@ def cmd_sample(args: argparse.Namespace) -> int:
     file, key = _file_and_seq(list(args.items), "sample")
     inp = load_input(file)
     seq = _find(inp, key)
-    if seq.kind != "keyframed":
-        raise CliError(f"{seq.name} is a {seq.kind} record; `motn sample` evaluates keyframed "
-                       f"tracks (`motn dump {seq.name}` writes its per-frame data)")
     frames, tracks, values = _sampled(seq)
     labels = [channel_label(t) for t in tracks]
     if args.csv:

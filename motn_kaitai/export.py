@@ -26,7 +26,7 @@ __all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
 DUMP_FORMAT_VERSION = 1
 
 CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", "axis",
-               "key", "frame", "flags", "words", "value", "slope_in", "slope_out")
+               "key", "frame", "flags", "words", "value", "slope_in", "slope_out", "node_index")
 
 
 def select(motn_file: MotnFile, names: Iterable[str | int] | None = None) -> list[Sequence]:
@@ -85,8 +85,18 @@ def _keyframes(track: Track) -> list[dict[str, Any]]:
 
 
 def _track_dict(track: Track) -> dict[str, Any]:
-    return {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
-            "channel": track.channel, "axis": track.axis, "keyframes": _keyframes(track)}
+    out: dict[str, Any] = {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
+                           "channel": track.channel, "axis": track.axis}
+    encoding = getattr(track, "encoding", None)  # sampled and prop tracks (kinds.FrameTrack)
+    if encoding is not None:
+        if track.node_index is not None:
+            out["bone_id"] = None
+            out["node_index"] = track.node_index
+        out["encoding"] = encoding
+        if track.hinge:
+            out["hinge"] = True
+    out["keyframes"] = _keyframes(track)
+    return out
 
 
 def _dashgl_track(track: Track) -> dict[str, Any]:
@@ -126,9 +136,13 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[s
                 cache[key] = out["tracks"]
         view = seq.sampled if seq.kind == "sampled" else seq.prop if seq.kind == "prop" else None
         if view is not None:
-            out[seq.kind] = view.to_dict()  # provisional layout, see docs/DUMP-JSON.md
+            out[seq.kind] = view.to_dict()  # header fields; the data are the tracks
     except MotnError as exc:
         out["error"] = str(exc.with_context(sequence=seq.name))
+    try:
+        out["events"] = [e.to_dict() for e in seq.events]
+    except MotnError:
+        out["events"] = None  # a damaged extra block; `motn info SEQ` names the problem
     return out
 
 
@@ -199,9 +213,16 @@ def to_json(doc: dict[str, Any], indent: int | None = None) -> str:
     return "".join(out) + "\n"
 
 
+def _csv_num(x: Any) -> str:
+    """A CSV number; non-finite values (damaged data) are left empty, as JSON has null."""
+    f = float(x)
+    return repr(f) if math.isfinite(f) else ""
+
+
 def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> str:
-    """One CSV row per key (columns ``CSV_COLUMNS``); ``words`` is the key's raw
-    words as space-separated 4-digit hex. Damaged sequences are left out and
+    """One CSV row per key (columns ``CSV_COLUMNS``) of every kind of record;
+    ``words`` is the key's raw words as space-separated 4-digit hex. Prop
+    rows have an empty ``bone_id`` and their node in ``node_index``. Damaged sequences are left out and
     their messages appended to ``errors``."""
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
@@ -212,12 +233,14 @@ def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> st
             rows = []
             for t in tracks:
                 values, s_in, s_out = t.values, t.slope_in, t.slope_out
+                node = getattr(t, "node_index", None)  # prop tracks: a node, not a bone
+                bone = "" if node is not None else t.bone_id
+                node = "" if node is None else node
                 for j in range(t.num_keys):
-                    rows.append((seq.index, seq.name, t.bone_id, t.bone_name, t.channel, t.axis,
+                    rows.append((seq.index, seq.name, bone, t.bone_name, t.channel, t.axis,
                                  j, int(t.frames[j]), int(t.flags[j]),
                                  " ".join(f"{int(w):04x}" for w in t.key_words(j)),
-                                 repr(float(values[j])), repr(float(s_in[j])),
-                                 repr(float(s_out[j]))))
+                                 _csv_num(values[j]), _csv_num(s_in[j]), _csv_num(s_out[j]), node))
         except MotnError as exc:
             if errors is not None:
                 errors.append(str(exc.with_context(sequence=seq.name)))

@@ -15,7 +15,8 @@ import numpy as np
 from .errors import MotnError
 
 AXIS_COLOURS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
-CHANNEL_NAMES = {"pos": ("position", "metres"), "rot": ("rotation", "degrees")}
+CHANNEL_NAMES = {"pos": ("position", "metres"), "rot": ("rotation", "degrees"),
+                 "scale": ("scale", "factor")}
 
 
 def _require_matplotlib():
@@ -30,19 +31,20 @@ def _require_matplotlib():
 
 
 def panels(seq, bone: int | None = None) -> list[tuple[int, str, list[int]]]:
-    """(bone_id, channel, [track indexes]) per panel, in track order."""
+    """(bone_id, channel, [track indexes]) per panel, in track order; for a prop
+    record the node index takes the bone id's place."""
     out: dict[tuple[int, str], list[int]] = {}
     for i, t in enumerate(seq.tracks):
-        if bone is None or t.bone_id == bone:
-            out.setdefault((t.bone_id, t.channel), []).append(i)
+        who = t.bone_id if getattr(t, "node_index", None) is None else t.node_index
+        if bone is None or who == bone:
+            out.setdefault((who, t.channel), []).append(i)
     return [(b, c, idx) for (b, c), idx in out.items()]
 
 
 def render_png(seq, bone: int | None = None, dpi: int = 100, columns: int = 3) -> bytes:
     """The PNG bytes of the plot of ``seq`` (only ``bone`` if given)."""
     plt = _require_matplotlib()
-    if seq.kind != "keyframed":
-        raise MotnError(f"a {seq.kind} record has no keyframed curves to plot", sequence=seq.name)
+    keyed = seq.kind == "keyframed"  # sampled and prop records store every frame: no key marks
     tracks = seq.tracks
     groups = panels(seq, bone)
     if not tracks:
@@ -65,23 +67,29 @@ def render_png(seq, bone: int | None = None, dpi: int = 100, columns: int = 3) -
         for i in idx:
             t = tracks[i]
             colour = AXIS_COLOURS[t.axis]
-            ax.plot(frames, curves[:, i] * scale, color=colour, lw=1.4, label=t.axis)
+            label_axis = t.axis + (" (hinge: axis undecided)" if getattr(t, "hinge", False) else "")
+            ax.plot(frames, curves[:, i] * scale, color=colour, lw=1.4, label=label_axis)
+            if not keyed:
+                continue
             vals = np.asarray(t.values, dtype=float) * scale
             has_data = np.asarray(t.flags) != 0
             ax.plot(t.frames[has_data], vals[has_data], "o", color=colour, ms=4)
             if (~has_data).any():
                 ax.plot(t.frames[~has_data], vals[~has_data], "x", color=colour, ms=5)
                 no_data = True
-        name = tracks[idx[0]].bone_name or "?"
-        ax.set_title(f"bone {bone_id} {name}: {label}", fontsize=10)
+        if seq.kind == "prop":
+            ax.set_title(f"node {bone_id}: {label}", fontsize=10)
+        else:
+            ax.set_title(f"bone {bone_id} {tracks[idx[0]].bone_name or '?'}: {label}", fontsize=10)
         ax.set_xlabel("frame (30 per second)", fontsize=8)
         ax.set_ylabel(unit, fontsize=8)
         ax.tick_params(labelsize=8)
         ax.set_xlim(0, max(seq.frame_count - 1, 1))
         ax.grid(True, alpha=0.3)
         handles, labels = ax.get_legend_handles_labels()
-        handles.append(plt.Line2D([], [], ls="", marker="o", color="0.3", ms=4))
-        labels.append("keys")
+        if keyed:
+            handles.append(plt.Line2D([], [], ls="", marker="o", color="0.3", ms=4))
+            labels.append("keys")
         if no_data:
             handles.append(plt.Line2D([], [], ls="", marker="x", color="0.3", ms=5))
             labels.append("no data")
@@ -92,8 +100,10 @@ def render_png(seq, bone: int | None = None, dpi: int = 100, columns: int = 3) -
     which = f", bone {bone}" if bone is not None else ""
     fig.suptitle(f"{seq.name}: {seq.frame_count} frames ({seq.frame_count / 30:.2f} s), "
                  f"rig {seq.rig}{which}\n"
-                 "curves: Hermite evaluation per frame; dots: stored keys; "
-                 "crosses: keys without data (value 0)", fontsize=11)
+                 + ("curves: Hermite evaluation per frame; dots: stored keys; "
+                    "crosses: keys without data (value 0)" if keyed else
+                    f"curves: the {seq.kind} record's stored value at every frame"),
+                 fontsize=11)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     plt.close(fig)

@@ -171,7 +171,7 @@ def test_dump_json_layout_and_values(small):
     seqs = doc["sequences"]
     assert [s["name"] for s in seqs] == ["WALK", "WALK_ALIAS", "IDLE"]
     for s in seqs:
-        assert set(s) == {"index", "name", "kind", "rig", "frame_count", "data_ofs", "tracks"}
+        assert set(s) == {"index", "name", "kind", "rig", "frame_count", "data_ofs", "tracks", "events"}
         for t in s["tracks"]:
             assert set(t) == {"bone_id", "bone_name", "channel", "axis", "keyframes"}
             for k in t["keyframes"]:
@@ -222,7 +222,7 @@ def test_dump_csv_one_row_per_key(small):
     rows = list(csv.DictReader(io.StringIO(r.stdout)))
     assert list(rows[0]) == ["sequence_index", "sequence", "bone_id", "bone_name", "channel",
                              "axis", "key", "frame", "flags", "words", "value", "slope_in",
-                             "slope_out"]
+                             "slope_out", "node_index"]
     assert len(rows) == 5 + 5 + 2  # WALK, its alias, IDLE
     second = rows[1]
     assert (second["sequence"], second["channel"], second["axis"], second["frame"],
@@ -474,6 +474,7 @@ def test_real_file_list_and_info(real_path):
     assert r.returncode == 0, r.stderr
     assert "entries         1,559" in r.stdout and "1,319 distinct referenced" in r.stdout
     assert "tracks          78,669" in r.stdout
+    assert "per-frame       1,656 tracks" in r.stdout  # sampled 6 x 16 + 3 x 49, prop 157 nodes x 9
 
 
 def test_real_file_walk(real_path, tmp_path):
@@ -556,13 +557,21 @@ def test_dump_sampled_and_prop_records_of_the_sample():
     assert {f[n].kind for n in wanted} == {"sampled", "prop"}
     doc = json.loads(motn("dump", *wanted).stdout)
     for seq in doc["sequences"]:
-        assert seq["tracks"] == []
+        model = f[seq["name"]]
         view = seq[seq["kind"]]
         assert view["kind"] == seq["kind"] and view["frame_count"] == seq["frame_count"]
+        assert len(seq["tracks"]) == len(model.tracks) > 0
+        values = model.sample()
+        for t, row in zip(seq["tracks"], values):
+            assert [k["frame"] for k in t["keyframes"]][:seq["frame_count"]] == list(range(seq["frame_count"]))
+            assert all(k["flags"] == 1 and len(k["words"]) == 1 and k["slope_in"] == 0 for k in t["keyframes"])
+            assert [k["value"] for k in t["keyframes"]][:seq["frame_count"]] == pytest.approx(row.tolist())
         if seq["kind"] == "sampled":
-            assert len(view["root_position"]) == seq["frame_count"]
+            assert {t["encoding"] for t in seq["tracks"]} == {"binary16", "angle16"}
+            assert [t["bone_id"] for t in seq["tracks"][:6]] == [0] * 6
         else:
-            assert all(len(n["rotations"]) == seq["frame_count"] + 1 for n in view["nodes"])
+            assert all(t["bone_id"] is None and isinstance(t["node_index"], int) for t in seq["tracks"])
+            assert all(len(t["keyframes"]) == seq["frame_count"] + 1 for t in seq["tracks"])
 
 
 # ------------------------------------------------------------------------- the README's tour is real output

@@ -10,7 +10,8 @@ import pytest
 
 from motn_kaitai import MotnError, spec
 from motn_kaitai.audit import audit, main as audit_main
-from motn_kaitai.kinds import ANGLE_TO_RADIANS, decode_kind, decode_prop, decode_sampled
+from motn_kaitai.kinds import (ANGLE_TO_RADIANS, decode_kind, decode_prop, decode_sampled, encode_kind,
+                               sampled_columns)
 from motn_kaitai.spec import Motn
 
 from motn_struct import keyframed_record, motn_file
@@ -25,11 +26,12 @@ def half(x: float) -> int:
     return struct.unpack("<H", struct.pack("<e", x))[0]
 
 
-def sampled_record(frames: list[list[int]], rig: int = 0, mask: int = 0x80000000) -> bytes:
-    """frames: per frame, its u16 words (the first three are the root position)."""
-    stride = 2 * len(frames[0])
-    head = struct.pack("<HHHIHH", len(frames), 0x8000 | rig, stride, mask, 21, 0)
-    return head + b"".join(struct.pack(f"<{len(f)}H", *f) for f in frames)
+def sampled_record(frames: list[list[int]], rig: int = 0, mask: int = 0) -> bytes:
+    """frames: per frame, its first u16 words (root position, root angles, then the masked
+    bones'); each frame is padded with zero words to the length the 48-bit mask selects."""
+    n = len(sampled_columns(mask))
+    head = struct.pack("<HHHIHH", len(frames), 0x8000 | rig, 2 * n, mask & 0xFFFFFFFF, mask >> 32, 0)
+    return head + b"".join(struct.pack(f"<{n}H", *f, *[0] * (n - len(f))) for f in frames)
 
 
 def prop_record(frame_count: int, nodes: list[dict]) -> bytes:
@@ -180,11 +182,24 @@ def test_real_sampled_records_size_formula(real, real_bytes):
     assert len(sampled) == 9
     for r in sampled:
         fc, rig, stride = struct.unpack_from("<3H", real_bytes, r.ofs_record)
-        assert nxt[r.ofs_record] - r.ofs_record == 0x0E + (fc & 0x7FFF) * stride
-        view = decode_sampled(real_bytes[r.ofs_record:nxt[r.ofs_record]])
-        assert view.len_record == 0x0E + fc * stride and view.frames.shape == (fc, stride)
-        assert view.unknown_0a == 21
+        raw = real_bytes[r.ofs_record:nxt[r.ofs_record]]
+        assert len(raw) == 0x0E + (fc & 0x7FFF) * stride
+        view = decode_sampled(raw)
+        assert view.len_record == len(raw) and view.words.shape == (fc, stride // 2)
+        # The mask's bones select exactly the frame's words (hinges 7/14/28/34 one word each).
+        assert 2 * len(view.columns) == stride == 2 * r.body.num_words
+        assert view.bone_ids in ([31, 32, 34, 36], [1, 5, 7, 9, 12, 14, 16, 18, 21, 25, 26, 28, 30,
+                                                    31, 32, 34, 36])
         assert 0.9 < float(np.median(view.root_position[:, 1])) < 1.3  # hip height in metres
+        # The generated parser resolves the same columns: its per-bone angles are our words.
+        frame = r.body.frames[-1]
+        got = [w for b in frame.bones if b.mask.is_present for w in b.angles]
+        assert got == view.words[-1, 6:].view(np.int16).tolist()
+        assert list(frame.root_rotation) == view.words[-1, 3:6].view(np.int16).tolist()
+        assert encode_kind(view) == raw
+        # As int16 angles the columns are smooth (median step under 1 degree per frame).
+        step = np.abs((np.diff(view.values("deg")[3:], axis=1) + 180) % 360 - 180)
+        assert float(np.median(step)) < 1.0
 
 
 def test_real_prop_records_size_formula(real, real_bytes):
@@ -219,20 +234,44 @@ def test_real_prop_records_size_formula(real, real_bytes):
 # ---- struct-built files ----
 
 def test_sampled_record_decodes_struct_built():
-    frames = [[half(0.5), half(1.25), half(-2.0), 7, 8, 9], [half(0.0), half(1.0), half(3.0), 1, 2, 3]]
-    raw = sampled_record(frames, rig=0xD, mask=0x1234)
+    # Bones 5 (three angles) and 7 (a hinge: one angle): 6 + 3 + 1 words per frame.
+    mask = (1 << 5) | (1 << 7)
+    frames = [[half(0.5), half(1.25), half(-2.0), 0x4000, 0, 0xC000, 1, 2, 3, 0x2000],
+              [half(0.0), half(1.0), half(3.0), 0, 0, 0, 4, 5, 6, 0xE000]]
+    raw = sampled_record(frames, rig=0xD, mask=mask)
     v = decode_sampled(raw, frame_count=2)
-    assert (v.frame_count, v.rig, v.len_frame, v.channel_mask) == (2, 0xD, 12, 0x1234)
+    assert (v.frame_count, v.rig, v.len_frame, v.mask, v.bone_ids) == (2, 0xD, 20, mask, [5, 7])
+    assert [(c.bone_id, c.channel, c.axis, c.hinge) for c in v.columns][5:] == [
+        (0, "rot", "z", False), (5, "rot", "x", False), (5, "rot", "y", False), (5, "rot", "z", False),
+        (7, "rot", "x", True)]
     assert v.root_position.tolist() == [[0.5, 1.25, -2.0], [0.0, 1.0, 3.0]]
-    assert v.words[:, 3:].tolist() == [[7, 8, 9], [1, 2, 3]]
-    assert v.len_record == 0x0E + 2 * 12
-    d = v.to_dict()
-    assert d["root_position"][0] == [0.5, 1.25, -2.0] and d["frame_words"][1][3:] == [1, 2, 3]
-    assert decode_kind(raw).len_frame == 12
+    deg = v.values("deg")
+    assert deg[3:6, 0].tolist() == [90.0, 0.0, -90.0] and deg[9].tolist() == [45.0, -45.0]
+    assert deg[6:9, 1].tolist() == pytest.approx([a * 360 / 65536 for a in (4, 5, 6)])
+    assert v.values("rev")[9].tolist() == [0.125, -0.125]
+    tracks = v.tracks
+    assert len(tracks) == 10 and tracks[9].hinge and tracks[9].bone_id == 7
+    assert tracks[6].values_in("deg").tolist() == pytest.approx([1 * 360 / 65536, 4 * 360 / 65536])
+    assert tracks[0].encoding == "binary16" and tracks[0].values.tolist() == [0.5, 0.0]
+    assert encode_kind(v) == raw
+    v.set_values(9, [math.pi / 2, -math.pi])  # radians in, 16-bit turns out
+    assert v.words[:, 9].tolist() == [0x4000, 0x8000]
+    assert decode_sampled(encode_kind(v)).values("deg")[9].tolist() == [90.0, -180.0]
+    assert decode_kind(raw).len_frame == 20
     with pytest.raises(MotnError):
         decode_sampled(raw, frame_count=3)
-    with pytest.raises(MotnError, match="ends early"):
-        decode_sampled(raw[:-1])  # one byte short
+    with pytest.raises(MotnError) as info:
+        decode_sampled(raw[:-1], base=0x100)  # one byte short
+    assert info.value.field == "sampled_body.frames" and info.value.offset == 0x100 + len(raw) - 1
+    bad = bytearray(raw)
+    struct.pack_into("<H", bad, 4, 18)  # len_frame no longer matches the mask's 10 words
+    with pytest.raises(MotnError) as info:
+        decode_sampled(bytes(bad), base=0x200)
+    assert info.value.field == "sampled_body.check_len_frame" and info.value.offset == 0x204
+    data = _file([bytes(bad)])
+    with pytest.raises(Exception) as caught:  # the generated parser rejects it at the same field
+        spec.parse_record(spec.parse(data), struct.unpack_from("<I", data, 8)[0])
+    assert spec.wrap_kaitai_error(caught.value).field == "sampled_body.check_len_frame"
 
 
 def test_prop_record_decodes_struct_built():
@@ -259,8 +298,30 @@ def test_prop_record_decodes_struct_built():
     assert still.rotations.shape == (fc + 1, 3) and still.rotations[:, 0].tolist() == [math.pi / 2] * 4
     d = v.to_dict()
     assert d["kind"] == "prop" and d["nodes"][0]["animated_axes"] == ["y"]
-    assert d["nodes"][0]["rotations"][1] == pytest.approx([math.pi / 2, math.pi / 2, -math.pi])
-    assert d["nodes"][1]["scales"] is None
+    assert d["nodes"][0]["has_scale_array"] and not d["nodes"][1]["has_scale_array"]
+    # Tracks: per node pos, rot, scale x/y/z, one key per sample (frames 0..fc).
+    tracks = v.tracks
+    assert len(tracks) == 18 and {t.node_index for t in tracks} == {0, 1}
+    assert all(t.bone_id == -1 and t.bone_name is None and t.num_keys == fc + 1 for t in tracks)
+    assert [(t.channel, t.axis) for t in tracks[:9]] == [(c, a) for c in ("pos", "rot", "scale")
+                                                          for a in "xyz"]
+    assert tracks[1].values.tolist() == [1.5] * 4 and tracks[1].constant
+    assert tracks[4].values_in("deg").tolist() == pytest.approx([0.0, 90.0, -180.0, 45.0])
+    assert tracks[3].values.tolist() == pytest.approx([math.pi / 2] * 4) and tracks[3].constant
+    assert tracks[6].values.tolist() == [1.0, 1.5, 2.0, 1.0] and not tracks[6].constant
+    assert v.values("deg").shape == (18, fc + 1)
+    assert encode_kind(v) == raw
+    # Changing data: an angle array appears where the node had a constant, and is written.
+    v.set_values(1, "rot", "z", [0.0, 0.5, 1.0, 0.5], unit="rev")
+    v.set_values(1, "scale", "y", [1.0, 2.0, 3.0, 4.0])
+    v.set_values(0, "pos", "x", 0.75)
+    w = decode_prop(encode_kind(v))
+    # 16-bit turns wrap: half a turn reads back as -180 degrees, a whole turn as 0.
+    assert w.nodes[1].angle_arrays[2].tolist() == pytest.approx([0.0, -math.pi, 0.0, -math.pi])
+    assert w.nodes[1].scales[:, 1].tolist() == [1.0, 2.0, 3.0, 4.0] and w.nodes[1].scales[0, 0] == 1.0
+    assert w.nodes[0].position.tolist() == [0.75, 1.5, -3.0]
+    with pytest.raises(MotnError, match="position"):
+        v.set_values(0, "pos", "y", [0.0, 1.0, 0.0, 0.0])
     assert n1.rotations[:, 1].tolist() == pytest.approx([a * ANGLE_TO_RADIANS for a in (5, 6, 7, 8)])
     assert decode_kind(simple_keyframed()) is None
 
@@ -370,7 +431,7 @@ def test_overlapping_records_are_conflicts():
     # a second entry points at that frame, so its bytes are claimed twice, inconsistently.
     inner = sampled_record([[1, 2, 3]])[:0x0E]
     inner = struct.pack("<H", 0) + inner[2:]
-    outer = struct.pack("<HHHIHH", 1, 0x8000, len(inner), 0, 21, 0) + inner
+    outer = struct.pack("<HHHIHH", 1, 0x8000, len(inner), 1 << 7, 0, 0) + inner  # hinge 7: 7 words
     data = bytearray(_file([outer], entries=[("OUTER", 0), ("INNER", 0)]))
     struct.pack_into("<I", data, 0x20 + 8, 0x0E)  # INNER -> the frame
     r = audit(bytes(data))

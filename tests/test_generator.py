@@ -93,7 +93,7 @@ def test_generated_file_covers_every_branch(seed, num_random):
     assert steps > 0
     sampled = [r for r in records.values() if r.kind == Motn.RecordKind.sampled]
     assert {r.rig_info for r in sampled} == {0x8000, 0x800D}
-    assert all(6 + len(f.data) == r.body.len_frame for r in sampled for f in r.body.frames)
+    assert all(2 * r.body.num_words == r.body.len_frame for r in sampled)
     per_record = {}
     for e in root.entries:
         per_record.setdefault(e.ofs_record, set()).add(e.ofs_extra)

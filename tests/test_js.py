@@ -70,6 +70,41 @@ def js_dump(node: str, path: Path) -> dict[str, Any]:
 
 # ---- the Python side ---------------------------------------------------------------------------
 
+def _per_frame(words) -> list[dict[str, Any]]:
+    return [{"frame": i, "flags": 1, "words": [w & 0xFFFF]} for i, w in enumerate(words)]
+
+
+def _spec_sampled_tracks(record) -> list[dict[str, Any]]:
+    """A sampled record's columns as the generated parser resolves them (root, masked bones)."""
+    frames = record.body.frames
+    cols = [(0, "pos", a, lambda f, i=i: f.root_position[i]) for i, a in enumerate("xyz")]
+    cols += [(0, "rot", a, lambda f, i=i: f.root_rotation[i]) for i, a in enumerate("xyz")]
+    for slot in frames[0].bones if frames else []:
+        if slot.mask.is_present:
+            axes = "x" if slot.mask.is_hinge else "xyz"
+            cols += [(slot.bone_id, "rot", a, lambda f, n=slot.bone_id, i=i: f.bones[n].angles[i])
+                     for i, a in enumerate(axes)]
+    return [{"bone_id": b, "channel": c, "axis": a, "keyframes": _per_frame([get(f) for f in frames])}
+            for b, c, a, get in cols]
+
+
+def _spec_prop_tracks(record) -> list[dict[str, Any]]:
+    body = record.body
+    ns = body.num_samples
+    out = []
+    for k, (node, arrays) in enumerate(zip(body.nodes, body.arrays)):
+        chans = [("pos", [[node.position[i].position] * ns for i in range(3)])]
+        chans.append(("rot", [list(arrays.angles[i].samples) if node.rotation[i].ofs_angles
+                              else [node.rotation[i].angle] * ns for i in range(3)]))
+        chans.append(("scale", [arrays.scales[i::3] if node.ofs_scales else [node.scale[i]] * ns
+                                for i in range(3)]))
+        for channel, per_axis in chans:
+            for a, words in zip("xyz", per_axis):
+                out.append({"bone_id": None, "node_index": k, "channel": channel, "axis": a,
+                            "keyframes": _per_frame(words)})
+    return out
+
+
 def spec_reference(data: bytes) -> dict[str, Any]:
     """The structural dump from the Python parser generated from the same spec."""
     root = spec.parse(data)
@@ -90,6 +125,10 @@ def spec_reference(data: bytes) -> dict[str, Any]:
                             "bone_id": ch.bone_id, "channel": ch.channel.name, "axis": ch.axis.name,
                             "keyframes": [{"frame": k.frame, "flags": k.code, "words": list(k.words)}
                                           for k in ch.keys]})
+            elif record.kind == Motn.RecordKind.sampled:
+                tracks = _spec_sampled_tracks(record)
+            else:
+                tracks = _spec_prop_tracks(record)
             part = {"kind": record.kind.name, "frame_count": record.num_frames, "tracks": tracks}
         except Exception as exc:  # noqa: BLE001 - a damaged record is part of the dump
             part = {"kind": None, "frame_count": None, "error": str(spec.wrap_kaitai_error(exc))}
@@ -110,7 +149,8 @@ def load_reference(data: bytes) -> dict[str, Any]:
                                 "frame_count": seq.frame_count}
         try:
             item["tracks"] = [
-                {"bone_id": int(t.bone_id), "channel": t.channel, "axis": t.axis,
+                {"bone_id": None if getattr(t, "node_index", None) is not None else int(t.bone_id),
+                 "node_index": getattr(t, "node_index", None), "channel": t.channel, "axis": t.axis,
                  "keyframes": [{"frame": int(t.frames[j]), "flags": int(t.flags[j]),
                                 "words": np.asarray(t.key_words(j)).tolist()}
                                for j in range(t.num_keys)]}
@@ -128,7 +168,8 @@ def python_dump(data: bytes) -> dict[str, Any]:
 
 
 def _project_tracks(tracks: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    return [{"bone_id": t["bone_id"], "channel": t["channel"], "axis": t["axis"],
+    return [{"bone_id": t["bone_id"], "node_index": t.get("node_index"), "channel": t["channel"],
+             "axis": t["axis"],
              "keyframes": [{"frame": k["frame"], "flags": k["flags"], "words": k["words"]}
                            for k in t["keyframes"]]} for t in tracks]
 

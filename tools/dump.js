@@ -74,8 +74,47 @@ function errorText(err) {
 // Enum values are numbers; the enum objects map them back to upper-case names.
 const enumName = (table, value) => String(table[value]).toLowerCase();
 
+// One key per frame (code 1: one word, the value), as the Python library's sampled and prop tracks.
+const perFrame = (words) => words.map((w, i) => ({ frame: i, flags: 1, words: [w & 0xffff] }));
+
+function sampledTracks(record) {
+  const frames = record.body.frames;
+  const columns = [];  // [bone_id, channel, axis, word of a frame]
+  "xyz".split("").forEach((a, i) => columns.push([0, "pos", a, (f) => f.rootPosition[i]]));
+  "xyz".split("").forEach((a, i) => columns.push([0, "rot", a, (f) => f.rootRotation[i]]));
+  for (const slot of frames.length ? frames[0].bones : []) {
+    if (!slot.mask.isPresent) continue;
+    const n = slot.boneId;
+    // A hinge bone's one angle: its axis is not decided by the file; x by convention.
+    const axes = slot.mask.isHinge ? ["x"] : ["x", "y", "z"];
+    axes.forEach((a, i) => columns.push([n, "rot", a, (f) => f.bones[n].angles[i]]));
+  }
+  return columns.map(([bone, channel, axis, get]) => ({
+    bone_id: bone, channel, axis, keyframes: perFrame(frames.map(get)),
+  }));
+}
+
+function propTracks(record) {
+  const body = record.body;
+  const ns = body.numSamples;
+  const tracks = [];
+  body.nodes.forEach((node, k) => {
+    const arrays = body.arrays[k];
+    const constant = (w) => Array.from({ length: ns }, () => w);
+    const add = (channel, axis, words) =>
+      tracks.push({ bone_id: null, node_index: k, channel, axis, keyframes: perFrame(words) });
+    [0, 1, 2].forEach((i) => add("pos", "xyz"[i], constant(node.position[i].position)));
+    [0, 1, 2].forEach((i) => add("rot", "xyz"[i], node.rotation[i].ofsAngles
+      ? Array.from(arrays.angles[i].samples) : constant(node.rotation[i].angle)));
+    [0, 1, 2].forEach((i) => add("scale", "xyz"[i], node.ofsScales
+      ? Array.from({ length: ns }, (_, j) => arrays.scales[3 * j + i]) : constant(node.scale[i])));
+  });
+  return tracks;
+}
+
 function dumpTracks(Motn, record) {
-  if (record.kind !== Motn.RecordKind.KEYFRAMED) return [];
+  if (record.kind === Motn.RecordKind.SAMPLED) return sampledTracks(record);
+  if (record.kind === Motn.RecordKind.PROP) return propTracks(record);
   const tracks = [];
   for (const set of record.body.block1.channelSets) {
     if (set.isTerminator) continue;

@@ -82,7 +82,8 @@ def test_pointer_into_a_sampled_record_followed_by_an_orphaned_prop():
     struct.pack_into("<I", data, ofs_table + 16, s_rel + 4)
     f = motn_kaitai.load(bytes(data))
     assert f["S"].record.error is None and f["S"].record.raw == bytes(records[1])
-    assert f["S"].tracks == []
+    assert len(f["S"].tracks) == 16  # a sampled record's tracks: bone 31's mask, 16 words a frame
+    assert f["S"].sample().shape == (16, 3)
     _decodes(f["A"]), _decodes(f["C"])
     with pytest.raises(MotnError, match="middle") as info:
         f["P"].tracks
