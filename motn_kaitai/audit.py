@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from kaitaistruct import KaitaiStruct
+
 from .errors import MotnError
 from .spec import Motn, parse, parse_record, wrap_kaitai_error
 
@@ -237,12 +239,20 @@ def _safe_on_item(on_item: Callable[[int, int, Any, bool], None], pos: int, end:
         return False
 
 
-def _parse_extra_block(root: Motn, ofs: int) -> tuple[Any, int]:
+def _parse_extra_block(root: Motn, ofs: int, next_block: int) -> tuple[Any, int]:
+    """Parse the extra block at ``ofs``; ``next_block`` is the spec's ``ofs_next_block``
+    (the smallest entry ``ofs_extra`` above ``ofs``, or the name table), given by the
+    caller: the spec finds it by scanning the whole sequence table, once per block with
+    a tail, which is quadratic in a file of many such blocks."""
     io = root._io
     saved = io.pos()
     try:
         io.seek(ofs)
-        block = Motn.ExtraBlock(ofs, io, root, root)
+        block = Motn.ExtraBlock.__new__(Motn.ExtraBlock)
+        KaitaiStruct.__init__(block, io)
+        block._parent, block._root, block.ofs_block = root, root, ofs
+        block._m_ofs_next_block = next_block
+        block._read()
         return block, block.ofs_end
     except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
         err = wrap_kaitai_error(exc)
@@ -281,8 +291,12 @@ def _extra_region(root: Motn, b: _Builder, report: AuditReport) -> None:
         if not referenced:
             report.orphan_blocks.append(pos)
 
-    _walk(start, h.ofs_name_table, refs, lambda pos: _parse_extra_block(root, pos), on_block,
-          "extra block", b)
+    def next_block(pos: int) -> int:
+        i = bisect.bisect_right(refs, pos)
+        return refs[i] if i < len(refs) else h.ofs_name_table
+
+    _walk(start, h.ofs_name_table, refs,
+          lambda pos: _parse_extra_block(root, pos, next_block(pos)), on_block, "extra block", b)
 
 
 def _names(root: Motn, b: _Builder) -> None:

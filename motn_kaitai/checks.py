@@ -342,51 +342,77 @@ def check_record_spans(data: bytes, starts: Iterable[int],
     data_ends = {size, size - TRAILER_LEN}
     if known[-1] in shapes:
         data_ends.add(shapes[known[-1]].end)
+    memo: dict[int, bool | None] = {}
 
     def coherent(s: int) -> bool | None:
         """True if the chain of records from ``s`` reaches a known start (or ends the
-        data), False if it breaks, None if a prop record's unknown extent hides it."""
+        data), False if it breaks, None if a prop record's unknown extent hides it.
+        Depends only on the bytes and the known starts, so it is computed once per start
+        (a hostile file may pack thousands of starts into one overlapping run)."""
+        if s in memo:
+            return memo[s]
         shape = shapes[s]
+        verdict: bool | None = False
         if not shape.exact:
-            return None
-        for _ in range(MAX_CHAIN):
-            if not shape.exact:
-                return True  # the chain reached a sound prop header; its extent is unknown
-            p = shape.end
-            if p in known_set or p in data_ends:
-                return True
-            try:
-                shape = check_record(data, p, limit)
-            except MotnError:
-                return False
-        return False
+            verdict = None
+        else:
+            for _ in range(MAX_CHAIN):
+                if not shape.exact:
+                    verdict = True  # the chain reached a sound prop header; its extent is unknown
+                    break
+                p = shape.end
+                if p in known_set or p in data_ends:
+                    verdict = True
+                    break
+                try:
+                    shape = check_record(data, p, limit)
+                except MotnError:
+                    break
+        memo[s] = verdict
+        return verdict
 
-    for a in sorted(shapes):
+    # Per start, as arrays (index = position in ``known``): failed its own check, or was
+    # blamed since; is a keyframed record; its chain is coherent. The pair loop below works
+    # on slices, so a run of thousands of mutually overlapping records stays fast.
+    failed = np.array([s in errors for s in known], dtype=bool)
+    wrapped = np.zeros(len(known), dtype=bool)
+    keyframed = np.array([s in shapes and shapes[s].kind == "keyframed" for s in known], dtype=bool)
+    coh = np.array([s in shapes and coherent(s) is True for s in known], dtype=bool)
+    for i, a in enumerate(known):
         shape = shapes.get(a)
         if shape is None:
             continue
-        for b in known[bisect.bisect_right(known, a):]:
-            if b >= shape.end:
-                break
-            outer = coherent(a)
-            # A keyframed record that passes every block check is strong evidence on its
-            # own (four offsets agree with the counts); sampled and prop headers are not.
-            strong = shape.kind == "keyframed"
-            if b in errors:
-                if outer or strong:  # garbage inside a sound record: the pointer is wrong
-                    errors[b] = _error(f"record offset 0x{b:x} points into the middle of the "
-                                       f"record at 0x{a:x}..0x{shape.end:x} ({errors[b].reason})",
-                                       b, "entry.ofs_record_rel", None)
-                continue
-            inner = coherent(b)
-            if inner and not outer:
-                errors[a] = _error(f"record at 0x{a:x} runs to 0x{shape.end:x}, over the record "
-                                   f"at 0x{b:x}", a, "record", None)
-                del shapes[a]
-                break
-            if outer or (strong and shapes[b].kind != "keyframed"):
+        j = bisect.bisect_left(known, shape.end, i + 1)
+        if j == i + 1:
+            continue
+        outer = coherent(a)
+        # A keyframed record that passes every block check is strong evidence on its
+        # own (four offsets agree with the counts); sampled and prop headers are not.
+        strong = shape.kind == "keyframed"
+        bad, sound = failed[i + 1:j], coh[i + 1:j]
+        # The first sound inner record that no one blamed: the outer record runs over it.
+        over = np.flatnonzero(~bad & sound) if not outer else np.zeros(0, dtype=np.int64)
+        stop = int(over[0]) if len(over) else j - i - 1
+        if outer or strong:
+            # Garbage inside a sound record: the pointer is wrong (said once per start).
+            for k in (i + 1 + np.flatnonzero(bad[:stop] & ~wrapped[i + 1:i + 1 + stop])).tolist():
+                b = known[k]
+                errors[b] = _error(f"record offset 0x{b:x} points into the middle of the "
+                                   f"record at 0x{a:x}..0x{shape.end:x} ({errors[b].reason})",
+                                   b, "entry.ofs_record_rel", None)
+                wrapped[k] = True
+            blame = ~bad[:stop] if outer else ~bad[:stop] & ~keyframed[i + 1:i + 1 + stop]
+            for k in (i + 1 + np.flatnonzero(blame)).tolist():
+                b = known[k]
                 errors[b] = _error(f"record offset 0x{b:x} points into the middle of the record "
                                    f"at 0x{a:x}..0x{shape.end:x}", b, "entry.ofs_record_rel", None)
                 del shapes[b]
-            # Neither provably sound (a prop's extent is unknown): leave both to the parser.
+                failed[k] = wrapped[k] = True
+        if len(over):
+            b = known[i + 1 + stop]
+            errors[a] = _error(f"record at 0x{a:x} runs to 0x{shape.end:x}, over the record "
+                               f"at 0x{b:x}", a, "record", None)
+            del shapes[a]
+            failed[i] = True
+        # Neither provably sound (a prop's extent is unknown): leave both to the parser.
     return shapes, errors

@@ -14,6 +14,7 @@ damaged, the trailer, and every padding region.
 """
 from __future__ import annotations
 
+import bisect
 import os
 import struct
 from pathlib import Path
@@ -249,8 +250,14 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         # (only in damaged files, so the slower record-by-record checks are affordable).
         shapes, span_errors = checks.check_record_spans(data, inside)
         bogus = {}
+        shape_starts = sorted(shapes)
+        reach = np.maximum.accumulate([shapes[a].end for a in shape_starts]).tolist() \
+            if shape_starts else []
         for st, err in span_errors.items():
-            outer = next(((a, sh.end) for a, sh in shapes.items() if a < st < sh.end), None)
+            # The first good record that covers st: the first whose running end passes st.
+            k = bisect.bisect_right(reach, st)
+            outer = ((shape_starts[k], shapes[shape_starts[k]].end)
+                     if k < len(shape_starts) and shape_starts[k] < st else None)
             if outer is not None:  # also when the start itself is not a valid record
                 err = MotnError(f"record offset 0x{st:x} points into the middle of the record at "
                                 f"0x{outer[0]:x}..0x{outer[1]:x}", offset=st,

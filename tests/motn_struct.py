@@ -43,26 +43,40 @@ def keyframed_record(frame_count: int, bones: list[tuple[int, int]],
 def motn_file(entries: list[tuple[str, int]], records: list[bytes],
               extra: bytes = b"\0" * 12) -> bytes:
     """entries: (name, index into records); one shared extra block."""
+    return motn_file_blocks([(name, r, 0) for name, r in entries], records, [extra])
+
+
+def motn_file_blocks(entries: list[tuple[str, int, int]], records: list[bytes],
+                     extras: list[bytes], trailer: bytes | None = None) -> bytes:
+    """entries: (name, index into records, index into extras); extra blocks back to back."""
     n = len(entries)
     ofs_table = 0x20
-    ofs_extra = ofs_table + 8 * n
-    ofs_names = ofs_extra + len(extra)
-    strings = b""
+    extra_ofs = []
+    pos = ofs_table + 8 * n
+    for block in extras:
+        extra_ofs.append(pos)
+        pos += len(block)
+    extra = b"".join(extras)
+    ofs_names = pos
     pointers = []
-    for name, _ in entries:
-        pointers.append(ofs_names + 4 * n + len(strings))
-        strings += name.encode("ascii") + b"\0"
+    pos = ofs_names + 4 * n
+    for name, _, _ in entries:
+        pointers.append(pos)
+        pos += len(name) + 1
+    strings = b"".join(name.encode("ascii") + b"\0" for name, _, _ in entries)
     names_end = ofs_names + 4 * n + len(strings)
     ofs_data = (names_end + 3) & ~3
     rec_ofs = []
-    data = b""
+    pos = 0
     for rec in records:
-        rec_ofs.append(len(data))
-        data += rec
-    trailer = b"Fri Nov 12 16:10:23 1999\n".ljust(32, b"\0")
+        rec_ofs.append(pos)
+        pos += len(rec)
+    data = b"".join(records)
+    if trailer is None:
+        trailer = b"Fri Nov 12 16:10:23 1999\n".ljust(32, b"\0")
     size = ofs_data + len(data) + len(trailer)
     out = struct.pack("<5I", ofs_table, ofs_names, ofs_data, n + 1, size) + b"\0" * 12
-    out += b"".join(struct.pack("<2I", rec_ofs[r], ofs_extra) for _, r in entries)
+    out += b"".join(struct.pack("<2I", rec_ofs[r], extra_ofs[x]) for _, r, x in entries)
     out += extra
     out += b"".join(struct.pack("<I", p) for p in pointers) + strings
     out += b"\0" * (ofs_data - names_end) + data + trailer
