@@ -393,8 +393,11 @@ def cmd_rebuild(args: argparse.Namespace) -> int:
     except MotnError as exc:
         raise MotnError(f"{label}: {exc}") from None
     write_atomic(args.output, out)
-    same = "identical to the input" if out == data else "differs from the input"
-    print(f"wrote {args.output} ({len(out):,} bytes, {same})", file=sys.stderr)
+    if out != data:  # never claim success for a copy that is not exact
+        from .writer import difference
+        _warn(f"wrote {args.output}, which differs from the input: {difference(data, out)}")
+        return EXIT_DAMAGED
+    print(f"wrote {args.output} ({len(out):,} bytes, identical to the input)", file=sys.stderr)
     return EXIT_OK
 
 

@@ -79,6 +79,8 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
     ofs_data = header.ofs_data
     abs_ofs = [ofs_data + r for r in rel_ofs]
     records, by_ofs, trailer = _walk_records(data, ofs_data, set(abs_ofs), parser)
+    _remember_sources(data, ofs_data, by_ofs.values())
+    _remember_sources(data, ofs_data, records)
     get_extra = extra_by_ofs.get
     sequences = list(map(Sequence, names, map(by_ofs.__getitem__, abs_ofs),
                          [get_extra(eo, b"") for eo in extra_ofs], range(len(names))))
@@ -86,9 +88,11 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
         sequences[i].error = err
     last_name_end = max(name_ends, default=header.ofs_name_table + 4 * len(names))
     name_padding = data[last_name_end:header.ofs_data] if last_name_end <= header.ofs_data else None
-    return MotnFile(sequences, records, extra_blocks, trailer,
+    motn = MotnFile(sequences, records, extra_blocks, trailer,
                     attributes_high=header.attributes_high,
                     header_padding=bytes(header.reserved), name_padding=name_padding)
+    motn._set_origin(data)
+    return motn
 
 
 # --- tables ------------------------------------------------------------------------------------
@@ -323,6 +327,17 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
     return records, by_ofs, data[end:]
 
 
+def _remember_sources(data: bytes, ofs_data: int, records) -> None:
+    """Give each record the span of the file it came from (Record.source), so the
+    writer can write an unedited record back byte for byte."""
+    for rec in records:
+        if rec._origin is None:
+            start = ofs_data + rec.data_ofs
+            span = getattr(rec, "_span", None)
+            end = span[1] if span is not None else start + len(rec.raw or b"")
+            rec._set_origin(data, start, end)
+
+
 def _header_error(data: bytes, ofs: int) -> MotnError:
     """The error a keyframed record with an inconsistent header raises."""
     try:
@@ -369,6 +384,19 @@ class _Decoder:
     @staticmethod
     def span(record: Record) -> tuple[int, int]:
         return record._span
+
+    def pristine(self, record: Record) -> list[Track]:
+        """The record's tracks decoded afresh from the file, attached to nothing
+        (Record.unchanged_source compares them with the record's current tracks)."""
+        start, _ = self.span(record)
+        rig = record._origin[3][2] & 0x7FFF if record._origin else record.rig
+        if self.parser == "numpy":
+            return tracks_from_table(decode.decode_keyframed(self.data, start), rig)
+        try:
+            rec, _ = spec.parse_record(spec.parse(self.data), start)
+            return tracks_from_kaitai(rec, rig)
+        except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+            raise spec.wrap_kaitai_error(exc) from exc
 
     def __call__(self, record: Record) -> list[Track]:
         start, end = self.span(record)

@@ -184,6 +184,50 @@ class Record:
         self._tracks = tracks
         self._decoder = decoder
         self.key_table = None
+        #: (file bytes, start, end, loaded header) when loaded from a file; see :attr:`source`.
+        self._origin: tuple[bytes, int, int, tuple] | None = None
+
+    def _set_origin(self, data: bytes, start: int, end: int) -> None:
+        """Remember where the loader found this record (see :attr:`source`)."""
+        self._origin = (data, start, end,
+                        (self.kind, self.frame_count, self.rig_info, self.wide_key_counts))
+
+    @property
+    def source(self) -> bytes | None:
+        """The bytes this record occupied in the file it was loaded from (up to the next
+        record), or None for a record made in memory."""
+        if self._origin is None:
+            return None
+        data, start, end, _ = self._origin
+        return data[start:end]
+
+    def unchanged_source(self) -> bytes | None:
+        """:attr:`source` while the record still says exactly what those bytes say (same
+        kind, frame count, rig word, key-count width, and the same tracks or raw bytes);
+        None once anything was edited, or for a record made in memory.
+
+        The writer writes these bytes back as they are, so a loaded file is rebuilt
+        byte for byte even where the model cannot express a detail (a bone split
+        over two block-1 words, a frame count of 0, a damaged record), whatever was
+        touched first."""
+        if self._origin is None:
+            return None
+        data, start, end, header = self._origin
+        if (self.kind, self.frame_count, self.rig_info, self.wide_key_counts) != header:
+            return None
+        src = data[start:end]
+        if self.kind != "keyframed" or self.error is not None:
+            return src if self.raw is not None and bytes(self.raw) == src else None
+        if self._tracks is None:
+            return src  # never decoded, so never edited
+        pristine = getattr(self._decoder, "pristine", None)
+        if pristine is None:
+            return None
+        try:
+            fresh = pristine(self)
+        except MotnError:
+            return None
+        return src if _same_tracks(self._tracks, fresh) else None
 
     @property
     def rig(self) -> int:
@@ -246,6 +290,21 @@ class Record:
     def __repr__(self) -> str:
         where = f" at data+0x{self.data_ofs:x}" if self.data_ofs is not None else ""
         return f"Record({self.kind}, frames={self.frame_count}, rig={self.rig}{where})"
+
+
+def _same_tracks(a: list[Track], b: list[Track]) -> bool:
+    """Whether two track lists hold the same keys, field by field."""
+    if not isinstance(a, list) or len(a) != len(b):
+        return False
+    for x, y in zip(a, b):
+        if not isinstance(x, Track) or (x.bone_id, x.channel, x.axis, x.rig) != \
+                (y.bone_id, y.channel, y.axis, y.rig):
+            return False
+        for name in ("frames", "flags", "words", "word_offsets"):
+            u, v = np.asarray(getattr(x, name)), np.asarray(getattr(y, name))
+            if u.shape != v.shape or not np.array_equal(u, v):
+                return False
+    return True
 
 
 @dataclass(eq=False)
@@ -352,6 +411,49 @@ class MotnFile:
     attributes_high: int = 0
     header_padding: bytes = b"\0" * 12
     name_padding: bytes | None = None
+
+    #: (file bytes, layout snapshot) when loaded; see :meth:`unchanged_source`.
+    _origin: tuple | None = field(default=None, init=False, repr=False, compare=False)
+
+    def _snapshot(self) -> tuple:
+        """What decides the file's layout: entries (object, name, record object, extra
+        bytes), the record list, the extra blocks, and the bytes around them."""
+        return ([(s, s.name, s.record, bytes(s.extra)) for s in self.sequences],
+                list(self.records), [bytes(b) for b in self.extra_blocks], bytes(self.trailer),
+                self.attributes_high, bytes(self.header_padding),
+                None if self.name_padding is None else bytes(self.name_padding))
+
+    def _set_origin(self, data: bytes) -> None:
+        """Remember the file this model was loaded from (see :meth:`unchanged_source`)."""
+        self._origin = (data, self._snapshot())
+
+    def unchanged_source(self) -> bytes | None:
+        """The bytes this model was loaded from, while nothing in it was edited: the same
+        entries, names, records, extra blocks, padding and trailer, and every record
+        unchanged (:meth:`Record.unchanged_source`); None otherwise.
+
+        The writer returns these bytes as they are, so a file the loader accepts is
+        rebuilt byte for byte, table layout included (names shared or out of order,
+        damaged entries, pointers into other records), which no layout rule could
+        reproduce. Any edit makes the writer lay the whole file out from the model."""
+        if self._origin is None:
+            return None
+        data, (entries, records, extras, *rest) = self._origin
+        now = self._snapshot()
+        if len(now[0]) != len(entries) or len(now[1]) != len(records) or now[2] != extras \
+                or list(now[3:]) != rest:
+            return None
+        if any(a[0] is not b[0] or a[1] != b[1] or a[2] is not b[2] or a[3] != b[3]
+               for a, b in zip(now[0], entries)):
+            return None
+        if any(a is not b for a, b in zip(now[1], records)):
+            return None
+        referenced = {id(s.record): s.record for s in self.sequences}
+        for r in records:
+            referenced.pop(id(r), None)
+        if any(r.unchanged_source() is None for r in [*records, *referenced.values()]):
+            return None
+        return data
 
     def __len__(self) -> int:
         return len(self.sequences)

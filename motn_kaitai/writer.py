@@ -24,7 +24,7 @@ from .errors import MotnError
 from .model import CHANNEL_BITS, MotnFile, Record, Sequence, Track
 from .output import write_atomic
 
-__all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "MAX_FRAME_COUNT",
+__all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "encode_model", "difference", "MAX_FRAME_COUNT",
            "MAX_BONE_ID", "MAX_ENTRIES"]
 
 #: Frame counts live in bits 0-14 of the record's first word.
@@ -290,12 +290,23 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
 def encode_record(record: Record, *, sequence: str | int | None = None, strict: bool = True) -> bytes:
     """The bytes of one record.
 
-    Keyframed records are laid out from their tracks; other kinds, and
-    damaged records (``record.error`` set), are written from ``record.raw``
-    as they are.
+    A record loaded from a file and not edited since (see
+    :meth:`Record.unchanged_source`) is written as the bytes it was loaded
+    from. Otherwise keyframed records are laid out from their tracks; other
+    kinds, and damaged records (``record.error`` set), are written from
+    ``record.raw`` as they are (see :func:`encode_model`).
     """
     if not isinstance(record, Record):
         raise _err(f"expected a Record, got {type(record).__name__}", sequence=sequence)
+    source = record.unchanged_source()
+    if source is not None:
+        return source  # loaded and not edited: its bytes, exactly (even what no rule can say)
+    return encode_model(record, sequence=sequence, strict=strict)
+
+
+def encode_model(record: Record, *, sequence: str | int | None = None, strict: bool = True) -> bytes:
+    """The bytes of one record laid out from the model alone (tracks, or ``raw`` for
+    the other kinds and damaged records), ignoring any bytes it was loaded from."""
     frame_count = record.frame_count
     if record.error is None and (not isinstance(frame_count, (int, np.integer))
                                  or not 1 <= frame_count <= MAX_FRAME_COUNT):
@@ -408,6 +419,9 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     """
     if not isinstance(model, MotnFile):
         raise MotnError(f"expected a MotnFile, got {type(model).__name__}")
+    original = model.unchanged_source()
+    if original is not None:
+        return original  # loaded and not edited: the file it came from, exactly
     sequences = list(model.sequences)
     n = len(sequences)
     if n > MAX_ENTRIES:
@@ -513,12 +527,33 @@ def rebuild(in_path: str | os.PathLike | bytes, out_path: str | os.PathLike | Bi
     records, damaged and orphan records, padding, the trailer) is carried
     as opaque bytes, and the writer runs with ``strict=False``, so the
     output of any file the loader accepts is byte-identical to the input.
-    Returns the bytes written.
+    Returns the bytes written. Raises MotnError (and writes nothing) if the
+    output would differ from the input.
     """
-    from .loader import load
-    data = to_bytes(load(in_path), strict=False)
+    from .loader import load, read_source
+    original = read_source(in_path)
+    data = to_bytes(load(original), strict=False)
+    if data != original:  # the model carries its file's bytes, so this is a writer bug
+        raise MotnError("rebuild would not be byte-identical: " + difference(original, data),
+                        field="file")
     write_bytes(data, out_path)
     return data
+
+
+def difference(original: bytes, rebuilt: bytes) -> str:
+    """How ``rebuilt`` differs from ``original``, in one line ("" when identical): the
+    lengths, the number of differing bytes and the first differing offset."""
+    if original == rebuilt:
+        return ""
+    n = min(len(original), len(rebuilt))
+    a = np.frombuffer(original, np.uint8, n)
+    b = np.frombuffer(rebuilt, np.uint8, n)
+    diff = np.flatnonzero(a != b)
+    first = int(diff[0]) if len(diff) else n
+    lengths = (f"{len(rebuilt):,} bytes instead of {len(original):,}, "
+               if len(rebuilt) != len(original) else "")
+    return (f"{lengths}{len(diff):,} of the first {n:,} bytes differ, the first at "
+            f"offset 0x{first:x}")
 
 
 def write_bytes(data: bytes, path_or_file: str | os.PathLike | BinaryIO) -> None:

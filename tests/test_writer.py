@@ -367,6 +367,25 @@ def test_rebuild_of_the_real_file_is_byte_identical(real_path, real_bytes, tmp_p
     assert out.read_bytes() == real_bytes
 
 
+def test_the_real_file_is_laid_out_again_from_the_loaded_tracks(real_bytes):
+    # A loaded, unedited model is written back as its file's bytes; the layout rules
+    # still reproduce every record and the whole file from the decoded tracks alone.
+    from motn_kaitai import load
+    from motn_kaitai.writer import encode_model
+    model = load(real_bytes)
+    for rec in model.records:
+        if rec.kind == "keyframed":
+            assert encode_model(rec, strict=True) == rec.source
+    model.trailer = bytes(model.trailer)  # an equal trailer is no edit
+    assert model.unchanged_source() is real_bytes
+    model.sequences[0].record.tracks[0].words[-1] ^= 0  # touched, not changed
+    assert to_bytes(model) == real_bytes
+    model._origin = None  # forget the file: lay everything out from the model
+    for rec in model.records:
+        rec._origin = None
+    assert to_bytes(model) == real_bytes
+
+
 def test_rebuild_keeps_what_strict_mode_would_refuse(tmp_path):
     # A file the parser accepts but the authoring rules do not: decreasing frames, an infinite
     # word, bones out of order, a short extra block and no build stamp. rebuild() keeps it all.

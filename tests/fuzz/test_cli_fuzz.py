@@ -11,6 +11,7 @@ import mutators
 import properties
 import seeds
 from budget import fuzz_settings
+import motn_kaitai
 from motn_kaitai import cli
 
 from test_fuzz import DrawChooser
@@ -56,3 +57,27 @@ def test_cli_truncated_and_locally_damaged(tmp_path, capsys):
     path.write_bytes(bytes(damaged))
     assert cli.main(["dump", str(path), "-o", str(tmp_path / "out.json")]) == 1
     assert "WALK_L" in capsys.readouterr().err
+
+
+def test_rebuild_never_claims_an_inexact_copy(tmp_path, capsys, monkeypatch):
+    # Issue 15 point 6: say what differs, exit 1. The model carries its file's bytes, so
+    # a difference takes a writer bug; one is simulated here.
+    from motn_kaitai import writer
+    data = dict(seeds.small_files())["struct_built"]
+    src, out = tmp_path / "in.motn", tmp_path / "out.motn"
+    src.write_bytes(data)
+    assert cli.main(["rebuild", str(src), "-o", str(out)]) == 0
+    assert "identical to the input" in capsys.readouterr().err
+    real = writer.to_bytes
+    monkeypatch.setattr(writer, "to_bytes", lambda m, strict=True: real(m, strict=strict)[:-1] + b"X")
+    assert cli.main(["rebuild", str(src), "-o", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "identical" not in err and "differs from the input" in err
+    assert f"1 of the first {len(data):,} bytes differ, the first at offset 0x{len(data) - 1:x}" in err
+    try:
+        writer.rebuild(src, tmp_path / "never.motn")
+    except motn_kaitai.MotnError as exc:
+        assert "would not be byte-identical" in str(exc)
+    else:
+        raise AssertionError("rebuild claimed an inexact copy")
+    assert not (tmp_path / "never.motn").exists()

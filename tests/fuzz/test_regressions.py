@@ -105,3 +105,114 @@ def test_pointer_into_a_record_whose_successor_is_damaged():
     with pytest.raises(MotnError, match="middle") as info:
         f["S"].tracks
     assert info.value.offset == ofs_data + 16
+
+
+# --- issue 15: no silent loss of bytes (points 6-8) --------------------------------------------
+
+def _rebuilt(data: bytes, touch: bool = False, strict: bool = False) -> bytes:
+    f = motn_kaitai.load(data)
+    if touch:
+        for s in f.sequences:
+            try:
+                s.tracks
+            except MotnError:
+                pass
+    return motn_kaitai.to_bytes(f, strict=strict)
+
+
+def _mutated_files() -> dict[str, bytes]:
+    """The mutation classes the attack found not rebuilding byte for byte."""
+    base = _three()
+    ofs_table, ofs_names, ofs_data = _tables(base)
+    out = {}
+    d = bytearray(base)
+    struct.pack_into("<H", d, ofs_data, 0x100)        # a record's frame word set to 0x100
+    out["frame word 0x100"] = bytes(d)
+    d = bytearray(base)
+    struct.pack_into("<I", d, ofs_table + 8 + 4, 1)   # an entry's extra offset set to 1
+    out["extra offset 1"] = bytes(d)
+    d = bytearray(base)
+    d[ofs_table + 8:ofs_table + 12] = d[ofs_table:ofs_table + 4]   # B re-pointed at A's record
+    out["entry re-pointed"] = bytes(d)
+    cut = ofs_data + len(_rec(4)) + 10
+    d = bytearray(base[:cut])
+    struct.pack_into("<I", d, 16, cut)                 # truncated, len_file patched
+    out["truncated, length patched"] = bytes(d)
+    d = bytearray(base)
+    a, b = _rec(4), _rec(5)
+    d[ofs_data + len(a):ofs_data + len(a) + len(a)] = a   # A's bytes copied over B's
+    out["record copied over another"] = bytes(d)
+    d = bytearray(base)
+    p0, p1 = struct.unpack_from("<2I", d, ofs_names)
+    struct.pack_into("<2I", d, ofs_names, p1, p0)      # names in another order than pointers
+    out["name pointers swapped"] = bytes(d)
+    d = bytearray(base)
+    struct.pack_into("<I", d, ofs_names + 4, struct.unpack_from("<I", d, ofs_names)[0] + 1)
+    out["name pointer into a name"] = bytes(d)
+    return out
+
+
+@pytest.mark.parametrize("case", list(_mutated_files()))
+@pytest.mark.parametrize("touch", [False, True])
+def test_a_loaded_file_rebuilds_byte_for_byte(case, touch):
+    # Issue 15 point 6: 50 of 152 mutated real files that load accepted did not rebuild
+    # byte-identically. The model now carries its file's bytes until it is edited.
+    data = _mutated_files()[case]
+    motn_kaitai.load(data)  # the loader accepts each of them
+    assert _rebuilt(data, touch) == data
+
+
+def _with(record: bytes) -> bytes:
+    ok = keyframed_record(3, [(0, 0x08)], [([1], [1, 1, 1], [[1], [2], [3]])])
+    return motn_file([("X", 0), ("OK", 1)], [record, ok], extra=bytes(16))
+
+
+def _seven() -> dict[str, bytes]:
+    from seeds import prop_record, sampled_record
+    two = struct.pack("<H", 5)   # a 2-byte prop record: the next record starts with 0xffff
+    after = struct.pack("<6H", 0xFFFF, 0xFFFF, 0x3C00, 0, 1, 0) + prop_record(4, 1)[12:]
+    ok = keyframed_record(3, [(0, 0x08)], [([1], [1, 1, 1], [[1], [2], [3]])])
+    return {
+        "keyframed, frame count 0": _with(keyframed_record(0, [(0, 0x08)], [([], [1, 1], [[1], [2]])])),
+        "sampled, frame count 0": _with(sampled_record(0, 32)),
+        "prop, frame count 0": _with(prop_record(0, 1)),
+        "a bone split over two block-1 words": _with(
+            keyframed_record(3, [(0, 0x100), (0, 0x80)], [([], [1, 1], [[1], [2]])] * 2)),
+        "a 2-byte prop record": motn_file([("P2", 0), ("P", 1), ("OK", 2)], [two, after, ok],
+                                          extra=bytes(16)),
+    }
+
+
+@pytest.mark.parametrize("case", list(_seven()))
+@pytest.mark.parametrize("strict", [False, True])
+def test_records_the_writer_cannot_lay_out_are_carried(case, strict):
+    # Issue 15 point 7: loaded, no damaged sequence, yet to_bytes(strict=False) refused them.
+    data = _seven()[case]
+    f = motn_kaitai.load(data)
+    assert f["OK"].tracks
+    assert _rebuilt(data, strict=strict) == data
+    assert _rebuilt(data, touch=True, strict=strict) == data
+
+
+def test_writing_does_not_depend_on_what_was_touched_first():
+    # Issue 15 point 8: a frame count set to 0 (A_WALK_L_02 in the real file) made to_bytes
+    # fail untouched and succeed once the damaged record had been decoded.
+    data = bytearray(_three())
+    struct.pack_into("<H", data, _tables(data)[2] + len(_rec(4)), 0)   # B's frame count
+    data = bytes(data)
+    untouched = motn_kaitai.load(data)
+    touched = motn_kaitai.load(data)
+    try:
+        touched["B"].tracks
+    except MotnError:
+        pass
+    for strict in (False, True):
+        assert motn_kaitai.to_bytes(untouched, strict=strict) == data
+        assert motn_kaitai.to_bytes(touched, strict=strict) == data
+    # With an edit the file is laid out again, from the model: the damaged record as it was.
+    touched["A"].tracks[0].words[0] = 9
+    out = motn_kaitai.to_bytes(touched, strict=False)
+    assert out != data and len(out) == len(data)
+    again = motn_kaitai.load(out)
+    assert again["A"].tracks[0].words[0] == 9
+    assert again["B"].record.source == motn_kaitai.load(data)["B"].record.source
