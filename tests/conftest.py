@@ -3,7 +3,7 @@ from pathlib import Path
 
 import pytest
 
-from motn_kaitai.corpus import REAL_FILE_ENV, real_file_path
+from corpus import REAL_FILE_ENV, real_file_path
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -11,7 +11,7 @@ import struct
 from functools import lru_cache
 
 import motn_kaitai
-from motn_kaitai.corpus import real_file_path
+from corpus import real_file_path
 
 from motn_struct import keyframed_record, motn_file
 
