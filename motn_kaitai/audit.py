@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 from .errors import MotnError
+from .layout import ENTRY_SIZE, HEADER_SIZE, TRAILER_LEN
 from .spec import Motn, parse, parse_record, wrap_kaitai_error
 
 __all__ = ["audit", "AuditReport", "Claim", "Damage", "main"]
@@ -424,12 +425,13 @@ def audit(data: bytes) -> AuditReport:
         return report
     report.data_base = h.ofs_data
     b.claim(0, 0x14, "header", "file header")
-    b.padding(0x14, 0x20, "header padding", "file header")
-    b.claim(h.ofs_sequence_table, h.ofs_sequence_table + 8 * n, "sequence table", "sequence table")
+    b.padding(0x14, HEADER_SIZE, "header padding", "file header")
+    b.claim(h.ofs_sequence_table, h.ofs_sequence_table + ENTRY_SIZE * n, "sequence table",
+            "sequence table")
     b.count("sequence table", n)
     _extra_region(root, b, report)
     _names(root, b)
-    trailer_start = len(data) - Motn.len_trailer.fget(root) if len(data) >= 32 + h.ofs_data else len(data)
+    trailer_start = len(data) - TRAILER_LEN if len(data) >= TRAILER_LEN + h.ofs_data else len(data)
     _data_section(root, b, report, trailer_start)
     if trailer_start < len(data):
         stamp = data[trailer_start:]
@@ -446,16 +448,14 @@ def audit(data: bytes) -> AuditReport:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``motn audit [FILE]``: print the coverage report; 0 if ok, 1 if not, 2 on error."""
+    """``motn audit FILE``: print the coverage report; 0 if ok, 1 if not, 2 on error."""
     import argparse
 
-    from .corpus import real_file_path
-
     parser = argparse.ArgumentParser(prog="motn audit", description=__doc__.split("\n\n")[0])
-    parser.add_argument("file", nargs="?", help="MOTN file (default: the real motion.bin)")
+    parser.add_argument("file", help="MOTN file")
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
     args = parser.parse_args(argv)
-    path = Path(args.file) if args.file else real_file_path()
+    path = Path(args.file)
     try:
         data = path.read_bytes()
     except OSError as exc:

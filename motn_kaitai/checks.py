@@ -32,21 +32,18 @@ from typing import Iterable
 import numpy as np
 
 from .errors import MotnError
+from .layout import (BLOCK1_OFS, CHANNEL_MASK, CODE_SUM, ENTRY_COUNT_MASK, ENTRY_SIZE,
+                     FRAME_COUNT_MASK, HEADER_SIZE, MIN_OFS_BLOCK2, NAME_POINTER_SIZE, PROP_NODE_SIZE,
+                     RECORD_HEADER, RESERVED_CHANNEL_BITS, TRAILER_LEN, code_bytes, count_width,
+                     frame_width, keyframed_end, prop_nodes_end, record_kind, sampled_end)
 
-HEADER_SIZE = 0x20
-ENTRY_SIZE = 8
-RECORD_HEADER = {"keyframed": 12, "sampled": 14, "prop": 12}
-#: Set bits in this mask of a block-1 word are tracks (pos x/y/z, rot x/y/z).
-CHANNEL_MASK = 0x1F8
-#: Length of the build stamp after the last record (retail file and this project's writer).
-TRAILER_LEN = 32
+__all__ = ["Layout", "RecordShape", "check_header", "entry_offsets", "check_entry", "check_name",
+           "record_kind", "check_record", "check_record_spans", "MAX_CHAIN"]
+
 #: Chain steps followed from a record end when judging an overlap (orphans are few).
 MAX_CHAIN = 32
 
 _POPCOUNT = np.array([bin(i).count("1") for i in range(1 << 9)], dtype=np.int64)
-#: Sum of the four 2-bit codes packed in each byte value.
-_CODE_SUM = np.array([(b >> 6) + ((b >> 4) & 3) + ((b >> 2) & 3) + (b & 3) for b in range(256)],
-                     dtype=np.int64)
 
 
 @dataclass(frozen=True)
@@ -68,7 +65,7 @@ class Layout:
     @property
     def strings_start(self) -> int:
         """End of the name pointer table; the NUL-terminated names follow."""
-        return self.ofs_names + 4 * self.num_entries
+        return self.ofs_names + NAME_POINTER_SIZE * self.num_entries
 
 
 @dataclass(frozen=True)
@@ -115,19 +112,21 @@ def check_header(data: bytes) -> Layout:
             raise _error(f"{name} 0x{value:x} is before {previous[0]} 0x{previous[1]:x}",
                          4 * i, f"file_header.{name}", None)
         previous = (name, value)
-    if attributes & 0xFFF == 0:
+    if attributes & ENTRY_COUNT_MASK == 0:
         raise _error("entry count field (low 12 bits of attributes) is 0, meaning -1 entries",
                      12, "file_header.attributes", None)
     if len_file != size:
         raise _error(f"len_file says {len_file} bytes but the file has {size}",
                      16, "file_header.len_file", None)
-    layout = Layout(size, ofs_table, ofs_names, ofs_data, (attributes & 0xFFF) - 1, attributes)
+    layout = Layout(size, ofs_table, ofs_names, ofs_data, (attributes & ENTRY_COUNT_MASK) - 1,
+                    attributes)
     if layout.table_end > ofs_names:
         raise _error(f"{layout.num_entries} entries need {ENTRY_SIZE * layout.num_entries} bytes "
                      f"of sequence table from 0x{ofs_table:x}, but the name table starts at "
                      f"0x{ofs_names:x}", 12, "file_header.attributes", None)
     if layout.strings_start > ofs_data:
-        raise _error(f"{layout.num_entries} name pointers need {4 * layout.num_entries} bytes "
+        raise _error(f"{layout.num_entries} name pointers need "
+                     f"{NAME_POINTER_SIZE * layout.num_entries} bytes "
                      f"from 0x{ofs_names:x}, but the data section starts at 0x{ofs_data:x}",
                      12, "file_header.attributes", None)
     return layout
@@ -150,7 +149,7 @@ def check_entry(data: bytes, layout: Layout, index: int,
     seq = index if sequence is None else sequence
     at = layout.ofs_table + ENTRY_SIZE * index
     ofs_record, ofs_extra = entry_offsets(data, layout, index)
-    if ofs_record + 4 > layout.size:
+    if ofs_record + 4 > layout.size:  # the frame and rig words
         raise _error(f"record offset 0x{ofs_record - layout.ofs_data:x} (absolute 0x{ofs_record:x}) "
                      f"leaves no room for a record header in the {layout.size}-byte file",
                      at, "entry.ofs_record_rel", seq)
@@ -171,7 +170,7 @@ def check_name(data: bytes, layout: Layout, index: int) -> str:
     table or after another name's NUL), the NUL must come before the data
     section, and the bytes must be ASCII.
     """
-    at = layout.ofs_names + 4 * index
+    at = layout.ofs_names + NAME_POINTER_SIZE * index
     (ptr,) = struct.unpack_from("<I", data, at)
     if not layout.strings_start <= ptr < layout.ofs_data:
         raise _error(f"name pointer 0x{ptr:x} is outside the name area "
@@ -190,13 +189,6 @@ def check_name(data: bytes, layout: Layout, index: int) -> str:
         raise _error(f"name at 0x{ptr:x} has non-ASCII byte 0x{raw[bad]:02x}",
                      ptr + bad, "entry.name", index)
     return raw.decode("ascii")
-
-
-def record_kind(rig_info: int) -> str:
-    """The record kind the rig word selects (as ``record.kind`` in motn.ksy)."""
-    if rig_info == 0xFFFF:
-        return "prop"
-    return "sampled" if rig_info & 0x8000 else "keyframed"
 
 
 def check_record(data: bytes, ofs_record: int, limit: int | None = None,
@@ -219,22 +211,23 @@ def check_record(data: bytes, ofs_record: int, limit: int | None = None,
                      r, "record.frame_info", sequence)
     frame_info, rig_info = struct.unpack_from("<2H", data, r)
     kind = record_kind(rig_info)
-    num_frames = frame_info & 0x7FFF
+    num_frames = frame_info & FRAME_COUNT_MASK
     if r + RECORD_HEADER[kind] > limit:
         raise _error(f"{kind} record at 0x{r:x} needs a {RECORD_HEADER[kind]}-byte header "
                      f"before 0x{limit:x}", r, "record.body", sequence)
     if kind == "sampled":
         (len_frame,) = struct.unpack_from("<H", data, r + 4)
-        end = r + 14 + num_frames * len_frame
+        end = sampled_end(r, num_frames, len_frame)
         if end > limit:
             raise _error(f"{num_frames} frames of {len_frame} bytes end at 0x{end:x}, past 0x{limit:x}",
                          r + 4, "sampled_body.frames", sequence)
         return RecordShape(r, kind, num_frames, 0, end)
     if kind == "prop":
         (num_nodes,) = struct.unpack_from("<H", data, r + 8)
-        end = r + 12 + 32 * num_nodes
+        end = prop_nodes_end(r, num_nodes)
         if end > limit:
-            raise _error(f"{num_nodes} node records of 32 bytes end at 0x{end:x}, past 0x{limit:x}",
+            raise _error(f"{num_nodes} node records of {PROP_NODE_SIZE} bytes end at 0x{end:x}, "
+                         f"past 0x{limit:x}",
                          r + 8, "prop_body.num_nodes", sequence)
         return RecordShape(r, kind, num_frames, 0, end, exact=False)
     return _check_keyframed(data, r, frame_info, limit, sequence)
@@ -243,9 +236,9 @@ def check_record(data: bytes, ofs_record: int, limit: int | None = None,
 def _check_keyframed(data: bytes, r: int, frame_info: int, limit: int,
                      sequence: str | int | None) -> RecordShape:
     b2, b3, b4, b5 = struct.unpack_from("<4H", data, r + 4)
-    num_frames = frame_info & 0x7FFF
+    num_frames = frame_info & FRAME_COUNT_MASK
     field = "keyframed_body."
-    previous = ("the block-1 start", 14)
+    previous = ("the block-1 start", MIN_OFS_BLOCK2)
     for i, (name, value) in enumerate((("ofs_block2", b2), ("ofs_block3", b3),
                                        ("ofs_block4", b4), ("ofs_block5", b5))):
         if value < previous[1]:
@@ -256,25 +249,26 @@ def _check_keyframed(data: bytes, r: int, frame_info: int, limit: int,
         raise _error(f"ofs_block5 0x{b5:x} puts block 5 at 0x{r + b5:x}, past 0x{limit:x}",
                      r + 10, field + "ofs_block5", sequence)
     # Block 1: one word per bone, the 0 terminator exactly at ofs_block2.
-    len1 = b2 - 12
-    words = np.frombuffer(data, dtype="<u2", count=len1 // 2, offset=r + 12)
+    len1 = b2 - BLOCK1_OFS
+    words = np.frombuffer(data, dtype="<u2", count=len1 // 2, offset=r + BLOCK1_OFS)
     zeros = np.flatnonzero(words == 0)
     if len(zeros) == 0:
         raise _error(f"block 1 has no 0 terminator before ofs_block2 (record+0x{b2:x})",
-                     r + 12, "channel_list.channel_sets", sequence)
+                     r + BLOCK1_OFS, "channel_list.channel_sets", sequence)
     if zeros[0] != len(words) - 1 or len1 % 2:
         raise _error("block 1's 0 terminator is not its last word before ofs_block2",
-                     r + 12 + 2 * int(zeros[0]), "channel_list.check_block1_end", sequence)
+                     r + BLOCK1_OFS + 2 * int(zeros[0]), "channel_list.check_block1_end", sequence)
     bones = words[:-1]
-    reserved = np.flatnonzero(bones & 7)
+    reserved = np.flatnonzero(bones & RESERVED_CHANNEL_BITS)
     if len(reserved):
         raise _error("block-1 word has reserved bits 0-2 set",
-                     r + 12 + 2 * int(reserved[0]), "channel_set.check_reserved_bits", sequence)
+                     r + BLOCK1_OFS + 2 * int(reserved[0]), "channel_set.check_reserved_bits",
+                     sequence)
     num_tracks = int(_POPCOUNT[(bones & CHANNEL_MASK).astype(np.int64)].sum())
     # Block 2: one count per track (u2 when bit 15 of the frame word is set).
-    width = 2 if frame_info & 0x8000 else 1
+    width = count_width(frame_info)
     end2 = b2 + width * num_tracks
-    if num_frames > 255 and end2 % 2:
+    if frame_width(num_frames) == 2 and end2 % 2:
         end2 += 1
     if end2 != b3:
         raise _error(f"{num_tracks} tracks need block 2 to end at record+0x{end2:x}, "
@@ -282,14 +276,13 @@ def _check_keyframed(data: bytes, r: int, frame_info: int, limit: int,
     counts = np.frombuffer(data, dtype="<u2" if width == 2 else "u1", count=num_tracks,
                            offset=r + b2).astype(np.int64)
     # Block 3: the intermediate frame numbers.
-    frame_width = 2 if num_frames > 255 else 1
-    end3 = b3 + frame_width * int(counts.sum())
+    end3 = b3 + frame_width(num_frames) * int(counts.sum())
     if end3 != b4:
         raise _error(f"{int(counts.sum())} intermediate keys need block 3 to end at "
                      f"record+0x{end3:x}, but ofs_block4 is 0x{b4:x}",
                      r + 8, field + "check_block3_end", sequence)
     # Block 4: ceil(num_keys / 4) bytes per track, then alignment.
-    len4 = int(((counts + 2 + 3) // 4).sum())
+    len4 = int(code_bytes(counts + 2).sum())
     end4 = b4 + len4 + ((b4 + len4) % 2)
     if end4 != b5:
         raise _error(f"the key codes of {num_tracks} tracks need block 4 to end at "
@@ -299,13 +292,13 @@ def _check_keyframed(data: bytes, r: int, frame_info: int, limit: int,
     if num_tracks:
         # Bit pairs after each track's last key must be 0, or the word count is garbage.
         num_keys = counts + 2
-        last_byte = np.cumsum((num_keys + 3) // 4) - 1
+        last_byte = np.cumsum(code_bytes(num_keys)) - 1
         unused = (1 << (2 * ((4 - num_keys % 4) % 4))) - 1
         bad = np.flatnonzero(codes[last_byte].astype(np.int64) & unused)
         if len(bad):
             raise _error(f"track {int(bad[0])} sets a key-code bit pair after its last key",
                          r + b4 + int(last_byte[bad[0]]), "track_codes.check_unused_bits", sequence)
-    end = r + b5 + 2 * int(_CODE_SUM[codes].sum())
+    end = keyframed_end(r, b5, int(CODE_SUM[codes].sum()))
     if end > limit:
         raise _error(f"block 5 needs words up to 0x{end:x}, past 0x{limit:x}",
                      r + b5, field + "keys", sequence)

@@ -16,21 +16,21 @@ generated parser on every keyframed record of the real file.
 from __future__ import annotations
 
 import struct
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from .errors import MotnError
+from .layout import (BLOCK1_OFS, CHANNEL_SHIFTS, CODE_SHIFTS, CODE_SUM, FIRST_ROTATION_SLOT,
+                     FRAME_COUNT_MASK, MAX_U1_FRAME_COUNT, MIN_OFS_BLOCK2, NOT_KEYFRAMED_BIT,
+                     RECORD_HEADER, RESERVED_CHANNEL_BITS, SLOT_INDEX, BONE_SHIFT, WIDE_COUNTS_BIT,
+                     code_bytes, count_width, frame_width, half_to_float, ranges, record_extent,
+                     to_api_units)
 
-#: Shifts that pick the six channel bits of a block-1 word, in track order
-#: (pos x 0x100, pos y 0x80, pos z 0x40, rot x 0x20, rot y 0x10, rot z 0x08).
-_CHANNEL_SHIFTS = np.array([8, 7, 6, 5, 4, 3], dtype=np.uint16)
-#: Shifts of the four 2-bit codes of a block-4 byte, first key in the top bits.
-_CODE_SHIFTS = np.array([6, 4, 2, 0], dtype=np.uint8)
-#: Sum of the four 2-bit codes of every byte value: block-5 words a block-4 byte accounts for.
-CODE_SUM = ((np.arange(256)[:, None] >> _CODE_SHIFTS.astype(np.int64)) & 3).sum(axis=1).astype(np.int64)
+__all__ = ["KeyTable", "decode_keyframed", "decode_many", "table_from_tracks", "keyframed_extent",
+           "record_header", "half_to_float", "to_api_units", "key_value_words", "key_slope_words",
+           "CODE_SUM"]
 
-TWO_PI = 2.0 * np.pi
 #: decode_many splits its batch when the records' headers promise more work (elements)
 #: than max(8 x file size, this).
 BATCH_MIN_WORK = 1 << 22
@@ -64,6 +64,10 @@ class KeyTable:
     words: np.ndarray
     end: int = 0
     start: int | None = None
+    #: (values, slope_in, slope_out) per key in API units, when ``decode_many(...,
+    #: with_values=True)`` computed them in its pass; else None (computed on demand).
+    cached_values: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None,
+                                                                             repr=False)
 
     @property
     def n_tracks(self) -> int:
@@ -72,7 +76,7 @@ class KeyTable:
     @property
     def is_rotation_key(self) -> np.ndarray:
         """Per key, whether it belongs to a rotation track."""
-        return np.repeat(self.slot >= 3, np.diff(self.key_offsets))
+        return np.repeat(self.slot >= FIRST_ROTATION_SLOT, np.diff(self.key_offsets))
 
     def value_words(self) -> np.ndarray:
         """Per key, the value word (the last word), 0 for code-0 keys."""
@@ -81,29 +85,19 @@ class KeyTable:
     def values(self) -> np.ndarray:
         """Per key, the value in API units (metres, radians); code-0 keys give 0.
         (As computed by ``decode_many(..., with_values=True)`` if it made this table.)"""
-        cached = getattr(self, "_values", None)
+        cached = self.cached_values
         if cached is not None:
             return cached[0]
         return to_api_units(half_to_float(self.value_words()), self.is_rotation_key)
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray]:
         """Per key, (slope_in, slope_out) per second in API units; 0 for codes 0 and 1."""
-        cached = getattr(self, "_values", None)
+        cached = self.cached_values
         if cached is not None:
             return cached[1], cached[2]
         s_in, s_out = key_slope_words(self.flags, self.word_offsets, self.words)
         rot = self.is_rotation_key
         return (to_api_units(half_to_float(s_in), rot), to_api_units(half_to_float(s_out), rot))
-
-
-def half_to_float(words: np.ndarray) -> np.ndarray:
-    """IEEE binary16 bits -> float64, exactly (subnormals included)."""
-    return np.asarray(words, dtype=np.uint16).view(np.float16).astype(np.float64)
-
-
-def to_api_units(file_values: np.ndarray, is_rotation: np.ndarray | bool) -> np.ndarray:
-    """File units (metres, revolutions) -> API units (metres, radians)."""
-    return np.where(is_rotation, file_values * TWO_PI, file_values)
 
 
 def key_value_words(flags: np.ndarray, word_offsets: np.ndarray, words: np.ndarray) -> np.ndarray:
@@ -150,21 +144,17 @@ def _need(data_len: int, pos: int, size: int, field: str) -> None:
 
 def record_header(data: bytes, ofs: int) -> tuple[int, int, int, int, int, int]:
     """The six u16 of a record header at ``ofs``: frame word, rig word, block 2-5 offsets."""
-    _need(len(data), ofs, 12, "record.frame_info")
+    _need(len(data), ofs, RECORD_HEADER["keyframed"], "record.frame_info")
     return struct.unpack_from("<6H", data, ofs)
 
 
 def keyframed_extent(data: bytes, ofs: int) -> int | None:
     """Where a keyframed record at ``ofs`` ends, from its block offsets and block-4 codes
     alone (no tracks decoded); None if the header is not self-consistent."""
-    n = len(data)
-    if ofs + 12 > n:
+    if ofs + RECORD_HEADER["keyframed"] > len(data):
         return None
-    _, rig_info, b2, b3, b4, b5 = struct.unpack_from("<6H", data, ofs)
-    if rig_info & 0x8000 or not (14 <= b2 <= b3 <= b4 <= b5) or ofs + b5 > n:
-        return None
-    block4 = np.frombuffer(data, np.uint8, b5 - b4, ofs + b4)
-    return ofs + b5 + 2 * int(CODE_SUM[block4].sum())
+    rig_info = struct.unpack_from("<H", data, ofs + 2)[0]
+    return None if rig_info & NOT_KEYFRAMED_BIT else record_extent(data, ofs)
 
 
 def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
@@ -175,11 +165,11 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
     """
     n = len(data)
     frame_info, _rig, b2, b3, b4, b5 = record_header(data, ofs)
-    fc = frame_info & 0x7FFF
-    wide_counts = bool(frame_info & 0x8000)
-    u2_frames = fc > 255
+    fc = frame_info & FRAME_COUNT_MASK
+    wide_counts = bool(frame_info & WIDE_COUNTS_BIT)
+    u2_frames = frame_width(fc) == 2
     # Offsets, validated like keyframed_body.ofs_block2..5.
-    for name, value, low in (("ofs_block2", b2, 14), ("ofs_block3", b3, b2),
+    for name, value, low in (("ofs_block2", b2, MIN_OFS_BLOCK2), ("ofs_block3", b3, b2),
                              ("ofs_block4", b4, b3), ("ofs_block5", b5, b4)):
         if value < low:
             raise _fail(f"validation failed: {name} = {value} is below {low}",
@@ -188,31 +178,31 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
                         f"keyframed_body.{name}")
 
     # Block 1: nonzero bone words, then one 0 word ending exactly at ofs_block2.
-    len1 = b2 - 12
-    _need(n, ofs + 12, len1, "keyframed_body.block1")
-    w1 = np.frombuffer(data, "<u2", len1 // 2, ofs + 12)
+    len1 = b2 - BLOCK1_OFS
+    _need(n, ofs + BLOCK1_OFS, len1, "keyframed_body.block1")
+    w1 = np.frombuffer(data, "<u2", len1 // 2, ofs + BLOCK1_OFS)
     zeros = np.flatnonzero(w1 == 0)
-    reserved = np.flatnonzero(w1 & 7)
+    reserved = np.flatnonzero(w1 & RESERVED_CHANNEL_BITS)
     k = int(zeros[0]) if len(zeros) else len(w1)
     if len(reserved) and reserved[0] < k:
         i = int(reserved[0])
         raise _fail(f"channel bits 0-2 set in block-1 word 0x{int(w1[i]):04x}",
-                    ofs + 12 + 2 * i, "channel_set.check_reserved_bits")
+                    ofs + BLOCK1_OFS + 2 * i, "channel_set.check_reserved_bits")
     if not len(zeros):
         raise _fail("block 1 has no 0 terminator before ofs_block2", ofs + b2,
                     "channel_list.channel_sets")
     if 2 * (k + 1) != len1:
         raise _fail("words follow the block-1 terminator before ofs_block2",
-                    ofs + 12 + 2 * (k + 1), "channel_list.check_block1_end")
+                    ofs + BLOCK1_OFS + 2 * (k + 1), "channel_list.check_block1_end")
     words1 = w1[:k]
-    bone_idx, slot = np.nonzero((words1[:, None] >> _CHANNEL_SHIFTS) & 1)
-    bone = (words1 >> 9)[bone_idx].astype(np.int64)
+    bone_idx, slot = np.nonzero((words1[:, None] >> CHANNEL_SHIFTS) & 1)
+    bone = (words1 >> BONE_SHIFT)[bone_idx].astype(np.int64)
     slot = slot.astype(np.int64)
     n_tracks = len(slot)
 
     # Block 2: per track the number of intermediate keys.
     pos = ofs + b2
-    width2 = 2 if wide_counts else 1
+    width2 = count_width(frame_info)
     _need(n, pos, width2 * n_tracks, "keyframed_body.num_inner_keys")
     inner_counts = np.frombuffer(data, "<u2" if wide_counts else np.uint8, n_tracks, pos).astype(np.int64)
     pos += width2 * n_tracks
@@ -224,7 +214,7 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
 
     # Block 3: intermediate frame numbers, <= fc - 1.
     n_inner = int(inner_counts.sum())
-    width3 = 2 if u2_frames else 1
+    width3 = frame_width(fc)
     _need(n, pos, width3 * n_inner, "track_frames.inner")
     inner = np.frombuffer(data, "<u2" if u2_frames else np.uint8, n_inner, pos).astype(np.int64)
     bad = np.flatnonzero(inner > fc - 1)
@@ -242,13 +232,13 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
     key_offsets = np.zeros(n_tracks + 1, dtype=np.int64)
     np.cumsum(n_keys, out=key_offsets[1:])
     total_keys = int(key_offsets[-1])
-    n_bytes = (n_keys + 3) // 4
+    n_bytes = code_bytes(n_keys)
     byte_offsets = np.zeros(n_tracks + 1, dtype=np.int64)
     np.cumsum(n_bytes, out=byte_offsets[1:])
     len4 = int(byte_offsets[-1])
     _need(n, pos, len4, "track_codes.packed")
     block4 = np.frombuffer(data, np.uint8, len4, pos)
-    all_codes = ((block4[:, None] >> _CODE_SHIFTS) & 3).ravel()
+    all_codes = ((block4[:, None] >> CODE_SHIFTS) & 3).ravel()
     key_local = np.arange(total_keys, dtype=np.int64) - np.repeat(key_offsets[:-1], n_keys)
     flags = all_codes[np.repeat(4 * byte_offsets[:-1], n_keys) + key_local]
     n_words = int(flags.sum(dtype=np.int64))
@@ -284,8 +274,6 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
 
 def table_from_tracks(tracks, frame_count: int, end: int = 0) -> KeyTable:
     """A :class:`KeyTable` gathered from Track objects (e.g. a generated or edited model)."""
-    slots = {("pos", "x"): 0, ("pos", "y"): 1, ("pos", "z"): 2,
-             ("rot", "x"): 3, ("rot", "y"): 4, ("rot", "z"): 5}
     n = len(tracks)
     key_offsets = np.zeros(n + 1, dtype=np.int64)
     np.cumsum([len(t.frames) for t in tracks], out=key_offsets[1:])
@@ -295,20 +283,9 @@ def table_from_tracks(tracks, frame_count: int, end: int = 0) -> KeyTable:
     np.cumsum(flags, out=word_offsets[1:])
     return KeyTable(frame_count,
                     np.array([t.bone_id for t in tracks], dtype=np.int64),
-                    np.array([slots[(t.channel, t.axis)] for t in tracks], dtype=np.int64),
+                    np.array([SLOT_INDEX[(t.channel, t.axis)] for t in tracks], dtype=np.int64),
                     key_offsets, cat([np.asarray(t.frames) for t in tracks], np.int64), flags,
                     word_offsets, cat([np.asarray(t.words) for t in tracks], np.uint16), end)
-
-
-def _ranges(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:
-    """Concatenated ``arange(s, s + c)`` for every (s, c), vectorized."""
-    counts = np.asarray(counts, dtype=np.int64)
-    total = int(counts.sum())
-    if total == 0:
-        return np.zeros(0, dtype=np.int64)
-    seg_start = np.cumsum(counts) - counts
-    return np.arange(total, dtype=np.int64) + np.repeat(np.asarray(starts, dtype=np.int64) - seg_start,
-                                                        counts)
 
 
 def decode_many(data: bytes, offsets: list[int], *,
@@ -329,13 +306,13 @@ def decode_many(data: bytes, offsets: list[int], *,
     R = len(O)
     if R == 0:
         return []
-    ok = (O >= 0) & (O + 12 <= n)
+    ok = (O >= 0) & (O + RECORD_HEADER["keyframed"] <= n)
     Oc = np.where(ok, O, 0)
-    hb = u8[Oc[:, None] + np.arange(12)].astype(np.int64)
+    hb = u8[Oc[:, None] + np.arange(RECORD_HEADER["keyframed"])].astype(np.int64)
     h = hb[:, 0::2] | (hb[:, 1::2] << 8)
     fi, b2, b3, b4, b5 = h[:, 0], h[:, 2], h[:, 3], h[:, 4], h[:, 5]
-    fc = fi & 0x7FFF
-    ok &= ((fi & 0x8000) == 0) & (fc <= 255) & (b2 >= 14) & (b3 >= b2) & (b4 >= b3) & (b5 >= b4) \
+    fc = fi & FRAME_COUNT_MASK
+    ok &= ((fi & WIDE_COUNTS_BIT) == 0) & (fc <= MAX_U1_FRAME_COUNT) & (b2 >= MIN_OFS_BLOCK2) & (b3 >= b2) & (b4 >= b3) & (b5 >= b4) \
         & (Oc + b5 <= n) & (b2 % 2 == 0) & (Oc % 2 == 0)
     u16 = np.frombuffer(data, "<u2", n // 2)  # records are 2-aligned: read words as u16
     # Work per record is bounded by its header (block offsets; block 4 gives at most 4 keys
@@ -355,18 +332,18 @@ def decode_many(data: bytes, offsets: list[int], *,
         return out_chunks + decode_many(data, chunk, with_values=with_values)
 
     # Block 1: nonzero words, then the terminator as the last word; no reserved bits.
-    w1n = np.where(ok, (b2 - 12) // 2, 0)
-    w1 = u16[_ranges((Oc + 12) // 2, w1n)].astype(np.int64)
+    w1n = np.where(ok, (b2 - BLOCK1_OFS) // 2, 0)
+    w1 = u16[ranges((Oc + BLOCK1_OFS) // 2, w1n)].astype(np.int64)
     rec1 = np.repeat(np.arange(R), w1n)
     last1 = np.zeros(len(w1), dtype=bool)
     last1[np.cumsum(w1n)[w1n > 0] - 1] = True
-    bad1 = ((w1 == 0) != last1) | ((w1 & 7) != 0)
+    bad1 = ((w1 == 0) != last1) | ((w1 & RESERVED_CHANNEL_BITS) != 0)
     ok &= np.bincount(rec1[bad1], minlength=R) == 0
     keep = ~last1 & ok[rec1]
     bw, brec = w1[keep], rec1[keep]
-    widx, slot = np.nonzero((bw[:, None] >> _CHANNEL_SHIFTS.astype(np.int64)) & 1)
+    widx, slot = np.nonzero((bw[:, None] >> CHANNEL_SHIFTS.astype(np.int64)) & 1)
     trec = brec[widx]
-    tbone = bw[widx] >> 9
+    tbone = bw[widx] >> BONE_SHIFT
     nt = np.bincount(trec, minlength=R)
     ok &= b3 == b2 + nt  # u1 counts, u1 frames: no alignment byte before block 3
 
@@ -374,9 +351,9 @@ def decode_many(data: bytes, offsets: list[int], *,
     tk = ok[trec]
     trec, tbone, slot = trec[tk], tbone[tk], slot[tk]
     nt = np.where(ok, nt, 0)
-    counts = u8[_ranges(Oc + b2, nt)].astype(np.int64)
+    counts = u8[ranges(Oc + b2, nt)].astype(np.int64)
     n_inner = np.bincount(trec, weights=counts, minlength=R).astype(np.int64)
-    nbytes = (counts + 5) // 4
+    nbytes = code_bytes(counts + 2)
     len4 = np.bincount(trec, weights=nbytes, minlength=R).astype(np.int64)
     end4 = b4 + len4
     pad = end4 % 2
@@ -389,12 +366,12 @@ def decode_many(data: bytes, offsets: list[int], *,
     nt = np.where(ok, nt, 0)
 
     # Block 3 frames (<= fc - 1) and block 4 codes (unused bit pairs 0).
-    inner = u8[_ranges(Oc + b3, n_inner)].astype(np.int64)
+    inner = u8[ranges(Oc + b3, n_inner)].astype(np.int64)
     inner_rec = np.repeat(np.arange(R), n_inner)
     n_keys = counts + 2
     total_keys = int(n_keys.sum())
-    b4bytes = u8[_ranges(Oc + b4, len4)]
-    all_codes = ((b4bytes[:, None] >> _CODE_SHIFTS) & 3).ravel()
+    b4bytes = u8[ranges(Oc + b4, len4)]
+    all_codes = ((b4bytes[:, None] >> CODE_SHIFTS) & 3).ravel()
     byte_start = np.cumsum(nbytes) - nbytes
     key_start = np.cumsum(n_keys) - n_keys
     key_local = np.arange(total_keys, dtype=np.int64) - np.repeat(key_start, n_keys)
@@ -407,7 +384,7 @@ def decode_many(data: bytes, offsets: list[int], *,
     good = ok & ~bad_frames & (code_sum == n_words) & (Oc + b5 + 2 * n_words <= n)
     nw = np.where(good, n_words, 0)
     nwk = np.where(good[krec], flags, 0)
-    words = u16[_ranges((Oc + b5) // 2, nw)].astype(np.uint16)
+    words = u16[ranges((Oc + b5) // 2, nw)].astype(np.uint16)
 
     # Frames: 0, the inner ones, fc - 1.
     frames = np.repeat(fc[trec] - 1, n_keys)
@@ -418,7 +395,7 @@ def decode_many(data: bytes, offsets: list[int], *,
     np.cumsum(nwk, out=word_ofs[1:])
 
     if with_values:
-        rot = np.repeat(slot >= 3, n_keys)
+        rot = np.repeat(slot >= FIRST_ROTATION_SLOT, n_keys)
         vals = to_api_units(half_to_float(key_value_words(flags, word_ofs, words)), rot)
         s_in_w, s_out_w = key_slope_words(flags, word_ofs, words)
         s_in = to_api_units(half_to_float(s_in_w), rot)
@@ -449,6 +426,6 @@ def decode_many(data: bytes, offsets: list[int], *,
                          flags[k0:k1], wo - w0, words[w0:int(wo[-1])],
                          int(O[r] + b5[r]) + 2 * (int(wo[-1]) - w0), int(O[r]))
         if with_values:
-            table._values = (vals[k0:k1], s_in[k0:k1], s_out[k0:k1])
+            table.cached_values = (vals[k0:k1], s_in[k0:k1], s_out[k0:k1])
         out.append(table)
     return out

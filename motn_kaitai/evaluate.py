@@ -14,13 +14,18 @@ of numpy operations (one ``searchsorted`` over every (track, frame) pair).
 """
 from __future__ import annotations
 
+from typing import Protocol
+from typing import Sequence as Seq
+
 import numpy as np
 
-from .decode import KeyTable, half_to_float, key_slope_words, key_value_words, table_from_tracks
+from .decode import KeyTable, key_slope_words, key_value_words
 from .errors import MotnError
-from .model import Record, rotation_scale
+from .layout import FIRST_ROTATION_SLOT, FPS, half_to_float, rotation_scale
 
-FPS = 30.0
+__all__ = ["sample_record", "sample_many", "sample_table", "sample_tables", "record_table",
+           "CODE0_RULES", "METHODS", "MAX_SAMPLE_VALUES", "FPS"]
+
 #: What a code-0 key (no words stored) means when evaluating:
 #: ``"zero"``: a key of value 0 with flat tangents (the best-supported reading,
 #: FORMAT-NOTES D.2, and what DashGL and ShenmueDK do);
@@ -38,29 +43,23 @@ _CHUNK_VALUES = 1 << 16
 _FAST_CHUNK = 1 << 19
 
 
-def record_table(record: Record) -> KeyTable:
-    """The record's key table: the decoded one while its tracks are untouched, else
-    gathered afresh from ``record.tracks`` (so edited tracks are evaluated as edited)."""
-    if record.error is not None:
-        raise record.error
-    table = record.key_table
-    if table is not None and record._tracks is None:
-        return table  # decoded by decode_all: no Track objects exist that could differ
-    tracks = record.tracks
-    table = record.key_table
-    source = getattr(table, "source", None)
-    if source is not None and len(source) == len(tracks) and all(
-            t is s[0] and t.frames is s[1] and t.flags is s[2] and t.words is s[3]
-            for t, s in zip(tracks, source)):
-        return table
-    table = table_from_tracks(tracks, record.frame_count)
-    table.start = getattr(record, "_span", (None,))[0]
-    table.source = [(t, t.frames, t.flags, t.words) for t in tracks]
-    record.key_table = table
-    return table
+class Sampleable(Protocol):
+    """What evaluation needs of a record (:class:`motn_kaitai.model.Record` is one)."""
+
+    kind: str
+    frame_count: int
+
+    @property
+    def key_table(self) -> KeyTable: ...
 
 
-def sample_record(record: Record, *, code0: str = "zero", unit: str = "rad",
+def record_table(record: Sampleable) -> KeyTable:
+    """The record's key table (:attr:`motn_kaitai.model.Record.key_table`): the decoded
+    one while its tracks are untouched, else gathered afresh from its tracks."""
+    return record.key_table
+
+
+def sample_record(record: Sampleable, *, code0: str = "zero", unit: str = "rad",
                   method: str = "hermite") -> np.ndarray:
     """Evaluate every track of a keyframed record at frames 0 .. frame_count-1.
 
@@ -71,15 +70,15 @@ def sample_record(record: Record, *, code0: str = "zero", unit: str = "rad",
     """
     if record.kind != "keyframed":
         raise ValueError(f"sample() evaluates keyframed records; this one is {record.kind}")
-    return sample_table(record_table(record), record.frame_count, code0=code0, unit=unit,
+    return sample_table(record.key_table, record.frame_count, code0=code0, unit=unit,
                         method=method)
 
 
-def sample_many(records: list[Record], *, code0: str = "zero", unit: str = "rad",
+def sample_many(records: Seq[Sampleable], *, code0: str = "zero", unit: str = "rad",
                 method: str = "hermite") -> list[np.ndarray]:
     """:func:`sample_record` for many keyframed records in one vectorized pass
     (the same results; much faster than a loop for a whole file)."""
-    return sample_tables([record_table(r) for r in records], [r.frame_count for r in records],
+    return sample_tables([r.key_table for r in records], [r.frame_count for r in records],
                          code0=code0, unit=unit, method=method)
 
 
@@ -141,7 +140,7 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str
     words = cat([tables[i].words for i in idx])
     word_offsets = np.zeros(n + 1, dtype=np.int64)
     np.cumsum(flags, out=word_offsets[1:])
-    rot_track = cat([tables[i].slot >= 3 for i in idx])
+    rot_track = cat([tables[i].slot >= FIRST_ROTATION_SLOT for i in idx])
     key_scale = np.repeat(np.where(rot_track, scale, 1.0), n_keys_all)
     values = half_to_float(key_value_words(flags, word_offsets, words)) * key_scale
     seg = ~is_last & (d > 0)
@@ -251,7 +250,7 @@ def _sample_general(table: KeyTable, frame_count: int, code0: str, unit: str,
         out[t0:t1] = _sample_rows(t0, t1, fc, stride, key_offsets, combined, frames, values,
                                   s_in, s_out, method)
     if scale != 1.0:
-        out[table.slot >= 3] *= scale
+        out[table.slot >= FIRST_ROTATION_SLOT] *= scale
     return out
 
 

@@ -17,6 +17,7 @@ from typing import Any, Iterable
 import numpy as np
 
 from .errors import MotnError
+from .layout import half_to_float
 from .model import MotnFile, Sequence, Track
 
 __all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
@@ -62,7 +63,7 @@ def _num(x: Any) -> float | None:
 
 def _halves(words: np.ndarray) -> np.ndarray:
     """Raw block-5 words read as IEEE binary16 floats (no unit conversion)."""
-    return np.asarray(words, dtype="<u2").view("<f2").astype(np.float64)
+    return half_to_float(words)
 
 
 def _floats(a: np.ndarray) -> list[float | None]:

@@ -37,15 +37,17 @@ from pathlib import Path
 import numpy as np
 
 from .authoring import keyframed_record, track_from_values
-from .model import CHANNEL_BITS, MotnFile, Record, Sequence, Track
+from .layout import (NOT_KEYFRAMED_BIT, PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS,
+                     TRAILER_LEN)
+from .model import MotnFile, Record, Sequence, Track
 
 __all__ = ["generate", "sample_model", "sample_path", "SAMPLE_SEED", "SAMPLE_RANDOM"]
 
 #: Seed and random-sequence count of the bundled sample (tools/make-sample).
 SAMPLE_SEED = 1999
 SAMPLE_RANDOM = 8
-#: (channel, axis) in block-1 bit order, with the bit of each.
-_SLOTS = sorted(CHANNEL_BITS, key=CHANNEL_BITS.get, reverse=True)
+#: (channel, axis) in block-1 bit order.
+_SLOTS = SLOTS
 
 
 def _mask_channels(mask: int) -> list[tuple[str, str]]:
@@ -106,14 +108,14 @@ class _Gen:
         """Header (frames, 0x8000|rig, stride, u4 mask, 21, 0), then fc frames of stride bytes:
         a half-float root position, then int16 angles."""
         rng = self.rng
-        out = bytearray(struct.pack("<3HI2H", fc, 0x8000 | rig, stride, mask, 21, 0))
+        out = bytearray(struct.pack("<3HI2H", fc, NOT_KEYFRAMED_BIT | rig, stride, mask, 21, 0))
         for _ in range(fc):
             pos = np.array([rng.uniform(-0.1, 0.1), rng.uniform(1.0, 1.2), rng.uniform(-1, 0)],
                            dtype=np.float16)
             out += pos.tobytes()
             out += struct.pack(f"<{(stride - 6) // 2}h",
                                *(rng.randint(-0x8000, 0x7FFF) for _ in range((stride - 6) // 2)))
-        return Record("sampled", fc, rig_info=0x8000 | rig, raw=bytes(out))
+        return Record("sampled", fc, rig_info=NOT_KEYFRAMED_BIT | rig, raw=bytes(out))
 
     def prop(self, fc: int, n_nodes: int) -> Record:
         """Header (frames, 0xffff, 0x3c00, 0, nodes, 0), 32-byte nodes, then the arrays the
@@ -122,7 +124,7 @@ class _Gen:
         rng = self.rng
         nodes = bytearray()
         arrays = bytearray()
-        ofs = 12 + 32 * n_nodes
+        ofs = RECORD_HEADER["prop"] + PROP_NODE_SIZE * n_nodes
         for k in range(n_nodes):
             scale_ofs = 0
             if k == 0:  # one node with a per-frame scale array
@@ -141,8 +143,9 @@ class _Gen:
             for _ in range(3):
                 node += struct.pack("<He", 0, rng.uniform(-1, 1))
             nodes += node
-        raw = struct.pack("<6H", fc, 0xFFFF, 0x3C00, 0, n_nodes, 0) + bytes(nodes) + bytes(arrays)
-        return Record("prop", fc, rig_info=0xFFFF, raw=raw)
+        raw = struct.pack("<6H", fc, PROP_RIG_WORD, 0x3C00, 0, n_nodes, 0) + bytes(nodes) \
+            + bytes(arrays)
+        return Record("prop", fc, rig_info=PROP_RIG_WORD, raw=raw)
 
     # --- extra-data blocks -------------------------------------------------------------------
     def extra(self, fc: int, variant: int) -> bytes:
@@ -239,7 +242,7 @@ def generate(seed: int = 0, *, num_random: int = 24) -> MotnFile:
     for extra in extras:  # file order of the blocks: first use
         if not any(extra is u for u in used):
             used.append(extra)
-    trailer = f"motn-kaitai generate {seed}\n".encode("ascii")[:31].ljust(32, b"\0")
+    trailer = f"motn-kaitai generate {seed}\n".encode("ascii")[:TRAILER_LEN - 1].ljust(TRAILER_LEN, b"\0")
     return MotnFile(sequences=sequences, records=data, extra_blocks=used, trailer=trailer)
 
 

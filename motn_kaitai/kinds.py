@@ -21,8 +21,8 @@ from io import BytesIO
 import numpy as np
 from kaitaistruct import KaitaiStream
 
-from .checks import record_kind
 from .errors import MotnError
+from .layout import half_to_float, record_kind
 from .spec import Motn, wrap_kaitai_error
 
 __all__ = ["SampledRecord", "PropNode", "PropRecord", "decode_sampled", "decode_prop",
@@ -34,7 +34,7 @@ ANGLE_TO_RADIANS = 2.0 * math.pi / 65536.0
 
 def _half(words) -> np.ndarray:
     """binary16 bit patterns (any int sequence) as float64 values."""
-    return np.asarray(words, dtype="<u2").view("<f2").astype(np.float64)
+    return half_to_float(words)
 
 
 def _parse(raw: bytes, expected: str, frame_count: int | None):

@@ -23,16 +23,16 @@ import numpy as np
 
 from . import checks, decode, spec
 from .errors import MotnError
-from .model import CHANNEL_BITS, MotnFile, Record, Sequence, Track
+from .layout import (ENTRY_SIZE, FRAME_COUNT_MASK, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
+                     TRAILER_LEN, WIDE_COUNTS_BIT, record_extent, record_extents, record_kind)
+from .model import MotnFile, Record, Sequence, Track, tracks_from_table
+
+__all__ = ["load", "decode_all", "read_source", "tracks_from_table", "tracks_from_kaitai",
+           "FileSpan", "PARSERS", "Source"]
 
 Source = Union[str, os.PathLike, bytes, bytearray, memoryview, BinaryIO]
 
-#: Length of the build stamp that ends the retail file, used only when the
-#: last record's extent is unknown.
-TRAILER_LEN = 32
 PARSERS = ("numpy", "kaitai")
-_SLOTS = [("pos", "x"), ("pos", "y"), ("pos", "z"), ("rot", "x"), ("rot", "y"), ("rot", "z")]
-assert [CHANNEL_BITS[s] for s in _SLOTS] == sorted(CHANNEL_BITS.values(), reverse=True)
 
 
 def read_source(src: Source) -> bytes:
@@ -83,7 +83,7 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
                          [get_extra(eo, b"") for eo in extra_ofs], range(len(names))))
     for i, err in entry_errors.items():
         sequences[i].error = err
-    last_name_end = max(name_ends, default=header.ofs_name_table + 4 * len(names))
+    last_name_end = max(name_ends, default=header.ofs_name_table + NAME_POINTER_SIZE * len(names))
     name_padding = data[last_name_end:header.ofs_data] if last_name_end <= header.ofs_data else None
     return MotnFile(sequences, records, extra_blocks, trailer,
                     attributes_high=header.attributes_high,
@@ -146,7 +146,8 @@ def _names_checked(data: bytes, layout: checks.Layout, entry_errors: dict[int, M
             names.append(f"#{i}")
             continue
         names.append(name)
-        ends.append(struct.unpack_from("<I", data, layout.ofs_names + 4 * i)[0] + len(name) + 1)
+        ends.append(struct.unpack_from("<I", data, layout.ofs_names + NAME_POINTER_SIZE * i)[0]
+                    + len(name) + 1)
     return names, ends
 
 
@@ -167,13 +168,14 @@ def _extra_blocks(data: bytes, header, extra_ofs: list[int], entry_errors: dict[
     to the next distinct one. Bytes before the first referenced offset form a leading,
     unreferenced block, so the region is always covered. An offset outside the region
     damages only the entries that hold it."""
-    lo = header.ofs_sequence_table + 8 * header.num_entries
+    lo = header.ofs_sequence_table + ENTRY_SIZE * header.num_entries
     hi = header.ofs_name_table
     for i, o in enumerate(extra_ofs):
         if not lo <= o <= hi:
             entry_errors.setdefault(i, MotnError(
                 f"extra-data offset 0x{o:x} is outside the extra region [0x{lo:x}, 0x{hi:x}]",
-                offset=header.ofs_sequence_table + 8 * i + 4, field="entry.ofs_extra", sequence=i))
+                offset=header.ofs_sequence_table + ENTRY_SIZE * i + 4, field="entry.ofs_extra",
+                sequence=i))
     distinct = sorted({o for o in extra_ofs if lo <= o <= hi})
     bounds = distinct + [hi]
     by_ofs = {o: data[o:e] for o, e in zip(bounds, bounds[1:])}
@@ -184,46 +186,6 @@ def _extra_blocks(data: bytes, header, extra_ofs: list[int], entry_errors: dict[
 
 
 # --- records -----------------------------------------------------------------------------------
-
-
-def _extent(data: bytes, ofs: int, kind: str) -> int | None:
-    """End of the record at ``ofs`` from its header alone, or None when unknown."""
-    if kind == "keyframed":
-        return decode.keyframed_extent(data, ofs)
-    if kind == "sampled" and ofs + 6 <= len(data):
-        frame_info, _, stride = struct.unpack_from("<3H", data, ofs)
-        end = ofs + 0x0E + (frame_info & 0x7FFF) * stride
-        return end if end <= len(data) else None
-    return None  # prop records: the extent needs the node arrays (see the coverage issue)
-
-
-_CODE_SUM32 = decode.CODE_SUM.astype(np.int32)
-
-
-def _headers(data: bytes, starts: list[int]) -> tuple[list[int], list[int], list[int | None]]:
-    """For records at ``starts`` (each with 4 header bytes in the file): frame word, rig word
-    and extent (as :func:`_extent`), vectorized over all records."""
-    n = len(data)
-    u8 = np.frombuffer(data, np.uint8)
-    S = np.asarray(starts, dtype=np.int64)
-    full = S + 12 <= n
-    hb = u8[np.minimum(S[:, None] + np.arange(12), n - 1)].astype(np.int64)
-    h = hb[:, 0::2] | (hb[:, 1::2] << 8)
-    fi, ri, b2, b3, b4, b5 = h.T
-    keyframed = (ri & 0x8000) == 0
-    ok = full & keyframed & (14 <= b2) & (b2 <= b3) & (b3 <= b4) & (b4 <= b5) & (S + b5 <= n)
-    len4 = np.where(ok, b5 - b4, 0)
-    sums = np.zeros(len(S), dtype=np.int64)  # block-4 code sum = block-5 words
-    has = len4 > 0
-    if has.any():
-        codes = _CODE_SUM32[u8[decode._ranges((S + b4)[has], len4[has])]]
-        seg_start = np.cumsum(len4[has]) - len4[has]
-        sums[has] = np.add.reduceat(codes, seg_start)
-    kf_end = S + b5 + 2 * sums
-    sampled = (ri & 0x8000 != 0) & (ri != 0xFFFF) & full
-    sp_end = S + 0x0E + (fi & 0x7FFF) * b2  # b2 is the frame stride in a sampled record
-    ends = np.where(ok, kf_end, np.where(sampled & (sp_end <= n), sp_end, -1)).tolist()
-    return fi.tolist(), ri.tolist(), [None if e < 0 else e for e in ends]
 
 
 def _walk_records(data: bytes, ofs_data: int, starts: set[int],
@@ -242,8 +204,8 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
     records: list[Record] = []
     pos = ofs_data
     end = ofs_data
-    parser = _Decoder(data, parser)  # one decoder for all records of this file
-    frame_words, rig_words, extents = _headers(data, inside) if inside else ([], [], [])
+
+    frame_words, rig_words, extents = record_extents(data, inside) if inside else ([], [], [])
     if any(e is not None and e > nxt for e, nxt in zip(extents, inside[1:])):
         # Records overlap: find which entries point into the middle of another record
         # (only in damaged files, so the slower record-by-record checks are affordable).
@@ -259,29 +221,29 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
                 bogus[st] = err
         for st, err in bogus.items():
             fi, ri = struct.unpack_from("<2H", data, st)
-            by_ofs[st] = Record(checks.record_kind(ri), fi & 0x7FFF, rig_info=ri, raw=b"",
+            by_ofs[st] = Record(record_kind(ri), fi & FRAME_COUNT_MASK, rig_info=ri, raw=b"",
                                 data_ofs=st - ofs_data, error=err)
         if bogus:
             inside = [st for st in inside if st not in bogus]
-            frame_words, rig_words, extents = _headers(data, inside) if inside else ([], [], [])
+            frame_words, rig_words, extents = record_extents(data, inside) if inside else ([], [], [])
     n_inside = len(inside)
     for i, start in enumerate(inside):
         nxt = inside[i + 1] if i + 1 < n_inside else None
         frame_info, rig_info, e = frame_words[i], rig_words[i], extents[i]
-        if pos == start and not rig_info & 0x8000 and e is not None and e <= (nxt or size):
+        if pos == start and not rig_info & NOT_KEYFRAMED_BIT and e is not None \
+                and e <= (nxt or size):
             # The common case, inline: a keyframed record right where the last one ended.
-            rec = Record("keyframed", frame_info & 0x7FFF, rig_info=rig_info,
-                         wide_key_counts=frame_info > 0x7FFF, data_ofs=start - ofs_data,
-                         decoder=parser)
-            rec._span = (start, e)
+            rec = Record("keyframed", frame_info & FRAME_COUNT_MASK, rig_info=rig_info,
+                         wide_key_counts=bool(frame_info & WIDE_COUNTS_BIT),
+                         data_ofs=start - ofs_data, source=FileSpan(data, start, e, parser))
             records.append(rec)
             by_ofs[start] = rec
             pos = end = e
             continue
         while pos < start:  # unreferenced bytes: orphan records
             o_rig = struct.unpack_from("<H", data, pos + 2)[0] if pos + 4 <= start else 0
-            o_kind = checks.record_kind(o_rig)
-            o_end = _extent(data, pos, o_kind) if pos + 4 <= start else None
+            o_kind = record_kind(o_rig)
+            o_end = record_extent(data, pos) if pos + 4 <= start else None
             if o_end is not None and pos < o_end <= start:
                 records.append(_make_record(data, pos, o_end, o_kind, ofs_data, parser))
             else:
@@ -290,7 +252,7 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
                     "unreferenced bytes that do not parse as a record", offset=pos,
                     field="record")))
             pos = o_end
-        kind = checks.record_kind(rig_info)
+        kind = record_kind(rig_info)
         limit = nxt if nxt is not None else size
         if e is not None and e > limit:
             # Blocks run into the next record: damaged, reported when touched (the decode
@@ -327,71 +289,56 @@ def _header_error(data: bytes, ofs: int) -> MotnError:
 
 def _damaged(data: bytes, start: int, end: int, ofs_data: int, error: MotnError) -> Record:
     fc, rig_info = struct.unpack_from("<2H", data, start) if start + 4 <= end else (0, 0)
-    return Record(checks.record_kind(rig_info), fc & 0x7FFF, rig_info=rig_info, raw=data[start:end],
-                  data_ofs=start - ofs_data, error=error)
+    return Record(record_kind(rig_info), fc & FRAME_COUNT_MASK, rig_info=rig_info,
+                  raw=data[start:end], data_ofs=start - ofs_data, error=error)
 
 
-def _make_record(data: bytes, start: int, end: int, kind: str, ofs_data: int, parser: "_Decoder",
+def _make_record(data: bytes, start: int, end: int, kind: str, ofs_data: int, parser: str,
                  frame_info: int | None = None, rig_info: int | None = None) -> Record:
     if frame_info is None or rig_info is None:
         frame_info, rig_info = struct.unpack_from("<2H", data, start)
     if kind != "keyframed":
-        return Record(kind, frame_info & 0x7FFF, rig_info=rig_info, raw=data[start:end],
-                      data_ofs=start - ofs_data)
-    decoder = parser
-    rec = Record(kind, frame_info & 0x7FFF, rig_info=rig_info,
-                 wide_key_counts=bool(frame_info & 0x8000), data_ofs=start - ofs_data,
-                 decoder=decoder)
-    rec._span = (start, end)
-    return rec
+        return Record(kind, frame_info & FRAME_COUNT_MASK, rig_info=rig_info,
+                      raw=data[start:end], data_ofs=start - ofs_data)
+    return Record(kind, frame_info & FRAME_COUNT_MASK, rig_info=rig_info,
+                  wide_key_counts=bool(frame_info & WIDE_COUNTS_BIT), data_ofs=start - ofs_data,
+                  source=FileSpan(data, start, end, parser))
 
 
-class _Decoder:
-    """Decodes a keyframed record's tracks on first access (see Record.tracks); one per file.
+class FileSpan:
+    """The :class:`~motn_kaitai.model.KeySource` of a loaded keyframed record: its span of
+    the file's bytes, decoded on first use by the numpy fast path or the generated parser.
 
-    Each record keeps its absolute span in the file as ``record._span`` (start,
-    and the start of the next record). On failure the record keeps those bytes
-    in ``raw``, so a damaged record is still written back as it was.
+    ``end`` is where the next record starts: a record whose blocks run past it is damaged.
     """
 
-    __slots__ = ("data", "parser")
+    __slots__ = ("data", "start", "end", "parser")
 
-    def __init__(self, data: bytes, parser: str) -> None:
-        self.data, self.parser = data, parser
+    def __init__(self, data: bytes, start: int, end: int, parser: str) -> None:
+        self.data, self.start, self.end, self.parser = data, start, end, parser
 
-    @staticmethod
-    def span(record: Record) -> tuple[int, int]:
-        return record._span
+    @property
+    def span(self) -> tuple[int, int]:
+        return self.start, self.end
 
-    def __call__(self, record: Record) -> list[Track]:
-        start, end = self.span(record)
-        try:
-            if record.key_table is not None:  # filled by decode_all
-                tracks = tracks_from_table(record.key_table, record.rig)
-            elif self.parser == "numpy":
-                table = decode.decode_keyframed(self.data, start)
-                _check_end(table.end, start, end)
-                tracks = tracks_from_table(table, record.rig)
-                record.key_table = table
-            else:
-                tracks = self._kaitai(record, start, end)
-            _attach(record, record.key_table, tracks)
-            return tracks
-        except MotnError:
-            record.raw = self.data[start:end]
-            raise
+    def raw(self) -> bytes:
+        return self.data[self.start:self.end]
 
-    def _kaitai(self, record: Record, start: int, end: int) -> list[Track]:
+    def key_table(self) -> decode.KeyTable:
+        if self.parser == "numpy":
+            table = decode.decode_keyframed(self.data, self.start)
+            _check_end(table.end, self.start, self.end)
+            return table
         root = spec.parse(self.data)
         try:
-            rec, rec_end = spec.parse_record(root, start)
-            tracks = tracks_from_kaitai(rec, record.rig)
+            rec, rec_end = spec.parse_record(root, self.start)
+            tracks = tracks_from_kaitai(rec, rec.rig_id)
         except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
             raise spec.wrap_kaitai_error(exc) from exc
-        _check_end(rec_end, start, end)
-        record.key_table = decode.table_from_tracks(tracks, record.frame_count, rec_end)
-        record.key_table.start = start
-        return tracks
+        _check_end(rec_end, self.start, self.end)
+        table = decode.table_from_tracks(tracks, rec.num_frames, rec_end)
+        table.start = self.start
+        return table
 
 
 def _check_end(table_end: int, start: int, end: int) -> None:
@@ -405,55 +352,24 @@ def decode_all(motn_file: MotnFile, *, with_values: bool = False) -> None:
     """Decode every not yet decoded keyframed record of a loaded file in one vectorized
     pass (:func:`motn_kaitai.decode.decode_many`). Track objects are still made on
     first access; damaged records get their error, raised when touched."""
-    todo = [r for r in motn_file.records
-            if r.kind == "keyframed" and r.key_table is None and r.error is None
-            and isinstance(r._decoder, _Decoder) and r._decoder.parser == "numpy"]
-    by_data: dict[int, list[Record]] = {}
-    for r in todo:
-        by_data.setdefault(id(r._decoder), []).append(r)
+    by_data: dict[int, list[tuple[Record, FileSpan]]] = {}
+    for r in motn_file.records:
+        src = r.source
+        if r.kind == "keyframed" and not r.is_decoded and r.error is None \
+                and isinstance(src, FileSpan) and src.parser == "numpy":
+            by_data.setdefault(id(src.data), []).append((r, src))
     for group in by_data.values():
-        dec = group[0]._decoder
-        data = dec.data
-        spans = [dec.span(r) for r in group]
-        results = decode.decode_many(data, [a for a, _ in spans], with_values=with_values)
-        for r, res, (start, end) in zip(group, results, spans):
+        data = group[0][1].data
+        results = decode.decode_many(data, [src.start for _, src in group], with_values=with_values)
+        for (r, src), res in zip(group, results):
             if isinstance(res, decode.KeyTable):
                 try:
-                    _check_end(res.end, start, end)
-                    r.key_table = res
+                    _check_end(res.end, src.start, src.end)
+                    r.provide_key_table(res)
                     continue
                 except MotnError as exc:
                     res = exc
-            r.error = res
-            r.raw = data[start:end]
-
-
-def _attach(record: Record, table: decode.KeyTable, tracks: list[Track]) -> None:
-    """Keep the table on the record, with what the tracks were made of (see
-    evaluate.record_table, which re-gathers the table once tracks are edited)."""
-    table.source = [(t, t.frames, t.flags, t.words) for t in tracks]
-    record.key_table = table
-
-
-def tracks_from_table(table: decode.KeyTable, rig: int) -> list[Track]:
-    """Track objects over a record's :class:`~motn_kaitai.decode.KeyTable` (views, no copies)."""
-    ko = table.key_offsets
-    n_keys = np.diff(ko)
-    # Per-track word offsets starting at 0: n_keys + 1 entries per track, back to back.
-    firsts = ko[:-1]
-    idx = np.arange(int(ko[-1]) + len(n_keys)) - np.repeat(firsts + np.arange(len(n_keys)), n_keys + 1) \
-        + np.repeat(firsts, n_keys + 1)
-    local = table.word_offsets[idx] - np.repeat(table.word_offsets[firsts], n_keys + 1)
-    wo = table.word_offsets.tolist()
-    kol = ko.tolist()
-    frames, flags, words = table.frames, table.flags, table.words
-    out = []
-    for i, (bone, slot) in enumerate(zip(table.bone.tolist(), table.slot.tolist())):
-        a, b = kol[i], kol[i + 1]
-        channel, axis = _SLOTS[slot]
-        out.append(Track(bone, channel, axis, frames[a:b], flags[a:b], words[wo[a]:wo[b]],
-                         local[a + i:b + i + 1], rig))
-    return out
+            r.mark_damaged(res)
 
 
 def tracks_from_kaitai(rec, rig: int) -> list[Track]:

@@ -10,33 +10,28 @@ are derived from the words.
 """
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass, field
-from typing import Callable, Iterator
+from typing import Iterator, Protocol
 
 import numpy as np
 
+from . import evaluate, kinds
+from .bones import bone_name
+from .decode import KeyTable, table_from_tracks
+from .encode import track_arrays
 from .errors import MotnError
+from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, RIG_ID_MASK,
+                     ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
 
-KINDS = ("keyframed", "sampled", "prop")
-CHANNELS = ("pos", "rot")
-AXES = ("x", "y", "z")
-#: Rotation units: file unit (revolutions) -> this unit.
-ROTATION_UNITS = {"rad": 2.0 * np.pi, "deg": 360.0, "rev": 1.0}
+__all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
+           "BUILD_STAMP", "KINDS", "CHANNELS", "AXES", "CHANNEL_BITS", "ROTATION_UNITS",
+           "rotation_scale"]
 
-
-def rotation_scale(unit: str) -> float:
-    """Factor from revolutions (the file's rotation unit) to ``unit`` ("rad", "deg", "rev")."""
-    try:
-        return ROTATION_UNITS[unit]
-    except KeyError:
-        raise ValueError(f"unit must be one of {', '.join(ROTATION_UNITS)}, not {unit!r}") from None
 #: Default trailer of a new file: a 32-byte ctime-style build stamp like the
 #: retail file's (which reads "Fri Nov 12 16:10:23 1999"), dated at the epoch
 #: so that writing a model never depends on the clock.
-BUILD_STAMP = b"Thu Jan  1 00:00:00 1970\n".ljust(32, b"\0")
-#: Block-1 channel bit of each (channel, axis), in track order.
-CHANNEL_BITS = {("pos", "x"): 0x100, ("pos", "y"): 0x80, ("pos", "z"): 0x40,
-                ("rot", "x"): 0x20, ("rot", "y"): 0x10, ("rot", "z"): 0x08}
+BUILD_STAMP = b"Thu Jan  1 00:00:00 1970\n".ljust(TRAILER_LEN, b"\0")
 
 
 @dataclass(eq=False)
@@ -78,7 +73,6 @@ class Track:
     @property
     def bone_name(self) -> str | None:
         """The bone's name on the standard human rig (see :mod:`motn_kaitai.bones`), else None."""
-        from .bones import bone_name
         return bone_name(self.bone_id, self.rig)
 
     @property
@@ -111,8 +105,7 @@ class Track:
         if len(words) == 0:
             return np.zeros(len(flags))
         # The value is the last word of each key; keys without words (code 0) give 0.
-        raw = words.view(np.float16)[np.maximum(np.asarray(self.word_offsets[1:]) - 1, 0)] \
-            .astype(np.float64)
+        raw = half_to_float(words[np.maximum(np.asarray(self.word_offsets[1:]) - 1, 0)])
         raw[flags == 0] = 0.0
         return raw * scale if scale != 1.0 else raw
 
@@ -121,7 +114,7 @@ class Track:
         Code 3 stores [in, out, value], code 2 [slope, value] (both sides); codes 0 and 1 are flat."""
         factor = rotation_scale(unit)  # checks the unit on position tracks too
         scale = factor if self.is_rotation else 1.0
-        words = np.asarray(self.words, dtype=np.uint16).view(np.float16)
+        words = half_to_float(self.words)
         flags = np.asarray(self.flags)
         start = np.asarray(self.word_offsets[:-1])
         s_in = np.zeros(len(flags))
@@ -144,10 +137,63 @@ class Track:
                     slope_out=None, codes=None, rig: int = 0) -> "Track":
         """A track from frames and values in real units (metres, radians, per second),
         encoded to binary16 with round-to-nearest-even; see
-        :func:`motn_kaitai.authoring.track_from_values`."""
-        from .authoring import track_from_values
-        return track_from_values(bone_id, channel, axis, frames, values, slope_in, slope_out,
-                                 codes, rig)
+        :func:`motn_kaitai.encode.track_arrays` for the arguments. ``rig`` is the
+        record's rig id (kept for bone names)."""
+        frame_arr, code_arr, words, offsets = track_arrays(bone_id, channel, axis, frames, values,
+                                                           slope_in, slope_out, codes)
+        return cls(bone_id=int(bone_id), channel=channel, axis=axis, frames=frame_arr,
+                   flags=code_arr, words=words, word_offsets=offsets, rig=rig)
+
+
+def tracks_from_table(table: KeyTable, rig: int) -> list[Track]:
+    """Track objects over a record's :class:`~motn_kaitai.decode.KeyTable`: track i is a
+    view on rows ``key_offsets[i]:key_offsets[i+1]`` of the table's key arrays (no copies)."""
+    ko = table.key_offsets
+    n_keys = np.diff(ko)
+    # Per-track word offsets starting at 0: n_keys + 1 entries per track, back to back.
+    firsts = ko[:-1]
+    idx = np.arange(int(ko[-1]) + len(n_keys)) - np.repeat(firsts + np.arange(len(n_keys)), n_keys + 1) \
+        + np.repeat(firsts, n_keys + 1)
+    local = table.word_offsets[idx] - np.repeat(table.word_offsets[firsts], n_keys + 1)
+    wo = table.word_offsets.tolist()
+    kol = ko.tolist()
+    frames, flags, words = table.frames, table.flags, table.words
+    out = []
+    for i, (bone, slot) in enumerate(zip(table.bone.tolist(), table.slot.tolist())):
+        a, b = kol[i], kol[i + 1]
+        channel, axis = SLOTS[slot]
+        out.append(Track(bone, channel, axis, frames[a:b], flags[a:b], words[wo[a]:wo[b]],
+                         local[a + i:b + i + 1], rig))
+    return out
+
+
+class KeySource(Protocol):
+    """Where a keyframed record's keys come from when it is decoded on first use
+    (the loader gives each record one over its span of the file)."""
+
+    @property
+    def span(self) -> tuple[int, int]:
+        """Absolute (start, end) of the record's bytes: end is where the next one starts."""
+
+    def key_table(self) -> KeyTable:
+        """Decode the record's keys; raises MotnError naming offset and field."""
+
+    def raw(self) -> bytes:
+        """The bytes of the span (a damaged record is written back from them)."""
+
+
+#: What a record's key table was gathered from: per track (track, frames, flags, words).
+_Snapshot = list[tuple[Track, np.ndarray, np.ndarray, np.ndarray]]
+
+
+def _snapshot(tracks: list[Track]) -> _Snapshot:
+    return [(t, t.frames, t.flags, t.words) for t in tracks]
+
+
+def _unchanged(tracks: list[Track], snapshot: _Snapshot) -> bool:
+    return len(snapshot) == len(tracks) and all(
+        t is s[0] and t.frames is s[1] and t.flags is s[2] and t.words is s[3]
+        for t, s in zip(tracks, snapshot))
 
 
 class Record:
@@ -163,15 +209,14 @@ class Record:
         data_ofs:        offset relative to the data section, when loaded from a file.
         error:           a MotnError if the record is damaged; touching
                          ``tracks`` raises it.
-        key_table:       the flat per-key arrays the tracks were decoded from
-                         (:class:`motn_kaitai.decode.KeyTable`), or None.
+        source:          where a keyframed record's keys are decoded from on first
+                         use (:class:`KeySource`), or None for a record built in memory.
     """
 
     def __init__(self, kind: str, frame_count: int, *, rig_info: int = 0,
                  tracks: list[Track] | None = None, wide_key_counts: bool = False,
                  raw: bytes | None = None, data_ofs: int | None = None,
-                 error: MotnError | None = None,
-                 decoder: Callable[["Record"], list[Track]] | None = None) -> None:
+                 error: MotnError | None = None, source: KeySource | None = None) -> None:
         if kind not in KINDS:
             raise MotnError(f"unknown record kind {kind!r}; expected one of {', '.join(KINDS)}")
         self.kind = kind
@@ -181,19 +226,73 @@ class Record:
         self.raw = raw
         self.data_ofs = data_ofs
         self.error = error
+        self.source = source
         self._tracks = tracks
-        self._decoder = decoder
-        self.key_table = None
+        self._table: KeyTable | None = None
+        self._table_made_of: _Snapshot | None = None  # tracks the table holds, once both exist
+        self._view: kinds.SampledRecord | kinds.PropRecord | None = None
 
     @property
     def rig(self) -> int:
         """Rig (skeleton type) id: bits 0-14 of ``rig_info``."""
-        return self.rig_info & 0x7FFF
+        return self.rig_info & RIG_ID_MASK
+
+    @property
+    def span(self) -> tuple[int, int] | None:
+        """Absolute (start, end) of the record in the file it was loaded from, else None."""
+        return self.source.span if self.source is not None else None
+
+    @property
+    def has_tracks(self) -> bool:
+        """Whether Track objects exist (given, or made by touching :attr:`tracks`)."""
+        return self._tracks is not None
 
     @property
     def is_decoded(self) -> bool:
         """Whether the tracks have been decoded (or were given), or the key table read."""
-        return self._tracks is not None or self.key_table is not None
+        return self._tracks is not None or self._table is not None
+
+    def provide_key_table(self, table: KeyTable) -> None:
+        """Give the record its decoded key table (:func:`motn_kaitai.loader.decode_all`
+        decodes many records in one pass)."""
+        self._table, self._table_made_of = table, None
+
+    def mark_damaged(self, error: MotnError) -> None:
+        """Record that decoding failed: ``error`` is raised when the record is touched, and
+        the record keeps the bytes of its span so it is still written back as it was."""
+        self.error = error
+        if self.source is not None:
+            self.raw = self.source.raw()
+
+    @property
+    def key_table(self) -> KeyTable:
+        """The record's keys as flat arrays (:class:`~motn_kaitai.decode.KeyTable`): the
+        decoded table while the tracks are untouched, else gathered afresh from
+        :attr:`tracks` (so edited tracks are evaluated as edited)."""
+        if self.error is not None:
+            raise self.error
+        if self._tracks is None and self.kind == "keyframed":
+            if self._table is None:
+                self._table = self._decode()
+            return self._table
+        tracks = self.tracks  # other kinds: none
+        if self._table is not None and self._table_made_of is not None \
+                and _unchanged(tracks, self._table_made_of):
+            return self._table
+        table = table_from_tracks(tracks, self.frame_count)
+        span = self.span
+        table.start = span[0] if span is not None else None
+        self._table, self._table_made_of = table, _snapshot(tracks)
+        return table
+
+    def _decode(self) -> KeyTable:
+        if self.source is None:
+            raise MotnError("record has no tracks and nothing to decode them from")
+        try:
+            return self.source.key_table()
+        except MotnError as exc:
+            self.mark_damaged(exc)
+            raise
 
     @property
     def tracks(self) -> list[Track]:
@@ -203,14 +302,10 @@ class Record:
         if self._tracks is None:
             if self.kind != "keyframed":
                 self._tracks = []
-            elif self._decoder is None:
-                raise MotnError("record has no tracks and nothing to decode them from")
             else:
-                try:
-                    self._tracks = self._decoder(self)
-                except MotnError as exc:
-                    self.error = exc
-                    raise
+                table = self.key_table
+                self._tracks = tracks_from_table(table, self.rig)
+                self._table_made_of = _snapshot(self._tracks)
         return self._tracks
 
     @property
@@ -230,9 +325,8 @@ class Record:
             return None
         if self.error is not None:
             raise self.error
-        view = getattr(self, "_view", None)
+        view = self._view
         if view is None:
-            from . import kinds
             if self.raw is None:
                 raise MotnError(f"{kind} record has no bytes to decode")
             decode = kinds.decode_sampled if kind == "sampled" else kinds.decode_prop
@@ -317,11 +411,10 @@ class Sequence:
         frames, hold after the last key; see :func:`motn_kaitai.evaluate.sample`
         for ``code0`` ("zero" or "skip") and ``unit`` ("rad", "deg", "rev").
         """
-        from .evaluate import sample_record
         if self.error is not None:
             raise self.error
         try:
-            return sample_record(self.record, code0=code0, unit=unit)
+            return evaluate.sample_record(self.record, code0=code0, unit=unit)
         except MotnError as exc:
             raise exc.with_context(sequence=self.name) from None
 
@@ -370,7 +463,6 @@ class MotnFile:
         for seq in self.sequences:
             if seq.name == key:
                 return seq
-        import difflib
         close = difflib.get_close_matches(key, self.names, n=5, cutoff=0.6)
         hint = f"; close matches: {', '.join(close)}" if close else ""
         raise KeyError(f"no sequence named {key!r}{hint}")

@@ -21,25 +21,20 @@ from typing import BinaryIO
 import numpy as np
 
 from .errors import MotnError
-from .model import CHANNEL_BITS, MotnFile, Record, Sequence, Track
+from .layout import (ATTRIBUTES_HIGH_SHIFT, BLOCK1_OFS, BONE_SHIFT, CHANNEL_BITS, ENTRY_SIZE,
+                     FRAME_COUNT_MASK, HALF_EXP_MASK, HEADER_RESERVED_LEN, HEADER_SIZE,
+                     MAX_BONE_ID, MAX_ENTRIES, MAX_FRAME_COUNT, MAX_U1_INNER_KEYS,
+                     NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT, SLOT_INDEX, TRAILER_LEN, WIDE_COUNTS_BIT,
+                     U2_MAX, U4_MAX, code_bytes, frame_width)
+from .model import MotnFile, Record, Sequence, Track
 from .output import write_atomic
 
 __all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "MAX_FRAME_COUNT",
            "MAX_BONE_ID", "MAX_ENTRIES"]
 
-#: Frame counts live in bits 0-14 of the record's first word.
-MAX_FRAME_COUNT = 0x7FFF
-#: Bone ids live in bits 9-15 of a block-1 word.
-MAX_BONE_ID = 127
-#: The entry count plus one lives in the 12 low bits of the header's attributes word.
-MAX_ENTRIES = 0xFFF - 1
-HEADER_SIZE = 0x20
-#: The data section ends with a 32-byte build stamp (motn.ksy ``len_trailer``).
-TRAILER_LEN = 32
 #: Channel slot (block-1 bit order: px py pz rx ry rz) of each (channel, axis).
-SLOTS = {key: i for i, key in enumerate(sorted(CHANNEL_BITS, key=CHANNEL_BITS.get, reverse=True))}
-#: binary16 exponent bits; all set means Inf or NaN.
-_HALF_EXP = 0x7C00
+SLOTS = SLOT_INDEX
+_HALF_EXP = HALF_EXP_MASK
 
 
 def _err(reason: str, *, sequence: str | int | None, field: str | None = None) -> MotnError:
@@ -111,7 +106,7 @@ def _check_track(i: int, track: Track, frame_count: int, sequence, strict: bool
         if offsets.shape != expected.shape or not np.array_equal(offsets, expected):
             raise _err(f"{label}: word_offsets disagree with the flag codes", sequence=sequence,
                        field="key.words")
-    bad = np.flatnonzero((words < 0) | (words > 0xFFFF))
+    bad = np.flatnonzero((words < 0) | (words > U2_MAX))
     if bad.size:
         raise _err(f"{label}: word {int(words[bad[0]])} does not fit u16", sequence=sequence,
                    field="key.words")
@@ -151,7 +146,7 @@ def _block1(tracks: list[Track], sequence, strict: bool) -> list[int]:
                 raise _err(f"{label}: bone {bone} comes after bone {prev_bone}; bones must ascend "
                            f"and each bone's tracks must be together", sequence=sequence,
                            field="channel_set.bone_id")
-            words.append(int(bone) << 9 | CHANNEL_BITS[key])
+            words.append(int(bone) << BONE_SHIFT | CHANNEL_BITS[key])
         prev_bone, prev_slot = bone, slot
     return words
 
@@ -201,7 +196,7 @@ def _record_arrays(tracks: list[Track], frame_count: int, strict: bool):
             return None
     if not np.array_equal(np.add.reduceat(codes, starts), n_words):
         return None
-    if words.size and (words.min() < 0 or words.max() > 0xFFFF):
+    if words.size and (words.min() < 0 or words.max() > U2_MAX):
         return None
     if strict and np.any((words & _HALF_EXP) == _HALF_EXP):
         return None
@@ -225,7 +220,7 @@ def _record_arrays(tracks: list[Track], frame_count: int, strict: bool):
 
 def _pack_codes(n_keys: np.ndarray, codes: np.ndarray) -> bytes:
     """Block 4: per track, 2-bit codes four per byte, first key in the top bits, unused pairs 0."""
-    n_bytes = (n_keys + 3) // 4
+    n_bytes = code_bytes(n_keys)
     if not n_bytes.size:
         return b""
     byte_starts = np.concatenate(([0], np.cumsum(n_bytes)[:-1]))
@@ -237,7 +232,7 @@ def _pack_codes(n_keys: np.ndarray, codes: np.ndarray) -> bytes:
 
 def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
     frame_count = record.frame_count
-    if record.rig_info & 0x8000 or not 0 <= record.rig_info <= 0xFFFF:
+    if record.rig_info & NOT_KEYFRAMED_BIT or not 0 <= record.rig_info <= U2_MAX:
         raise _err(f"rig_info 0x{record.rig_info:x} of a keyframed record must fit 15 bits "
                    f"(bit 15 marks the other kinds)", sequence=sequence, field="record.rig_info")
     tracks = record.tracks
@@ -250,14 +245,15 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
     else:
         n_keys, frames, codes, words = flat
     inner_counts = n_keys - 2
-    if inner_counts.size and inner_counts.max() > 0xFFFF:
+    if inner_counts.size and inner_counts.max() > U2_MAX:
         i = int(np.argmax(inner_counts))
         raise _err(f"{_track_label(i, tracks[i])}: {int(inner_counts[i])} intermediate keys do "
                    f"not fit u16", sequence=sequence, field="keyframed_body.num_inner_keys")
-    wide = bool(record.wide_key_counts) or bool(inner_counts.size and inner_counts.max() > 0xFF)
-    u2_frames = frame_count > 255
+    wide = bool(record.wide_key_counts) or bool(inner_counts.size
+                                                 and inner_counts.max() > MAX_U1_INNER_KEYS)
+    u2_frames = frame_width(frame_count) == 2
     parts = [struct.pack(f"<{len(block1) + 1}H", *block1, 0)]
-    ofs2 = 12 + len(parts[0])
+    ofs2 = BLOCK1_OFS + len(parts[0])
     parts.append(inner_counts.astype("<u2" if wide else "u1").tobytes())
     ofs = ofs2 + len(parts[-1])
     if u2_frames and ofs % 2:
@@ -277,12 +273,12 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
         parts.append(b"\0")
         ofs += 1
     ofs5 = ofs
-    if ofs5 > 0xFFFF:
+    if ofs5 > U2_MAX:
         raise _err(f"the record needs block 5 at offset 0x{ofs5:x}, beyond the u16 block offsets "
                    f"(max 0xffff); split its tracks over smaller records", sequence=sequence,
                    field="keyframed_body.ofs_block5")
     parts.append(words.astype("<u2").tobytes())
-    head = struct.pack("<6H", frame_count | (0x8000 if wide else 0), record.rig_info,
+    head = struct.pack("<6H", frame_count | (WIDE_COUNTS_BIT if wide else 0), record.rig_info,
                        ofs2, ofs3, ofs4, ofs5)
     return head + b"".join(parts)
 
@@ -317,8 +313,8 @@ def encode_record(record: Record, *, sequence: str | int | None = None, strict: 
             raise _err(f"raw bytes of a {record.kind} record are {len(raw)} bytes, shorter than "
                        f"its 4-byte header", sequence=sequence, field="record")
         fc_word, rig_word = struct.unpack_from("<2H", raw)
-        if fc_word & 0x7FFF != frame_count or rig_word != record.rig_info:
-            raise _err(f"raw bytes start with frame count {fc_word & 0x7FFF} and rig word "
+        if fc_word & FRAME_COUNT_MASK != frame_count or rig_word != record.rig_info:
+            raise _err(f"raw bytes start with frame count {fc_word & FRAME_COUNT_MASK} and rig word "
                        f"0x{rig_word:04x}, but the record says {frame_count} and "
                        f"0x{record.rig_info:04x}", sequence=sequence, field="record.frame_info")
     return raw
@@ -416,11 +412,11 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     for seq in sequences:
         if not isinstance(seq, Sequence) or not isinstance(seq.record, Record):
             raise MotnError(f"expected Sequence objects holding a Record, got {seq!r}")
-    if not 0 <= model.attributes_high < 1 << 20:
+    if not 0 <= model.attributes_high < 1 << (32 - ATTRIBUTES_HIGH_SHIFT):
         raise MotnError(f"attributes_high {model.attributes_high} does not fit 20 bits",
                         field="file_header.attributes")
     header_padding = bytes(model.header_padding)
-    if len(header_padding) != 12:
+    if len(header_padding) != HEADER_RESERVED_LEN:
         raise MotnError(f"header_padding must be 12 bytes, got {len(header_padding)}",
                         field="file_header.reserved")
     names = [_encode_name(s, i) for i, s in enumerate(sequences)]
@@ -440,14 +436,14 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
             _check_extra(i, block, [s.name for s, j in zip(sequences, extra_index) if j == i])
 
     ofs_table = HEADER_SIZE
-    ofs_extra = ofs_table + 8 * n
+    ofs_extra = ofs_table + ENTRY_SIZE * n
     extra_ofs = []
     pos = ofs_extra
     for block in blocks:
         extra_ofs.append(pos)
         pos += len(block)
     ofs_names = pos
-    strings_start = ofs_names + 4 * n
+    strings_start = ofs_names + NAME_POINTER_SIZE * n
     pointers = []
     pos = strings_start
     for raw in names:
@@ -473,12 +469,12 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
         raise MotnError(f"the trailer is {len(trailer)} bytes; a file ends with a {TRAILER_LEN}-byte "
                         f"build stamp (model.BUILD_STAMP by default)", field="data_section.trailer")
     size = ofs_data + pos + len(trailer)
-    if size > 0xFFFFFFFF:
+    if size > U4_MAX:
         raise MotnError(f"the file would be {size:,} bytes; its offsets are u32",
                         field="file_header.len_file")
 
     out = bytearray(struct.pack("<5I", ofs_table, ofs_names, ofs_data,
-                                (n + 1) | model.attributes_high << 12, size))
+                                (n + 1) | model.attributes_high << ATTRIBUTES_HIGH_SHIFT, size))
     out += header_padding
     for seq, i in zip(sequences, extra_index):
         out += struct.pack("<2I", rec_ofs[id(seq.record)], extra_ofs[i])

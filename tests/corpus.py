@@ -1,4 +1,5 @@
-"""Where the game's real motion.bin is, for tests and tools (it never ships with the project)."""
+"""Where the game's real motion.bin is, for tests and tools (it never ships with the project,
+and the package does not know where it lives). Tools put ``tests/`` on ``sys.path`` to use it."""
 from __future__ import annotations
 
 import os

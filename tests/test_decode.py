@@ -84,7 +84,7 @@ def test_real_records_tile_the_data_section(real, real_bytes):
     starts = [ofs_data + r.data_ofs for r in real.records] + [len(real_bytes) - 32]
     for rec, nxt in zip(real.records, starts[1:]):
         if rec.kind == "keyframed":
-            assert rec._span == (ofs_data + rec.data_ofs, nxt)
+            assert rec.span == (ofs_data + rec.data_ofs, nxt)
     assert all(r.raw is None for r in real.records if r.kind == "keyframed")
 
 
@@ -328,7 +328,7 @@ def test_decode_all_then_sample_and_tracks(real_bytes):
     batch = motn_kaitai.load(real_bytes)
     loader.decode_all(batch)
     assert all(r.is_decoded for r in batch.records if r.kind == "keyframed")
-    assert not any(r._tracks is not None for r in batch.records)
+    assert not any(r.has_tracks for r in batch.records)
     for name in ("A_WALK_L_02", "AKI_DASU_MEMO_F"):
         assert np.array_equal(batch[name].sample(), lazy[name].sample())
         assert [t.words.tolist() for t in batch[name].tracks] == \

@@ -150,7 +150,7 @@ def test_sampling_a_huge_record_is_refused_not_allocated():
     try:
         with pytest.raises(motn_kaitai.MotnError, match="more than the") as info:
             seq.sample()
-        assert info.value.sequence == "S" and info.value.offset == seq.record._span[0]
+        assert info.value.sequence == "S" and info.value.offset == seq.record.span[0]
     finally:
         evaluate.MAX_SAMPLE_VALUES = old
 

@@ -234,11 +234,24 @@ def test_raw_records_must_agree_with_the_model():
         encode_record(Record("prop", 2, rig_info=0xFFFF))
 
 
-def test_damaged_record_is_written_from_raw():
-    def decoder(record):
+class _FailingSource:
+    """A KeySource (model.KeySource) whose keys do not decode."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.span = (0, len(data))
+
+    def key_table(self):
         raise MotnError("block 3 overruns", field="keyframed_body.check_block3_end")
+
+    def raw(self) -> bytes:
+        return self.data
+
+
+def test_damaged_record_is_written_from_raw():
     raw = struct.pack("<6H", 4, 0, 14, 15, 16, 16) + b"\xab\xcd"
-    rec = Record("keyframed", 4, raw=raw, decoder=decoder)
+
+    rec = Record("keyframed", 4, raw=raw, source=_FailingSource(raw))
     assert encode_record(rec) == raw and rec.error is not None
     # a damaged record's header fields are not checked: its raw bytes are what is written
     broken = Record("keyframed", 0, raw=b"\xff\xff", error=MotnError("unreadable"))

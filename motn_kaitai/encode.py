@@ -1,0 +1,171 @@
+"""Values in real units -> the arrays a track stores: the mirror of :mod:`motn_kaitai.decode`.
+
+Every value and slope is encoded to IEEE binary16 with round-to-nearest-even
+(numpy's float64 -> float16 conversion); rotations (radians) are divided by
+2 pi first, since the file stores revolutions.
+
+>>> hex(int(encode_half([1.0], rotation=False)[0]))
+'0x3c00'
+>>> frames, codes, words, offsets = track_arrays(0, "rot", "y", [0, 29], [0.0, 3.14159])
+>>> codes.tolist(), offsets.tolist()
+([1, 1], [0, 1, 2])
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .errors import MotnError
+from .layout import MAX_BONE_ID, SLOT_INDEX, TWO_PI, float_to_half, half_to_float
+
+__all__ = ["encode_half", "encoded", "choose_codes", "track_arrays"]
+
+
+def encode_half(values, *, rotation: bool, what: str = "value") -> np.ndarray:
+    """Values in API units -> binary16 words (uint16), round-to-nearest-even.
+
+    Rotations (radians) are divided by 2 pi first. Raises MotnError for a
+    non-finite value or one too large for binary16 (|v| >= 65520 in file
+    units rounds to infinity).
+    """
+    arr = np.asarray(values, dtype=np.float64)
+    if arr.ndim != 1:
+        raise MotnError(f"{what}s must be a 1-D array, got shape {arr.shape}", field="key.words")
+    bad = np.flatnonzero(~np.isfinite(arr))
+    if bad.size:
+        j = int(bad[0])
+        raise MotnError(f"key {j}: {what} {arr[j]} is not finite", field="key.words")
+    words = float_to_half(arr / TWO_PI if rotation else arr)
+    bad = np.flatnonzero(~np.isfinite(words.view(np.float16)))
+    if bad.size:
+        j = int(bad[0])
+        unit = " (radians; stored as revolutions)" if rotation else ""
+        raise MotnError(f"key {j}: {what} {arr[j]}{unit} overflows binary16 (max 65504 in file units)",
+                        field="key.words")
+    return words
+
+
+def encoded(values, *, rotation: bool) -> np.ndarray:
+    """What ``values`` read back as after writing: float64 of their binary16 encoding."""
+    out = half_to_float(encode_half(values, rotation=rotation))
+    return out * TWO_PI if rotation else out
+
+
+def choose_codes(slope_in_words: np.ndarray, slope_out_words: np.ndarray) -> np.ndarray:
+    """Per key: code 1 when both encoded slopes are 0, 2 when they are equal, else 3."""
+    s_in = np.asarray(slope_in_words, dtype=np.uint16).view(np.float16)
+    s_out = np.asarray(slope_out_words, dtype=np.uint16).view(np.float16)
+    return np.where((s_in == 0) & (s_out == 0), 1, np.where(s_in == s_out, 2, 3)).astype(np.uint8)
+
+
+def _fail(label: str, reason: str, field: str) -> MotnError:
+    return MotnError(f"{label}: {reason}", field=field)
+
+
+def _frames(label: str, frames) -> np.ndarray:
+    frame_arr = np.asarray(frames)
+    if frame_arr.ndim != 1 or (frame_arr.size and not np.issubdtype(frame_arr.dtype, np.integer)):
+        raise _fail(label, "frames must be a 1-D array of integers", "track_frames.inner")
+    frame_arr = frame_arr.astype(np.int64)
+    n = len(frame_arr)
+    if n < 2:
+        raise _fail(label, f"a track needs at least 2 keys (frame 0 and the last frame), got {n}",
+                    "track_frames.inner")
+    if frame_arr[0] != 0:
+        raise _fail(label, f"key 0 must be at frame 0, got {int(frame_arr[0])}", "track_frames.inner")
+    down = np.flatnonzero(np.diff(frame_arr) < 0)
+    if down.size:
+        j = int(down[0]) + 1
+        raise _fail(label, f"key {j}: frame {int(frame_arr[j])} comes after frame "
+                    f"{int(frame_arr[j - 1])}; frames must not decrease", "track_frames.inner")
+    return frame_arr
+
+
+def _check_codes(label: str, code_arr: np.ndarray, v: np.ndarray, s_in: np.ndarray,
+                 s_out: np.ndarray) -> None:
+    """Each given code must store what was given: code 0 nothing, 1 a flat tangent, 2 one slope."""
+    hv, hi, ho = (w.view(np.float16) for w in (v, s_in, s_out))
+    for j, c in enumerate(code_arr.tolist()):
+        if c == 0 and (hv[j] != 0 or hi[j] != 0 or ho[j] != 0):
+            raise _fail(label, f"key {j}: code 0 stores nothing (reads as value 0, slope 0), "
+                        f"but value {float(hv[j])} / slopes {float(hi[j])}, {float(ho[j])} "
+                        f"were given", "track_codes.packed")
+        if c == 1 and (hi[j] != 0 or ho[j] != 0):
+            raise _fail(label, f"key {j}: code 1 has a flat tangent, but slopes "
+                        f"{float(hi[j])}, {float(ho[j])} were given", "track_codes.packed")
+        if c == 2 and hi[j] != ho[j]:
+            raise _fail(label, f"key {j}: code 2 stores one slope for both sides, but "
+                        f"slope_in {float(hi[j])} != slope_out {float(ho[j])}",
+                        "track_codes.packed")
+
+
+def _key_words(code_arr: np.ndarray, v: np.ndarray, s_in: np.ndarray, s_out: np.ndarray
+               ) -> np.ndarray:
+    """Block-5 words in key order: code 3 [in, out, value], 2 [slope, value], 1 [value], 0 none."""
+    table = np.stack([s_in, s_out, v], axis=1)  # (n, 3): the code-3 layout
+    # Per code, which of the three columns a key stores (code 2 keeps in and value).
+    keep = np.array([[0, 0, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1]], dtype=bool)[code_arr]
+    return table[keep].astype(np.uint16)
+
+
+def track_arrays(bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
+                 slope_out=None, codes=None) -> tuple[np.ndarray, np.ndarray, np.ndarray,
+                                                      np.ndarray]:
+    """(frames, codes, words, word_offsets) of a track given in real units.
+
+    Args:
+        bone_id:   0..127.
+        channel:   ``"pos"`` (metres) or ``"rot"`` (radians).
+        axis:      ``"x"``, ``"y"`` or ``"z"``.
+        frames:    one frame per key, non-decreasing, first 0 and last
+                   ``frame_count - 1`` of the record (checked when written);
+                   a repeated frame is a step.
+        values:    one value per key.
+        slope_in, slope_out: per-key slopes per second (units/s); None means
+                   0. Give one of them alone for the same slope on both sides.
+        codes:     per-key 2-bit codes; None chooses them: 1 where both
+                   encoded slopes are 0, 2 where they are equal, else 3.
+                   Code 0 (no data, reads as 0) is used only when asked for,
+                   and then the key's value and slopes must encode to 0.
+
+    Raises MotnError naming the track and key for anything that cannot be
+    stored as given.
+    """
+    label = f"track (bone {bone_id} {channel}.{axis})"
+    if (channel, axis) not in SLOT_INDEX:
+        raise MotnError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'",
+                        field="channel_set.raw")
+    if not isinstance(bone_id, (int, np.integer)) or not 0 <= bone_id <= MAX_BONE_ID:
+        raise _fail(label, f"bone id {bone_id!r} is outside 0..{MAX_BONE_ID}", "channel_set.bone_id")
+    frame_arr = _frames(label, frames)
+    n = len(frame_arr)
+    rotation = channel == "rot"
+
+    def words_of(arr, what):
+        if arr is None:
+            return np.zeros(n, dtype=np.uint16)
+        arr = np.asarray(arr, dtype=np.float64)
+        if arr.shape != (n,):
+            raise _fail(label, f"{len(arr) if arr.ndim == 1 else arr.shape} {what}s for {n} keys",
+                        "key.words")
+        try:
+            return encode_half(arr, rotation=rotation, what=what)
+        except MotnError as exc:
+            raise _fail(label, exc.reason, "key.words") from None
+
+    v = words_of(values, "value")
+    if slope_in is None and slope_out is not None:
+        slope_in = slope_out
+    elif slope_out is None and slope_in is not None:
+        slope_out = slope_in
+    s_in, s_out = words_of(slope_in, "slope_in"), words_of(slope_out, "slope_out")
+    if codes is None:
+        code_arr = choose_codes(s_in, s_out)
+    else:
+        code_arr = np.asarray(codes)
+        if code_arr.shape != (n,) or not np.issubdtype(code_arr.dtype, np.integer) \
+                or np.any((code_arr < 0) | (code_arr > 3)):
+            raise _fail(label, f"codes must be {n} integers 0-3", "track_codes.packed")
+        code_arr = code_arr.astype(np.uint8)
+        _check_codes(label, code_arr, v, s_in, s_out)
+    offsets = np.concatenate(([0], np.cumsum(code_arr, dtype=np.int64)))
+    return frame_arr, code_arr, _key_words(code_arr, v, s_in, s_out), offsets

@@ -1,0 +1,253 @@
+"""Every fact of the MOTN byte layout, in one place.
+
+Sizes, bit masks, the channel slot order, the trailer length, the block-4
+code table, binary16 conversion, the record-kind rule and the geometry of a
+record's extent (one record in plain Python, many at once in numpy) live
+here and nowhere else; every other module imports them. Each fact is the one
+``motn.ksy`` states, and ``tests/test_layout.py`` holds this module against
+the spec (and the generated parser) so the two cannot drift apart.
+
+>>> record_kind(0x0000), record_kind(0x800D), record_kind(0xFFFF)
+('keyframed', 'sampled', 'prop')
+>>> SLOTS[3], hex(CHANNEL_BITS["rot", "x"])
+(('rot', 'x'), '0x20')
+>>> int(CODE_SUM[0b11100100])  # codes 3, 2, 1, 0: six block-5 words
+6
+"""
+from __future__ import annotations
+
+from typing import Final, Literal, Sequence
+
+import numpy as np
+
+# --- file header and tables ----------------------------------------------------------------------
+
+#: Size of the file header (``file_header``); the sequence table follows it in the retail file.
+HEADER_SIZE: Final = 0x20
+#: Size of a sequence-table entry (``entry``: record offset, extra-data offset).
+ENTRY_SIZE: Final = 8
+#: Size of a name pointer (``ofs_names`` entries are u4).
+NAME_POINTER_SIZE: Final = 4
+#: The low 12 bits of the header's attributes word hold the entry count plus one.
+ENTRY_COUNT_MASK: Final = 0xFFF
+#: The remaining attribute bits start here (``MotnFile.attributes_high``).
+ATTRIBUTES_HIGH_SHIFT: Final = 12
+#: Most entries the 12-bit count can hold (it stores the count plus one).
+MAX_ENTRIES: Final = ENTRY_COUNT_MASK - 1
+#: Length of the build stamp after the last record (``len_trailer``).
+TRAILER_LEN: Final = 32
+#: Size of the header's reserved bytes at 0x14 (``file_header.reserved``).
+HEADER_RESERVED_LEN: Final = 12
+#: Largest value of a u2 field (block offsets, words).
+U2_MAX: Final = 0xFFFF
+#: Largest value of a u4 field (file offsets, the file length).
+U4_MAX: Final = 0xFFFFFFFF
+
+# --- record header ---------------------------------------------------------------------------------
+
+RecordKind = Literal["keyframed", "sampled", "prop"]
+#: The record kinds, in the order of the ``record_kind`` enum.
+KINDS: Final[tuple[RecordKind, ...]] = ("keyframed", "sampled", "prop")
+#: Bits 0-14 of a record's frame word: the frame count.
+FRAME_COUNT_MASK: Final = 0x7FFF
+#: Bit 15 of the frame word: block 2 holds u2 key counts.
+WIDE_COUNTS_BIT: Final = 0x8000
+#: Most frames a record can have.
+MAX_FRAME_COUNT: Final = FRAME_COUNT_MASK
+#: Bits 0-14 of the rig word: the rig (skeleton) id.
+RIG_ID_MASK: Final = 0x7FFF
+#: Bit 15 of the rig word: the record is not keyframed.
+NOT_KEYFRAMED_BIT: Final = 0x8000
+#: The rig word of a prop record.
+PROP_RIG_WORD: Final = 0xFFFF
+#: Bytes of each kind's header, the 4-byte frame and rig words included.
+RECORD_HEADER: Final[dict[RecordKind, int]] = {"keyframed": 12, "sampled": 14, "prop": 12}
+#: A keyframed record's block 1 starts right after its 12-byte header.
+BLOCK1_OFS: Final = 12
+#: The smallest ``ofs_block2``: block 1 holds at least its 0 terminator.
+MIN_OFS_BLOCK2: Final = BLOCK1_OFS + 2
+#: Size of one prop node record (``prop_node``).
+PROP_NODE_SIZE: Final = 32
+#: Frame numbers (block 3) are u1 up to this frame count, u2 (2-byte aligned) above it.
+MAX_U1_FRAME_COUNT: Final = 255
+#: Key counts (block 2) are u1 up to this many intermediate keys, else the frame word's bit 15.
+MAX_U1_INNER_KEYS: Final = 0xFF
+
+
+def record_kind(rig_info: int) -> RecordKind:
+    """The record kind the rig word selects (``record.kind`` in motn.ksy)."""
+    if rig_info == PROP_RIG_WORD:
+        return "prop"
+    return "sampled" if rig_info & NOT_KEYFRAMED_BIT else "keyframed"
+
+
+def count_width(frame_word: int) -> int:
+    """Bytes per block-2 key count: 2 when bit 15 of the frame word is set, else 1."""
+    return 2 if frame_word & WIDE_COUNTS_BIT else 1
+
+
+def frame_width(frame_count: int) -> int:
+    """Bytes per block-3 frame number: 2 when ``frame_count > 255``, else 1."""
+    return 2 if frame_count > MAX_U1_FRAME_COUNT else 1
+
+
+# --- block 1: bones and channels --------------------------------------------------------------------
+
+Channel = Literal["pos", "rot"]
+Axis = Literal["x", "y", "z"]
+#: The ``channel_kind`` enum.
+CHANNELS: Final[tuple[Channel, ...]] = ("pos", "rot")
+#: The ``axis`` enum.
+AXES: Final[tuple[Axis, ...]] = ("x", "y", "z")
+#: Track order of a bone's channels (block-1 bits from the top): px py pz rx ry rz.
+SLOTS: Final[tuple[tuple[Channel, Axis], ...]] = tuple((c, a) for c in CHANNELS for a in AXES)
+#: Slot number (0..5) of each (channel, axis).
+SLOT_INDEX: Final[dict[tuple[Channel, Axis], int]] = {s: i for i, s in enumerate(SLOTS)}
+#: Slots from this one on are rotations.
+FIRST_ROTATION_SLOT: Final = 3
+#: Block-1 word: the bone id is the bits from here up.
+BONE_SHIFT: Final = 9
+#: Largest bone id (7 bits).
+MAX_BONE_ID: Final = 127
+#: Block-1 bit of each slot: pos x 0x100 down to rot z 0x08.
+CHANNEL_SHIFTS: Final = np.array([8, 7, 6, 5, 4, 3], dtype=np.uint16)
+#: Block-1 channel bit of each (channel, axis), in track order.
+CHANNEL_BITS: Final[dict[tuple[Channel, Axis], int]] = {
+    s: 1 << int(shift) for s, shift in zip(SLOTS, CHANNEL_SHIFTS)}
+#: The six channel bits of a block-1 word.
+CHANNEL_MASK: Final = sum(CHANNEL_BITS.values())
+#: Block-1 bits 0-2: reserved, must be 0.
+RESERVED_CHANNEL_BITS: Final = 0x7
+
+
+def block1_word(bone_id: int, slots: Sequence[tuple[Channel, Axis]]) -> int:
+    """The block-1 word of a bone animating ``slots``."""
+    word = bone_id << BONE_SHIFT
+    for s in slots:
+        word |= CHANNEL_BITS[s]
+    return word
+
+
+# --- block 4: key codes -------------------------------------------------------------------------------
+
+KeyCode = Literal[0, 1, 2, 3]
+#: Shifts of the four 2-bit codes of a block-4 byte, first key in the top bits.
+CODE_SHIFTS: Final = np.array([6, 4, 2, 0], dtype=np.uint8)
+#: Codes packed in one block-4 byte.
+CODES_PER_BYTE: Final = 4
+#: Sum of the four 2-bit codes of every byte value: the block-5 words a block-4 byte accounts for.
+CODE_SUM: Final = ((np.arange(256)[:, None] >> CODE_SHIFTS.astype(np.int64)) & 3).sum(axis=1) \
+    .astype(np.int64)
+
+
+def code_bytes(num_keys):  # int or int array
+    """Block-4 bytes of a track with ``num_keys`` keys: ``ceil(num_keys / 4)``."""
+    return (num_keys + CODES_PER_BYTE - 1) // CODES_PER_BYTE
+
+
+# --- block 5: binary16 words and units --------------------------------------------------------------
+
+#: binary16 exponent bits; all set means Inf or NaN.
+HALF_EXP_MASK: Final = 0x7C00
+#: Rotations are stored in revolutions.
+TWO_PI: Final = 2.0 * np.pi
+#: Slopes are per second at this frame rate.
+FPS: Final = 30.0
+RotationUnit = Literal["rad", "deg", "rev"]
+#: Rotation units: file unit (revolutions) -> this unit.
+ROTATION_UNITS: Final[dict[str, float]] = {"rad": TWO_PI, "deg": 360.0, "rev": 1.0}
+
+
+def rotation_scale(unit: str) -> float:
+    """Factor from revolutions (the file's rotation unit) to ``unit`` ("rad", "deg", "rev")."""
+    try:
+        return ROTATION_UNITS[unit]
+    except KeyError:
+        raise ValueError(f"unit must be one of {', '.join(ROTATION_UNITS)}, not {unit!r}") from None
+
+
+def half_to_float(words) -> np.ndarray:
+    """IEEE binary16 bits -> float64, exactly (subnormals included)."""
+    return np.asarray(words, dtype=np.uint16).view(np.float16).astype(np.float64)
+
+
+def float_to_half(values) -> np.ndarray:
+    """float64 -> IEEE binary16 bits (uint16), round-to-nearest-even; too large gives Inf."""
+    with np.errstate(over="ignore"):
+        return np.asarray(values, dtype=np.float64).astype(np.float16).view(np.uint16)
+
+
+def to_api_units(file_values: np.ndarray, is_rotation) -> np.ndarray:
+    """File units (metres, revolutions) -> API units (metres, radians)."""
+    return np.where(is_rotation, file_values * TWO_PI, file_values)
+
+
+# --- record extent -------------------------------------------------------------------------------------
+
+def keyframed_end(start, ofs_block5, code_sum):
+    """End of a keyframed record: block 5 holds ``code_sum`` u2 words (scalars or arrays)."""
+    return start + ofs_block5 + 2 * code_sum
+
+
+def sampled_end(start, frame_count, len_frame):
+    """End of a sampled record: its header, then one ``len_frame``-byte record per frame."""
+    return start + RECORD_HEADER["sampled"] + frame_count * len_frame
+
+
+def prop_nodes_end(start: int, num_nodes: int) -> int:
+    """End of a prop record's node records (its per-node arrays follow)."""
+    return start + RECORD_HEADER["prop"] + PROP_NODE_SIZE * num_nodes
+
+
+def ranges(starts, counts) -> np.ndarray:
+    """Concatenated ``arange(s, s + c)`` for every (s, c), vectorized."""
+    counts = np.asarray(counts, dtype=np.int64)
+    total = int(counts.sum())
+    if total == 0:
+        return np.zeros(0, dtype=np.int64)
+    seg_start = np.cumsum(counts) - counts
+    return np.arange(total, dtype=np.int64) + np.repeat(
+        np.asarray(starts, dtype=np.int64) - seg_start, counts)
+
+
+def record_extent(data: bytes, start: int) -> int | None:
+    """End of the record at ``start`` from its header (and block 4) alone, or None when
+    unknown: a keyframed header whose block offsets are out of order or past the file, a
+    sampled record past the file, and every prop record (its extent needs the node arrays).
+
+    >>> import struct
+    >>> record_extent(struct.pack("<6H", 3, 0x8000, 4, 0, 0, 0) + bytes(14), 0)  # sampled
+    26
+    """
+    ends = record_extents(data, [start])[2]
+    return ends[0]
+
+
+def record_extents(data: bytes, starts: Sequence[int]
+                   ) -> tuple[list[int], list[int], list[int | None]]:
+    """:func:`record_extent` for many records at once (each start with 4 header bytes in
+    ``data``), vectorized; also returns their frame words and rig words."""
+    n = len(data)
+    if len(starts) == 0:
+        return [], [], []
+    u8 = np.frombuffer(data, np.uint8)
+    s = np.asarray(starts, dtype=np.int64)
+    full = s + RECORD_HEADER["keyframed"] <= n
+    hb = u8[np.minimum(s[:, None] + np.arange(12), n - 1)].astype(np.int64)
+    h = hb[:, 0::2] | (hb[:, 1::2] << 8)
+    fi, ri, b2, b3, b4, b5 = h.T
+    keyframed = (ri & NOT_KEYFRAMED_BIT) == 0
+    ok = full & keyframed & (MIN_OFS_BLOCK2 <= b2) & (b2 <= b3) & (b3 <= b4) & (b4 <= b5) \
+        & (s + b5 <= n)
+    len4 = np.where(ok, b5 - b4, 0)
+    sums = np.zeros(len(s), dtype=np.int64)  # block-4 code sum = block-5 words
+    has = len4 > 0
+    if has.any():
+        codes = CODE_SUM[u8[ranges((s + b4)[has], len4[has])]]
+        seg_start = np.cumsum(len4[has]) - len4[has]
+        sums[has] = np.add.reduceat(codes, seg_start)
+    kf_end = keyframed_end(s, b5, sums)
+    sampled = ~keyframed & (ri != PROP_RIG_WORD) & full
+    sp_end = sampled_end(s, fi & FRAME_COUNT_MASK, b2)  # b2 is the frame size in a sampled record
+    ends = np.where(ok, kf_end, np.where(sampled & (sp_end <= n), sp_end, -1)).tolist()
+    return fi.tolist(), ri.tolist(), [None if e < 0 else e for e in ends]
