@@ -215,4 +215,4 @@ def test_writing_does_not_depend_on_what_was_touched_first():
     assert out != data and len(out) == len(data)
     again = motn_kaitai.load(out)
     assert again["A"].tracks[0].words[0] == 9
-    assert again["B"].record.source == motn_kaitai.load(data)["B"].record.source
+    assert again["B"].record.original == motn_kaitai.load(data)["B"].record.original
