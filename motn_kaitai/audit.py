@@ -20,7 +20,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+from kaitaistruct import KaitaiStruct
+
 from .errors import MotnError
+from .layout import ENTRY_SIZE, HEADER_SIZE, TRAILER_LEN
 from .spec import Motn, parse, parse_record, wrap_kaitai_error
 
 __all__ = ["audit", "AuditReport", "Claim", "Damage", "main"]
@@ -237,12 +240,20 @@ def _safe_on_item(on_item: Callable[[int, int, Any, bool], None], pos: int, end:
         return False
 
 
-def _parse_extra_block(root: Motn, ofs: int) -> tuple[Any, int]:
+def _parse_extra_block(root: Motn, ofs: int, next_block: int) -> tuple[Any, int]:
+    """Parse the extra block at ``ofs``; ``next_block`` is the spec's ``ofs_next_block``
+    (the smallest entry ``ofs_extra`` above ``ofs``, or the name table), given by the
+    caller: the spec finds it by scanning the whole sequence table, once per block with
+    a tail, which is quadratic in a file of many such blocks."""
     io = root._io
     saved = io.pos()
     try:
         io.seek(ofs)
-        block = Motn.ExtraBlock(ofs, io, root, root)
+        block = Motn.ExtraBlock.__new__(Motn.ExtraBlock)
+        KaitaiStruct.__init__(block, io)
+        block._parent, block._root, block.ofs_block = root, root, ofs
+        block._m_ofs_next_block = next_block
+        block._read()
         return block, block.ofs_end
     except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
         err = wrap_kaitai_error(exc)
@@ -281,8 +292,12 @@ def _extra_region(root: Motn, b: _Builder, report: AuditReport) -> None:
         if not referenced:
             report.orphan_blocks.append(pos)
 
-    _walk(start, h.ofs_name_table, refs, lambda pos: _parse_extra_block(root, pos), on_block,
-          "extra block", b)
+    def next_block(pos: int) -> int:
+        i = bisect.bisect_right(refs, pos)
+        return refs[i] if i < len(refs) else h.ofs_name_table
+
+    _walk(start, h.ofs_name_table, refs,
+          lambda pos: _parse_extra_block(root, pos, next_block(pos)), on_block, "extra block", b)
 
 
 def _names(root: Motn, b: _Builder) -> None:
@@ -424,12 +439,13 @@ def audit(data: bytes) -> AuditReport:
         return report
     report.data_base = h.ofs_data
     b.claim(0, 0x14, "header", "file header")
-    b.padding(0x14, 0x20, "header padding", "file header")
-    b.claim(h.ofs_sequence_table, h.ofs_sequence_table + 8 * n, "sequence table", "sequence table")
+    b.padding(0x14, HEADER_SIZE, "header padding", "file header")
+    b.claim(h.ofs_sequence_table, h.ofs_sequence_table + ENTRY_SIZE * n, "sequence table",
+            "sequence table")
     b.count("sequence table", n)
     _extra_region(root, b, report)
     _names(root, b)
-    trailer_start = len(data) - Motn.len_trailer.fget(root) if len(data) >= 32 + h.ofs_data else len(data)
+    trailer_start = len(data) - TRAILER_LEN if len(data) >= TRAILER_LEN + h.ofs_data else len(data)
     _data_section(root, b, report, trailer_start)
     if trailer_start < len(data):
         stamp = data[trailer_start:]
@@ -446,16 +462,14 @@ def audit(data: bytes) -> AuditReport:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``motn audit [FILE]``: print the coverage report; 0 if ok, 1 if not, 2 on error."""
+    """``motn audit FILE``: print the coverage report; 0 if ok, 1 if not, 2 on error."""
     import argparse
 
-    from .corpus import real_file_path
-
     parser = argparse.ArgumentParser(prog="motn audit", description=__doc__.split("\n\n")[0])
-    parser.add_argument("file", nargs="?", help="MOTN file (default: the real motion.bin)")
+    parser.add_argument("file", help="MOTN file")
     parser.add_argument("--json", action="store_true", help="print the report as JSON")
     args = parser.parse_args(argv)
-    path = Path(args.file) if args.file else real_file_path()
+    path = Path(args.file)
     try:
         data = path.read_bytes()
     except OSError as exc:

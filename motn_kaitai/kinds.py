@@ -10,9 +10,9 @@ evidence behind them is in docs/SEMANTICS.md.
     prop = decode_prop(record.raw)
     prop.nodes[1].rotations      # (frames + 1, 3) radians
 
-Both views offer ``tracks``: :class:`FrameTrack` objects, one key per frame,
-with the attributes of a keyframed :class:`~motn_kaitai.model.Track` (so the
-exports treat every kind alike), and ``set_values`` to change the data.
+Both views offer ``channels()`` (what ``Record.tracks`` turns into
+:class:`motn_kaitai.model.FrameTrack` objects, one key per frame, so the
+exports treat every kind alike) and ``set_values`` to change the data.
 
 Units: int16 angles are 16-bit turns (0x10000 = 360 degrees); binary16 words
 are floats (scales as factors, positions in metres). Like keyframed tracks,
@@ -36,13 +36,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .checks import record_kind
 from .errors import MotnError
-from .model import Track, rotation_scale
+from .layout import half_to_float, record_kind, rotation_scale
 
-__all__ = ["SampledRecord", "PropNode", "PropRecord", "FrameTrack", "Column", "decode_sampled",
+__all__ = ["SampledRecord", "PropNode", "PropRecord", "Channel", "Column", "decode_sampled",
            "decode_prop", "decode_kind", "encode_sampled", "encode_prop", "encode_kind",
-           "sampled_columns", "prop_extent", "angle_words", "half_words", "ANGLE_TO_RADIANS", "HINGE_BONES",
+           "sampled_columns", "angle_words", "half_words", "decode_words",
+           "ANGLE_TO_RADIANS", "HINGE_BONES",
            "MASK_BONES"]
 
 #: Radians per unit of a 16-bit angle (0x10000 = 360 degrees).
@@ -58,7 +58,7 @@ ENCODINGS = ("angle16", "binary16")
 
 def _half(words) -> np.ndarray:
     """binary16 bit patterns (any int sequence) as float64 values."""
-    return np.asarray(words, dtype="<u2").view("<f2").astype(np.float64)
+    return half_to_float(words)
 
 
 def half_words(values) -> np.ndarray:
@@ -85,65 +85,40 @@ def _check_unit(unit: str) -> float:
     return rotation_scale(unit) / (2.0 * math.pi)  # radians -> unit
 
 
-@dataclass(eq=False, repr=False)
-class FrameTrack(Track):
-    """One channel of a sampled or prop record: one key per frame, no slopes.
+def decode_words(words, encoding: str, unit: str = "rad") -> np.ndarray:
+    """Per-frame words as values: ``"angle16"`` int16 angles in ``unit`` ("rad", "deg",
+    "rev"), ``"binary16"`` floats as they are (metres, scale factors)."""
+    factor = rotation_scale(unit)
+    if encoding == "angle16":
+        return np.asarray(words, dtype=np.uint16).view(np.int16).astype(np.float64) * (factor / 65536.0)
+    return _half(words)
 
-    It has a keyframed :class:`~motn_kaitai.model.Track`'s attributes, read
-    as follows: ``frames`` is 0, 1, 2, ...; ``flags`` is 1 for every key (one
-    stored word, the value); ``words`` holds one 16-bit word per key, an
-    int16 angle (``encoding="angle16"``, 0x10000 = 360 degrees) or a binary16
-    float (``"binary16"``); slopes are 0. A constant channel of a prop node
-    repeats its one stored word.
 
-    Extra attributes:
+@dataclass(eq=False)
+class Channel:
+    """One per-frame channel of a sampled or prop record (what a
+    :class:`motn_kaitai.model.FrameTrack` is made of).
+
+    Attributes:
+        bone_id:    the bone (sampled), or -1 (prop: see ``node_index``).
+        channel:    ``"pos"``, ``"rot"`` or (prop) ``"scale"``.
+        axis:       ``"x"``, ``"y"`` or ``"z"`` (``"x"`` by convention for a hinge).
+        words:      uint16 array, one word per sample (for a sampled record a view of
+                    the record's words: writing into it changes the record).
         encoding:   ``"angle16"`` or ``"binary16"``.
-        hinge:      a sampled hinge bone (7, 14, 28, 34): one angle whose axis
-                    the file does not decide; ``axis`` is ``"x"`` by convention.
-        node_index: for prop records, the node's index in the record (then
-                    ``bone_id`` is -1: prop nodes are not skeleton bones);
-                    None for sampled records.
-        constant:   the channel is one stored constant, not a per-frame array.
+        hinge:      a sampled hinge bone's one angle (axis not decided by the file).
+        node_index: the prop node, or None.
+        constant:   a prop channel stored as one constant (its word repeated here).
     """
 
-    encoding: str = "angle16"
+    bone_id: int
+    channel: str
+    axis: str
+    words: np.ndarray
+    encoding: str
     hinge: bool = False
     node_index: int | None = None
     constant: bool = False
-
-    @property
-    def bone_name(self) -> str | None:
-        if self.node_index is not None:
-            return None
-        return super().bone_name
-
-    def values_in(self, unit: str = "rad") -> np.ndarray:
-        """Per-key values: rotations in ``unit`` ("rad", "deg", "rev"), positions in
-        metres, scales as factors."""
-        factor = rotation_scale(unit)
-        if self.encoding == "angle16":
-            return np.asarray(self.words, dtype=np.uint16).view(np.int16).astype(np.float64) \
-                * (factor / 65536.0)
-        return _half(self.words)
-
-    def slopes_in(self, unit: str = "rad") -> tuple[np.ndarray, np.ndarray]:
-        """Zero slopes (a sampled channel has none)."""
-        rotation_scale(unit)
-        n = len(self.frames)
-        return np.zeros(n), np.zeros(n)
-
-    def __repr__(self) -> str:
-        who = f"node={self.node_index}" if self.node_index is not None else f"bone_id={self.bone_id}"
-        return (f"FrameTrack({who}, channel={self.channel!r}, axis={self.axis!r}"
-                f"{', hinge' if self.hinge else ''}, keys={self.num_keys})")
-
-
-def _frame_track(bone_id: int, channel: str, axis: str, words: np.ndarray, encoding: str, rig: int,
-                 **extra) -> FrameTrack:
-    n = len(words)
-    return FrameTrack(bone_id, channel, axis, np.arange(n, dtype=np.int64),
-                      np.ones(n, dtype=np.uint8), words, np.arange(n + 1, dtype=np.int64), rig,
-                      encoding=encoding, **extra)
 
 
 # --- sampled --------------------------------------------------------------------------------------
@@ -191,6 +166,7 @@ class SampledRecord:
                      :meth:`set_values`) and the writer writes the change.
         trailing:    bytes after the record's frames in the given raw bytes (kept so
                      writing is exact; empty for every record of the retail file).
+        frame_info_high: bit 15 of the frame word (never set in the retail file; kept).
     """
 
     frame_count: int
@@ -199,6 +175,7 @@ class SampledRecord:
     unknown_0c: int
     words: np.ndarray
     trailing: bytes = b""
+    frame_info_high: int = 0
 
     @property
     def columns(self) -> list[Column]:
@@ -224,12 +201,11 @@ class SampledRecord:
         """(frame_count, 3) root x, y, z in metres (y is about the hip height)."""
         return _half(self.words[:, :3])
 
-    @property
-    def tracks(self) -> list[FrameTrack]:
-        """One track per column, in frame order (root px, py, pz, rx, ry, rz, then the
-        masked bones); each track's ``words`` is a view of :attr:`words`."""
-        return [_frame_track(c.bone_id, c.channel, c.axis, self.words[:, j], c.encoding, self.rig,
-                             hinge=c.hinge) for j, c in enumerate(self.columns)]
+    def channels(self) -> list[Channel]:
+        """One channel per column, in frame order (root px, py, pz, rx, ry, rz, then the
+        masked bones); each channel's ``words`` is a view of :attr:`words`."""
+        return [Channel(c.bone_id, c.channel, c.axis, self.words[:, j], c.encoding, hinge=c.hinge)
+                for j, c in enumerate(self.columns)]
 
     def values(self, unit: str = "rad") -> np.ndarray:
         """(n_columns, frame_count) float array: positions in metres, angles in ``unit``."""
@@ -292,7 +268,7 @@ def decode_sampled(raw: bytes, frame_count: int | None = None, *, base: int = 0)
     words = np.frombuffer(raw, dtype="<u2", count=fc * n_cols, offset=0x0E) \
         .astype(np.uint16).reshape(fc, n_cols)
     return SampledRecord(frame_count=fc, rig=ri & 0x7FFF, mask=mask, unknown_0c=w0c,
-                         words=words, trailing=raw[end:])
+                         words=words, trailing=raw[end:], frame_info_high=fi & 0x8000)
 
 
 def encode_sampled(view: SampledRecord) -> bytes:
@@ -302,11 +278,11 @@ def encode_sampled(view: SampledRecord) -> bytes:
     if words.ndim != 2 or words.shape != (view.frame_count, n_cols):
         raise MotnError(f"words must be ({view.frame_count}, {n_cols}) for mask "
                         f"0x{view.mask:012x}, got {words.shape}", field="sampled_body.frames")
-    if not 0 <= view.mask < 1 << MASK_BONES or not 1 <= view.frame_count <= 0x7FFF:
+    if not 0 <= view.mask < 1 << MASK_BONES or not 0 <= view.frame_count <= 0x7FFF:
         raise MotnError("mask or frame count out of range", field="sampled_body.mask_bones_0_31")
     if 2 * n_cols > 0xFFFF:
         raise MotnError("frame too long", field="sampled_body.len_frame")
-    head = struct.pack("<3HI2H", view.frame_count, 0x8000 | view.rig, 2 * n_cols,
+    head = struct.pack("<3HI2H", view.frame_count | view.frame_info_high, 0x8000 | view.rig, 2 * n_cols,
                        view.mask & 0xFFFFFFFF, view.mask >> 32, view.unknown_0c)
     return head + words.astype("<u2").tobytes() + bytes(view.trailing)
 
@@ -404,6 +380,7 @@ class PropRecord:
         unknown_0a:  the word at 0x0A (0 in the retail file).
         nodes:       the nodes in file order.
         trailing:    bytes after the record's arrays in the given raw bytes.
+        frame_info_high: bit 15 of the frame word (never set in the retail file; kept).
     """
 
     frame_count: int
@@ -412,6 +389,7 @@ class PropRecord:
     unknown_06: int = 0
     unknown_0a: int = 0
     trailing: bytes = b""
+    frame_info_high: int = 0
 
     @property
     def num_samples(self) -> int:
@@ -426,27 +404,26 @@ class PropRecord:
             n += sum(2 * self.num_samples for a in node.angle_array_words if a is not None)
         return n
 
-    @property
-    def tracks(self) -> list[FrameTrack]:
-        """Per node, 9 tracks: pos x/y/z (constants, binary16 metres), rot x/y/z
-        (int16 angles), scale x/y/z (binary16 factors); ``num_samples`` keys each
+    def channels(self) -> list[Channel]:
+        """Per node, 9 channels: pos x/y/z (constants, binary16 metres), rot x/y/z
+        (int16 angles), scale x/y/z (binary16 factors); ``num_samples`` words each
         (frames 0 .. frame_count). ``node_index`` names the node; ``bone_id`` is -1."""
         out = []
         for i, node in enumerate(self.nodes):
             for channel in PROP_CHANNELS:
                 for a in range(3):
                     words, const = node.channel_words(channel, a)
-                    out.append(_frame_track(-1, channel, "xyz"[a], words,
-                                            "angle16" if channel == "rot" else "binary16", 0x7FFF,
-                                            node_index=i, constant=const))
+                    out.append(Channel(-1, channel, "xyz"[a], words,
+                                       "angle16" if channel == "rot" else "binary16",
+                                       node_index=i, constant=const))
         return out
 
     def values(self, unit: str = "rad") -> np.ndarray:
-        """(9 * n_nodes, num_samples) float array in track order (see :attr:`tracks`)."""
-        tracks = self.tracks
-        if not tracks:
+        """(9 * n_nodes, num_samples) float array in channel order (see :meth:`channels`)."""
+        chans = self.channels()
+        if not chans:
             return np.zeros((0, self.num_samples))
-        return np.stack([t.values_in(unit) for t in tracks])
+        return np.stack([decode_words(c.words, c.encoding, unit) for c in chans])
 
     def set_values(self, node: int, channel: str, axis: str, values, unit: str = "rad") -> None:
         """Set one channel of node ``node`` to ``values`` (``num_samples`` of them):
@@ -543,31 +520,15 @@ def decode_prop(raw: bytes, frame_count: int | None = None, *, base: int = 0) ->
             angle_array_words=arrays,
             position_words=np.array(w[11:16:2], dtype=np.uint16), num_samples=ns))
     return PropRecord(frame_count=fc, unknown_04=u04, nodes=nodes, unknown_06=u06, unknown_0a=u0a,
-                      trailing=raw[pos:])
-
-
-def prop_extent(data: bytes, ofs: int) -> int | None:
-    """End of the prop record at ``ofs`` by the size formula (node records, then the
-    arrays they name), or None when its header or node records do not fit in ``data``."""
-    if ofs + 12 > len(data):
-        return None
-    fc, _, _, _, n_nodes, _ = struct.unpack_from("<6H", data, ofs)
-    ns = (fc & 0x7FFF) + 1
-    end = ofs + 12 + 32 * n_nodes
-    if end > len(data):
-        return None
-    nodes = np.frombuffer(data, dtype="<u2", count=16 * n_nodes, offset=ofs + 12).reshape(-1, 16)
-    end += int(np.count_nonzero(nodes[:, 0])) * 6 * ns
-    end += int(np.count_nonzero(nodes[:, 4:10:2])) * 2 * ns
-    return end if end <= len(data) else None
+                      trailing=raw[pos:], frame_info_high=fi & 0x8000)
 
 
 def encode_prop(view: PropRecord) -> bytes:
     """The bytes of a prop record (the inverse of :func:`decode_prop`): node records,
     then each node's arrays in node order (scales, then x, y, z angles)."""
     ns = view.num_samples
-    if not 1 <= view.frame_count <= 0x7FFF:
-        raise MotnError(f"frame count {view.frame_count} is outside 1..32767", field="record.frame_info")
+    if not 0 <= view.frame_count <= 0x7FFF:
+        raise MotnError(f"frame count {view.frame_count} is outside 0..32767", field="record.frame_info")
     pos = 12 + 32 * len(view.nodes)
     heads, arrays = [], []
     for k, node in enumerate(view.nodes):
@@ -597,7 +558,8 @@ def encode_prop(view: PropRecord) -> bytes:
             raise MotnError("prop arrays past offset 0xffff cannot be addressed",
                             field="prop_node.ofs_scales")
         heads.append(struct.pack("<16H", *fields))
-    head = struct.pack("<6H", view.frame_count, 0xFFFF, view.unknown_04, view.unknown_06,
+    head = struct.pack("<6H", view.frame_count | view.frame_info_high, 0xFFFF, view.unknown_04,
+                       view.unknown_06,
                        len(view.nodes), view.unknown_0a)
     return head + b"".join(heads) + b"".join(arrays) + bytes(view.trailing)
 

@@ -658,15 +658,25 @@ def test_damaged_entry_sharing_a_good_record(tmp_path):
     assert [line.split()[5] for line in r.stdout.splitlines()] == ["2", "error", "1"]
 
 
-def test_sample_and_plot_refuse_what_they_cannot_draw(tmp_path):
+def test_sample_and_plot_draw_sampled_and_prop_records(tmp_path):
     from motn_kaitai import load, sample_path
     f = load(sample_path())
-    sampled = next(s.name for s in f.sequences if s.kind == "sampled")
-    assert_one_line_error(motn("sample", sampled), "sampled record", "motn dump")
+    sampled = next(s for s in f.sequences if s.kind == "sampled")
+    r = motn("sample", sampled.name, "--csv")
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.reader(io.StringIO(r.stdout)))
+    assert len(rows) == 1 + sampled.frame_count and len(rows[0]) == 1 + len(sampled.tracks)
+    assert float(rows[1][1 + 1]) == pytest.approx(sampled.sample()[1, 0], abs=1e-5)  # root py, metres
+    prop = next(s for s in f.sequences if s.kind == "prop")
+    header = next(csv.reader(io.StringIO(motn("sample", prop.name, "--csv").stdout)))
+    assert header[1] == "node0.pos.x"
     pytest.importorskip("matplotlib")
-    prop = next(s.name for s in f.sequences if s.kind == "prop")
+    for seq in (sampled, prop):
+        out = tmp_path / f"{seq.name}.png"
+        r = motn("plot", seq.name, "-o", out)
+        assert r.returncode == 0, r.stderr
+        assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     out = tmp_path / "x.png"
-    assert_one_line_error(motn("plot", prop, "-o", out), "prop record")
     empty = next(s.name for s in f.sequences if s.kind == "keyframed" and not s.tracks)
     assert_one_line_error(motn("plot", empty, "-o", out), "no tracks to plot")
     assert not out.exists()

@@ -12,6 +12,7 @@ from motn_kaitai import MotnError, spec
 from motn_kaitai.audit import audit, main as audit_main
 from motn_kaitai.kinds import (ANGLE_TO_RADIANS, decode_kind, decode_prop, decode_sampled, encode_kind,
                                sampled_columns)
+from motn_kaitai.model import frame_tracks
 from motn_kaitai.spec import Motn
 
 from motn_struct import keyframed_record, motn_file
@@ -249,7 +250,7 @@ def test_sampled_record_decodes_struct_built():
     assert deg[3:6, 0].tolist() == [90.0, 0.0, -90.0] and deg[9].tolist() == [45.0, -45.0]
     assert deg[6:9, 1].tolist() == pytest.approx([a * 360 / 65536 for a in (4, 5, 6)])
     assert v.values("rev")[9].tolist() == [0.125, -0.125]
-    tracks = v.tracks
+    tracks = frame_tracks(v)
     assert len(tracks) == 10 and tracks[9].hinge and tracks[9].bone_id == 7
     assert tracks[6].values_in("deg").tolist() == pytest.approx([1 * 360 / 65536, 4 * 360 / 65536])
     assert tracks[0].encoding == "binary16" and tracks[0].values.tolist() == [0.5, 0.0]
@@ -300,7 +301,7 @@ def test_prop_record_decodes_struct_built():
     assert d["kind"] == "prop" and d["nodes"][0]["animated_axes"] == ["y"]
     assert d["nodes"][0]["has_scale_array"] and not d["nodes"][1]["has_scale_array"]
     # Tracks: per node pos, rot, scale x/y/z, one key per sample (frames 0..fc).
-    tracks = v.tracks
+    tracks = frame_tracks(v)
     assert len(tracks) == 18 and {t.node_index for t in tracks} == {0, 1}
     assert all(t.bone_id == -1 and t.bone_name is None and t.num_keys == fc + 1 for t in tracks)
     assert [(t.channel, t.axis) for t in tracks[:9]] == [(c, a) for c in ("pos", "rot", "scale")

@@ -234,11 +234,24 @@ def test_raw_records_must_agree_with_the_model():
         encode_record(Record("prop", 2, rig_info=0xFFFF))
 
 
-def test_damaged_record_is_written_from_raw():
-    def decoder(record):
+class _FailingSource:
+    """A KeySource (model.KeySource) whose keys do not decode."""
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.span = (0, len(data))
+
+    def key_table(self):
         raise MotnError("block 3 overruns", field="keyframed_body.check_block3_end")
+
+    def raw(self) -> bytes:
+        return self.data
+
+
+def test_damaged_record_is_written_from_raw():
     raw = struct.pack("<6H", 4, 0, 14, 15, 16, 16) + b"\xab\xcd"
-    rec = Record("keyframed", 4, raw=raw, decoder=decoder)
+
+    rec = Record("keyframed", 4, raw=raw, source=_FailingSource(raw))
     assert encode_record(rec) == raw and rec.error is not None
     # a damaged record's header fields are not checked: its raw bytes are what is written
     broken = Record("keyframed", 0, raw=b"\xff\xff", error=MotnError("unreadable"))
@@ -365,6 +378,25 @@ def test_rebuild_of_the_real_file_is_byte_identical(real_path, real_bytes, tmp_p
     out = tmp_path / "rebuilt.bin"
     assert rebuild(real_path, out) == real_bytes
     assert out.read_bytes() == real_bytes
+
+
+def test_the_real_file_is_laid_out_again_from_the_loaded_tracks(real_bytes):
+    # A loaded, unedited model is written back as its file's bytes; the layout rules
+    # still reproduce every record and the whole file from the decoded tracks alone.
+    from motn_kaitai import load
+    from motn_kaitai.writer import encode_model
+    model = load(real_bytes)
+    for rec in model.records:
+        if rec.kind == "keyframed":
+            assert encode_model(rec, strict=True) == rec.original
+    model.trailer = bytes(model.trailer)  # an equal trailer is no edit
+    assert model.unchanged_original() is real_bytes
+    model.sequences[0].record.tracks[0].words[-1] ^= 0  # touched, not changed
+    assert to_bytes(model) == real_bytes
+    model._origin = None  # forget the file: lay everything out from the model
+    for rec in model.records:
+        rec._origin = None
+    assert to_bytes(model) == real_bytes
 
 
 def test_rebuild_keeps_what_strict_mode_would_refuse(tmp_path):
