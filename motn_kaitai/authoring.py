@@ -97,8 +97,7 @@ def track_from_values(bone_id: int, channel: str, axis: str, frames, values, slo
     """
     label = f"track (bone {bone_id} {channel}.{axis})"
     if (channel, axis) not in _SLOT:
-        raise MotnError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'",
-                        field="channel_set.raw")
+        raise ValueError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'")
     if not isinstance(bone_id, (int, np.integer)) or not 0 <= bone_id <= 127:
         raise _fail(label, f"bone id {bone_id!r} is outside 0..127", "channel_set.bone_id")
     frame_arr = np.asarray(frames)

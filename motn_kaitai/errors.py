@@ -1,4 +1,11 @@
-"""The one error type for malformed MOTN input."""
+"""The one error type for malformed MOTN data.
+
+:class:`MotnError` means the bytes of a file (or a model about to be written)
+are not a valid MOTN file, and names where. Misusing the API is a different
+thing and raises the usual Python errors: ``TypeError`` for an argument of the
+wrong type, ``ValueError`` for a wrong option or a sequence of the wrong kind,
+``KeyError`` for a name that is not there.
+"""
 from __future__ import annotations
 
 

@@ -12,21 +12,28 @@ import csv
 import io
 import json
 import math
+import re
 from typing import Any, Iterable
 
 import numpy as np
 
 from .errors import MotnError
-from .model import MotnFile, Sequence, Track
+from .model import MotnFile, Sequence, Track, rotation_scale
 
-__all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
-           "DUMP_FORMAT_VERSION"]
+__all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
+           "CSV_COLUMNS", "DUMP_FORMAT_VERSION"]
 
 #: Bumped only if the JSON layout changes incompatibly (it is documented as stable).
 DUMP_FORMAT_VERSION = 1
 
 CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", "axis",
-               "key", "frame", "flags", "words", "value", "slope_in", "slope_out")
+               "key", "frame", "flags", "words", "value", "slope_in", "slope_out", "unit")
+
+
+def value_unit(channel: str, unit: str = "rad") -> str:
+    """The unit of a channel's values: ``"m"`` for positions, ``unit`` for rotations
+    (slopes are that unit per second)."""
+    return unit if channel == "rot" else "m"
 
 
 def select(motn_file: MotnFile, names: Iterable[str | int] | None = None) -> list[Sequence]:
@@ -43,15 +50,32 @@ def select(motn_file: MotnFile, names: Iterable[str | int] | None = None) -> lis
 
 def lookup(motn_file: MotnFile, key: str | int) -> Sequence:
     """One sequence by name, or by table index (an int or a string of digits
-    that is not itself a name)."""
-    if isinstance(key, int) or (isinstance(key, str) and key.isdigit()
-                                and key not in motn_file.names):
-        i = int(key)
-        if not 0 <= i < len(motn_file.sequences):
-            raise KeyError(f"no sequence #{i}; the file has {len(motn_file.sequences)} "
-                           f"(0..{len(motn_file.sequences) - 1})")
+    that is not itself a name; negative indexes count from the end, as in Python)."""
+    if isinstance(key, bool) or not isinstance(key, (int, str)):
+        raise TypeError(f"a sequence is named by a name or an index, not {type(key).__name__}")
+    if isinstance(key, int) or (re.fullmatch(r"-?[0-9]+", key) and key not in motn_file.names):
+        i, n = int(key), len(motn_file.sequences)
+        if not -n <= i < n:
+            raise KeyError(f"no sequence #{i}; the file has {n}"
+                           + (f" (0..{n - 1}, or -{n}..-1 from the end)" if n else ""))
         return motn_file.sequences[i]
     return motn_file[key]
+
+
+#: The record kinds each export layout can hold. A sequence of another kind is
+#: left out of that layout, and :func:`unrepresentable` says so.
+LAYOUT_KINDS = {"json": ("keyframed", "sampled", "prop"), "csv": ("keyframed",),
+                "dashgl": ("keyframed",)}
+
+
+def unrepresentable(sequences: Iterable[Sequence], layout: str) -> list[str]:
+    """One message per sequence that ``layout`` ("json", "csv" or "dashgl") cannot
+    hold, so that a caller never drops one silently."""
+    if layout not in LAYOUT_KINDS:
+        raise ValueError(f"layout must be one of {', '.join(LAYOUT_KINDS)}, not {layout!r}")
+    kinds = LAYOUT_KINDS[layout]
+    return [f"sequence {s.name!r}: a {s.kind} record has no {layout} form; it is left out "
+            f"(the JSON dump holds it)" for s in sequences if s.kind not in kinds]
 
 
 def _num(x: Any) -> float | None:
@@ -72,29 +96,29 @@ def _floats(a: np.ndarray) -> list[float | None]:
     return [_num(x) for x in values]
 
 
-def _keyframes(track: Track) -> list[dict[str, Any]]:
+def _keyframes(track: Track, unit: str = "rad") -> list[dict[str, Any]]:
     # plain lists first: a per-element numpy access is ten times slower
     frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
     words, ofs = np.asarray(track.words).tolist(), np.asarray(track.word_offsets).tolist()
-    values = _floats(track.values)
-    slope_in, slope_out = track.slopes_in()  # both at once (same as .slope_in, .slope_out)
+    values = _floats(track.values_in(unit))
+    slope_in, slope_out = track.slopes_in(unit)  # both at once (same as .slope_in, .slope_out)
     s_in, s_out = _floats(slope_in), _floats(slope_out)
     return [{"frame": frames[j], "flags": flags[j], "words": words[ofs[j]:ofs[j + 1]],
              "value": values[j], "slope_in": s_in[j], "slope_out": s_out[j]}
             for j in range(len(frames))]
 
 
-def _track_dict(track: Track) -> dict[str, Any]:
+def _track_dict(track: Track, unit: str = "rad") -> dict[str, Any]:
     return {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
-            "channel": track.channel, "axis": track.axis, "keyframes": _keyframes(track)}
+            "channel": track.channel, "axis": track.axis, "keyframes": _keyframes(track, unit)}
 
 
-def _dashgl_track(track: Track) -> dict[str, Any]:
+def _dashgl_track(track: Track, unit: str = "rad") -> dict[str, Any]:
     # DashGL's layout: "easing" holds the stored slope halfwords as plain half
     # floats (one for code 2, in and out for code 3, none otherwise) and a
     # key without data has value 0. Values are in the library's units.
     frames = []
-    values = track.values
+    values = track.values_in(unit)
     for j in range(track.num_keys):
         stored = _halves(track.key_words(j))
         frames.append({"frame": int(track.frames[j]),
@@ -110,7 +134,8 @@ def sequence_header(seq: Sequence) -> dict[str, Any]:
             "frame_count": seq.frame_count, "data_ofs": seq.data_ofs}
 
 
-def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[str, Any]:
+def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None, unit: str = "rad"
+                  ) -> dict[str, Any]:
     """One entry of ``dump_dict(...)["sequences"]``; a damaged sequence gets
     ``"error"`` (the MotnError message) instead of ``"tracks"``. ``cache``
     (by record id) lets entries that share a record share the work."""
@@ -121,7 +146,7 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[s
         if cache is not None and key in cache:
             out["tracks"] = cache[key]
         else:
-            out["tracks"] = [_track_dict(t) for t in tracks]
+            out["tracks"] = [_track_dict(t, unit) for t in tracks]
             if cache is not None:
                 cache[key] = out["tracks"]
         view = seq.sampled if seq.kind == "sampled" else seq.prop if seq.kind == "prop" else None
@@ -132,30 +157,32 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[s
     return out
 
 
-def dashgl_sequence(seq: Sequence) -> list[dict[str, Any]] | dict[str, str]:
+def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | dict[str, str]:
     """One sequence in DashGL's layout: a list of ``{boneId, type, axis, frames}``,
     or ``{"error": ...}`` when it is damaged."""
     try:
-        return [_dashgl_track(t) for t in seq.tracks]
+        return [_dashgl_track(t, unit) for t in seq.tracks]
     except MotnError as exc:
         return {"error": str(exc.with_context(sequence=seq.name))}
 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
-              dashgl: bool = False, sequences: Iterable[Sequence] | None = None
-              ) -> dict[str, Any]:
+              dashgl: bool = False, sequences: Iterable[Sequence] | None = None,
+              unit: str = "rad") -> dict[str, Any]:
     """The JSON document of ``motn dump`` as a dict (see docs/DUMP-JSON.md).
 
     ``names`` picks sequences by name or index (all when None). With
     ``dashgl=True`` the result maps each sequence name to its DashGL-layout
     track list instead. ``sequences`` may pass the Sequence objects directly
-    (e.g. wrapped in a progress bar); it overrides ``names``.
+    (e.g. wrapped in a progress bar); it overrides ``names``. ``unit`` is the
+    rotation unit of values and slopes ("rad", "deg" or "rev"; positions are metres).
     """
+    rotation_scale(unit)  # a bad unit is an error before any work
     seqs = list(sequences) if sequences is not None else select(motn_file, names)
     if dashgl:
-        return {seq.name: dashgl_sequence(seq) for seq in seqs}
+        return {seq.name: dashgl_sequence(seq, unit) for seq in seqs}
     cache: dict[int, list] = {}
-    return {"sequences": [sequence_dict(seq, cache) for seq in seqs]}
+    return {"sequences": [sequence_dict(seq, cache, unit) for seq in seqs]}
 
 
 def damaged(doc: dict[str, Any]) -> list[str]:
@@ -199,10 +226,14 @@ def to_json(doc: dict[str, Any], indent: int | None = None) -> str:
     return "".join(out) + "\n"
 
 
-def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> str:
+def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None,
+           unit: str = "rad") -> str:
     """One CSV row per key (columns ``CSV_COLUMNS``); ``words`` is the key's raw
-    words as space-separated 4-digit hex. Damaged sequences are left out and
-    their messages appended to ``errors``."""
+    words as space-separated 4-digit hex; ``unit`` is the row's value unit
+    (``m``, or the rotation ``unit``; slopes are per second). Damaged sequences
+    are left out and their messages appended to ``errors``; a sequence of a kind
+    CSV cannot hold has no rows (:func:`unrepresentable` names them)."""
+    rotation_scale(unit)
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
@@ -211,13 +242,15 @@ def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> st
             tracks = seq.tracks
             rows = []
             for t in tracks:
-                values, s_in, s_out = t.values, t.slope_in, t.slope_out
+                values = t.values_in(unit)
+                s_in, s_out = t.slopes_in(unit)
+                row_unit = value_unit(t.channel, unit)
                 for j in range(t.num_keys):
                     rows.append((seq.index, seq.name, t.bone_id, t.bone_name, t.channel, t.axis,
                                  j, int(t.frames[j]), int(t.flags[j]),
                                  " ".join(f"{int(w):04x}" for w in t.key_words(j)),
                                  repr(float(values[j])), repr(float(s_in[j])),
-                                 repr(float(s_out[j]))))
+                                 repr(float(s_out[j])), row_unit))
         except MotnError as exc:
             if errors is not None:
                 errors.append(str(exc.with_context(sequence=seq.name)))

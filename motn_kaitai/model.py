@@ -22,6 +22,8 @@ CHANNELS = ("pos", "rot")
 AXES = ("x", "y", "z")
 #: Rotation units: file unit (revolutions) -> this unit.
 ROTATION_UNITS = {"rad": 2.0 * np.pi, "deg": 360.0, "rev": 1.0}
+#: The words for the units, for messages and labels.
+UNIT_NAMES = {"m": "metres", "rad": "radians", "deg": "degrees", "rev": "revolutions"}
 
 
 def rotation_scale(unit: str) -> float:
@@ -162,7 +164,9 @@ class Record:
                          interpret and for damaged records (written back as is).
         data_ofs:        offset relative to the data section, when loaded from a file.
         error:           a MotnError if the record is damaged; touching
-                         ``tracks`` raises it.
+                         ``tracks`` raises it. Loading is lazy: it is set when
+                         the record is first decoded, so use
+                         :meth:`MotnFile.damaged` to know what is damaged.
         key_table:       the flat per-key arrays the tracks were decoded from
                          (:class:`motn_kaitai.decode.KeyTable`), or None.
     """
@@ -173,7 +177,7 @@ class Record:
                  error: MotnError | None = None,
                  decoder: Callable[["Record"], list[Track]] | None = None) -> None:
         if kind not in KINDS:
-            raise MotnError(f"unknown record kind {kind!r}; expected one of {', '.join(KINDS)}")
+            raise ValueError(f"unknown record kind {kind!r}; expected one of {', '.join(KINDS)}")
         self.kind = kind
         self.frame_count = frame_count
         self.rig_info = rig_info
@@ -314,8 +318,10 @@ class Sequence:
         """Every track at every frame: a float array (n_tracks, frame_count).
 
         Cubic Hermite between keys with the stored slopes, steps at repeated
-        frames, hold after the last key; see :func:`motn_kaitai.evaluate.sample`
+        frames, hold after the last key; see :func:`motn_kaitai.evaluate.sample_record`
         for ``code0`` ("zero" or "skip") and ``unit`` ("rad", "deg", "rev").
+        Row i is ``tracks[i]``; :meth:`sample_table` gives the same values with
+        their labels.
         """
         from .evaluate import sample_record
         if self.error is not None:
@@ -325,8 +331,93 @@ class Sequence:
         except MotnError as exc:
             raise exc.with_context(sequence=self.name) from None
 
+    def track(self, bone: int | str, channel: str, axis: str) -> Track:
+        """The track of ``bone`` (an id, or a bone name in any case, e.g. ``"RightFoot"``),
+        ``channel`` ("pos" or "rot") and ``axis`` ("x", "y" or "z"); KeyError if this
+        sequence does not animate it, ValueError for a channel or axis that does not exist."""
+        if channel not in CHANNELS:
+            raise ValueError(f"channel must be one of {', '.join(CHANNELS)}, not {channel!r}")
+        if axis not in AXES:
+            raise ValueError(f"axis must be one of {', '.join(AXES)}, not {axis!r}")
+        bone_id = resolve_bone(bone, self.rig)
+        for t in self.tracks:
+            if t.bone_id == bone_id and t.channel == channel and t.axis == axis:
+                return t
+        raise KeyError(f"{self.name} has no {channel}.{axis} track for bone {bone_id}")
+
+    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> "SampleTable":
+        """:meth:`sample` with its labels: a :class:`SampleTable` whose ``values`` row i
+        is ``tracks[i]`` labelled ``labels[i]`` (``"9:RightFoot.rot.x"``)."""
+        values = self.sample(code0=code0, unit=unit)
+        tracks = list(self.tracks)
+        return SampleTable(self.name, unit, tracks, [track_label(t) for t in tracks],
+                           np.arange(self.frame_count), values)
+
     def __repr__(self) -> str:
         return f"Sequence(#{self.index} {self.name!r}, {self.record!r})"
+
+
+def track_label(track: Track) -> str:
+    """A track's label, ``BONE:NAME.CHANNEL.AXIS`` (``"9:RightFoot.rot.x"``; ``bone`` for an unnamed bone)."""
+    return f"{track.bone_id}:{track.bone_name or 'bone'}.{track.channel}.{track.axis}"
+
+
+def resolve_bone(bone: int | str, rig: int = 0) -> int:
+    """A bone id from an id (int or digit string) or a bone name of ``rig`` in any case."""
+    from .bones import HUMAN_BONES, bone_name
+    if isinstance(bone, bool) or not isinstance(bone, (int, str)):
+        raise TypeError(f"bone must be an id or a name, not {type(bone).__name__}")
+    if isinstance(bone, int) or bone.isdigit():
+        return int(bone)
+    for bone_id in HUMAN_BONES:
+        name = bone_name(bone_id, rig)
+        if name is not None and name.lower() == bone.lower():
+            return bone_id
+    raise KeyError(f"no bone named {bone!r} on rig {rig}")
+
+
+@dataclass(eq=False)
+class SampleTable:
+    """Per-frame values of a sequence with their labels (:meth:`Sequence.sample_table`).
+
+    Attributes:
+        name:   the sequence name.
+        unit:   the rotation unit of the values ("rad", "deg" or "rev"); positions are metres.
+        tracks: the tracks, one per row of ``values``.
+        labels: one label per track, ``BONE:NAME.CHANNEL.AXIS``.
+        frames: the frame numbers 0 .. frame_count-1 (the columns of ``values``).
+        values: float array (n_tracks, frame_count).
+    """
+
+    name: str
+    unit: str
+    tracks: list[Track]
+    labels: list[str]
+    frames: np.ndarray
+    values: np.ndarray
+
+    def __getitem__(self, label: str) -> np.ndarray:
+        """The row of one label (``table["9:RightFoot.rot.x"]``)."""
+        try:
+            return self.values[self.labels.index(label)]
+        except ValueError:
+            raise KeyError(f"no column {label!r}; the labels are {', '.join(self.labels)}") from None
+
+    def __repr__(self) -> str:
+        return (f"SampleTable({self.name!r}, {len(self.labels)} tracks x {len(self.frames)} frames, "
+                f"unit={self.unit!r})")
+
+
+def close_matches(key: str, names: list[str]) -> str:
+    """``"; close matches: A, B"`` for the names close to ``key`` ignoring case, or ``""``."""
+    import difflib
+    by_upper: dict[str, str] = {}
+    for n in names:
+        by_upper.setdefault(n.upper(), n)
+    close = [n for n in names if n.upper() == key.upper()]
+    close += [by_upper[u] for u in difflib.get_close_matches(key.upper(), list(by_upper), n=5,
+                                                             cutoff=0.6) if by_upper[u] not in close]
+    return f"; close matches: {', '.join(close[:5])}" if close else ""
 
 
 @dataclass(eq=False)
@@ -364,16 +455,42 @@ class MotnFile:
         return [s.name for s in self.sequences]
 
     def __getitem__(self, key: str | int) -> Sequence:
-        """A sequence by table index or by name; KeyError lists close matches."""
+        """A sequence by table index (negative counts from the end) or by name;
+        KeyError lists close matches, ignoring case."""
+        if isinstance(key, bool) or not isinstance(key, (int, str)):
+            raise TypeError(f"a sequence is looked up by name or index, not {type(key).__name__}")
         if isinstance(key, int):
+            if not -len(self.sequences) <= key < len(self.sequences):
+                raise IndexError(f"no sequence #{key}; the file has {len(self.sequences)}")
             return self.sequences[key]
         for seq in self.sequences:
             if seq.name == key:
                 return seq
-        import difflib
-        close = difflib.get_close_matches(key, self.names, n=5, cutoff=0.6)
-        hint = f"; close matches: {', '.join(close)}" if close else ""
-        raise KeyError(f"no sequence named {key!r}{hint}")
+        raise KeyError(f"no sequence named {key!r}{close_matches(key, self.names)}")
+
+    def damaged(self) -> list[tuple[Sequence, MotnError]]:
+        """Every damaged sequence with its error, in table order.
+
+        Loading is lazy, so ``Record.error`` is only known for what has been
+        decoded; this decodes every sequence's record (tracks, sampled and prop
+        views) and is the reliable way to know what is damaged.
+        """
+        out = []
+        for seq in self.sequences:
+            try:
+                seq.tracks
+                seq.sampled
+                seq.prop
+            except MotnError as exc:
+                out.append((seq, exc))
+        return out
+
+    def __repr__(self) -> str:
+        kinds: dict[str, int] = {}
+        for r in {id(s.record): s.record for s in self.sequences}.values():
+            kinds[r.kind] = kinds.get(r.kind, 0) + 1
+        return (f"MotnFile({len(self.sequences)} sequences, {len(self.records)} records: "
+                + ", ".join(f"{k} {v}" for k, v in sorted(kinds.items())) + ")")
 
     @property
     def orphans(self) -> list[Record]:

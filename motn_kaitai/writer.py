@@ -403,11 +403,12 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     boundary, the trailer is a 32-byte build stamp. :func:`rebuild` turns it off so any file the
     parser accepts is written back exactly.
 
-    Raises MotnError (naming the sequence, track and key) before producing
-    any output.
+    Raises MotnError (naming the sequence, track and key) for a model that
+    cannot be written, before producing any output; TypeError for something
+    that is not a MotnFile of Sequences and Records.
     """
     if not isinstance(model, MotnFile):
-        raise MotnError(f"expected a MotnFile, got {type(model).__name__}")
+        raise TypeError(f"expected a MotnFile, got {type(model).__name__}")
     sequences = list(model.sequences)
     n = len(sequences)
     if n > MAX_ENTRIES:
@@ -415,7 +416,7 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
                         field="file_header.attributes")
     for seq in sequences:
         if not isinstance(seq, Sequence) or not isinstance(seq.record, Record):
-            raise MotnError(f"expected Sequence objects holding a Record, got {seq!r}")
+            raise TypeError(f"expected Sequence objects holding a Record, got {seq!r}")
     if not 0 <= model.attributes_high < 1 << 20:
         raise MotnError(f"attributes_high {model.attributes_high} does not fit 20 bits",
                         field="file_header.attributes")
