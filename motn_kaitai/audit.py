@@ -446,28 +446,10 @@ def audit(data: bytes) -> AuditReport:
 
 
 def main(argv: list[str] | None = None) -> int:
-    """``motn audit [FILE]``: print the coverage report; 0 if ok, 1 if not, 2 on error."""
-    import argparse
-
-    from .corpus import real_file_path
-
-    parser = argparse.ArgumentParser(prog="motn audit", description=__doc__.split("\n\n")[0])
-    parser.add_argument("file", nargs="?", help="MOTN file (default: the real motion.bin)")
-    parser.add_argument("--json", action="store_true", help="print the report as JSON")
-    args = parser.parse_args(argv)
-    path = Path(args.file) if args.file else real_file_path()
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        print(f"motn: error: cannot read {path}: {exc.strerror or exc}", file=sys.stderr)
-        return 2
-    report = audit(data)
-    if args.json:
-        import json
-        print(json.dumps(report.to_dict(), indent=2))
-    else:
-        print(f"{path}: " + report.format())
-    return 0 if report.ok else 1
+    """``python -m motn_kaitai.audit [FILE] [--json] [-o OUT]``: the same command,
+    defaults and output as ``motn audit`` (it runs it)."""
+    from .cli import main as cli_main
+    return cli_main(["audit", *(sys.argv[1:] if argv is None else argv)])
 
 
 if __name__ == "__main__":  # pragma: no cover

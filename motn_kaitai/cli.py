@@ -2,21 +2,26 @@
 and audit MOTN files. Run ``motn --help`` or ``motn COMMAND --help``.
 
 Every command that reads a file uses the sample bundled with the package when
-no FILE is given. Malformed input gives one line ``motn: error: ...`` and exit
-status 2; a file that loads but has damaged sequences gives a warning per
-sequence and exit status 1. See docs/CLI.md.
+no FILE is given (``-`` reads stdin). Malformed input and bad usage give one
+line ``motn: error: ...`` and exit status 2; a file that loads but has damaged
+sequences, or a sequence an output cannot hold, gives a warning per sequence
+and exit status 1. See docs/CLI.md.
 """
 from __future__ import annotations
 
 import argparse
 import os
 import re
+import select
+import shlex
+import shutil
 import sys
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Sequence as Seq
 
 from .errors import MotnError
+from .model import UNIT_NAMES
 from .output import OutputError, check_writable, emit, write_atomic
 from .progress import progress
 
@@ -24,6 +29,8 @@ PROG = "motn"
 EXIT_OK, EXIT_DAMAGED, EXIT_ERROR = 0, 1, 2
 #: Widest name column in `motn list`; longer names push their line's columns right.
 NAME_WIDTH = 32
+#: Width of `motn sample`'s table when stdout is not a terminal (on one, the terminal's).
+DEFAULT_WIDTH = 100
 
 
 class CliError(Exception):
@@ -34,10 +41,17 @@ class CliError(Exception):
 
 @dataclass
 class Input:
-    """A loaded input file: its label for messages, its bytes and its model."""
+    """A loaded input file: its label for messages, its bytes, its model and the
+    FILE argument as given (None for the bundled sample), to build commands to suggest."""
     label: str
     data: bytes
     motn: object  # MotnFile
+    file: str | None = None
+
+    def command(self, *words: str) -> str:
+        """A ``motn`` command line on this input that works as printed."""
+        file = [self.file] if self.file is not None else []
+        return " ".join(shlex.quote(w) for w in [PROG, words[0], *file, *words[1:]])
 
 
 def _sample_path() -> Path:
@@ -53,9 +67,24 @@ def _sample_path() -> Path:
 
 def looks_like_file(arg: str) -> bool:
     """Whether a positional argument names a file rather than a sequence:
-    an existing path, or anything with a path separator or a .bin/.motn suffix."""
+    ``-`` (stdin), an existing path, or anything with a path separator or a
+    .bin/.motn suffix (which, if missing, is reported as a missing file)."""
     return (arg == "-" or os.path.exists(arg) or os.sep in arg or "/" in arg
             or arg.lower().endswith((".bin", ".motn")))
+
+
+def _check_stdin_unused() -> None:
+    """Refuse to read the bundled sample while data is piped in: ``cat f | motn info``
+    must not summarise another file. Only readable data counts (a terminal, an
+    empty or idle pipe and /dev/null do not); the byte read is not needed."""
+    try:
+        fd = sys.stdin.fileno()
+        if os.isatty(fd) or not select.select([fd], [], [], 0)[0] or not os.read(fd, 1):
+            return
+    except (OSError, ValueError, AttributeError):
+        return
+    raise CliError("data is piped to stdin but no FILE was given: give FILE - to read stdin "
+                   "(with no FILE, motn reads its bundled sample)")
 
 
 #: Largest input read, so a wrong path (a device, a huge file) cannot exhaust memory;
@@ -70,6 +99,8 @@ def read_bytes(file: str | None) -> tuple[str, bytes]:
         if len(data) > MAX_INPUT:
             raise CliError(f"stdin: more than {MAX_INPUT >> 20} MiB; not a MOTN file")
         return "stdin", data
+    if file is None:
+        _check_stdin_unused()
     path = Path(file) if file is not None else _sample_path()
     label = str(path) if file is not None else f"{path.name} [bundled sample]"
     try:
@@ -93,7 +124,7 @@ def load_input(file: str | None) -> Input:
         motn = load(data)
     except MotnError as exc:
         raise MotnError(f"{label}: {exc}") from None
-    return Input(label, data, motn)
+    return Input(label, data, motn, file)
 
 
 def _find(inp: Input, key: str):
@@ -101,7 +132,18 @@ def _find(inp: Input, key: str):
     try:
         return lookup(inp.motn, key)
     except KeyError as exc:
-        raise CliError(f"{inp.label}: {exc.args[0]}") from None
+        message = f"{inp.label}: {exc.args[0]}"
+        if inp.file is None:
+            message += _file_hint(key)
+        raise CliError(message) from None
+
+
+def _file_hint(key: str) -> str:
+    """For a SEQ looked up in the bundled sample: a hint when it may have meant a file."""
+    near = [p for p in (key + ".bin", key + ".motn") if os.path.isfile(p)]
+    if near:
+        return f" (no file {key!r} either; did you mean the file {near[0]}?)"
+    return f" (and there is no file named {key!r})"
 
 
 def _split_file(items: list[str]) -> tuple[str | None, list[str]]:
@@ -117,6 +159,8 @@ def _file_and_seq(items: list[str], command: str) -> tuple[str | None, str]:
         return items[0], items[1]
     if len(items) == 1 and not looks_like_file(items[0]):
         return None, items[0]
+    if len(items) > 2:
+        raise CliError(f"{command}: too many arguments (usage: motn {command} [FILE] SEQ)")
     raise CliError(f"{command}: give a sequence name or index (usage: motn {command} [FILE] SEQ)")
 
 
@@ -125,10 +169,17 @@ def _warn(message: str) -> None:
 
 
 def _out_arg(args: argparse.Namespace) -> str | None:
+    """The -o argument (None or ``-`` for stdout), checked writable before any work."""
     out = getattr(args, "output", None)
     if out is not None and out != "-":
-        check_writable(out)  # fail before doing the work
+        check_writable(out, probe=True)
     return out
+
+
+def _wrote(out: str | None, what: str) -> None:
+    """The stderr line after writing a file (to stdout: the data says it all)."""
+    if out is not None and out != "-":
+        print(f"wrote {out} ({what})" if what else f"wrote {out}", file=sys.stderr)
 
 
 # --------------------------------------------------------------------------- commands
@@ -138,48 +189,72 @@ def _track_summary(seq) -> tuple[int, int]:
     return len(tracks), sum(t.num_keys for t in tracks)
 
 
+def _json_text(obj) -> str:
+    import json
+    return json.dumps(obj, indent=2, allow_nan=False) + "\n"
+
+
+def _grep(pattern: str | None, seqs: list, inp: Input) -> list:
+    """The sequences whose name matches ``pattern`` (a case-insensitive regex), all when None."""
+    if pattern is None:
+        return seqs
+    regex = re.compile(pattern, re.IGNORECASE)
+    chosen = [s for s in seqs if regex.search(s.name)]
+    if not chosen:
+        raise CliError(f"{inp.label}: no sequence name matches {pattern!r}")
+    return chosen
+
+
 def cmd_list(args: argparse.Namespace) -> int:
     inp = load_input(args.file)
-    pattern = re.compile(args.grep, re.IGNORECASE) if args.grep else None
-    seqs = [s for s in inp.motn.sequences if pattern is None or pattern.search(s.name)]
+    seqs = _grep(args.grep, list(inp.motn.sequences), inp)
+    rows = []
+    bad = 0
+    for seq in progress(seqs, "list", total=len(seqs)):
+        row = {"index": seq.index, "name": seq.name, "kind": seq.kind, "rig": seq.rig,
+               "frame_count": seq.frame_count, "tracks": None, "keys": None,
+               "data_ofs": seq.data_ofs}
+        try:
+            row["tracks"], row["keys"] = _track_summary(seq)
+        except MotnError as exc:
+            row["error"] = str(exc.with_context(sequence=seq.name))
+            _warn(row["error"])
+            bad += 1
+        rows.append(row)
+    if args.json:
+        emit(_json_text(rows), None)
+        return EXIT_DAMAGED if bad else EXIT_OK
     # long names (up to 255 characters are legal) stick out rather than widen every line
     width = min(max([len(s.name) for s in seqs] + [4]), NAME_WIDTH)
     lines = []
     if not args.no_header:
         lines.append(f"{'#':>5}  {'name':<{width}}  {'kind':<9}  {'rig':>3}  {'frames':>6}  "
                      f"{'tracks':>6}  {'keys':>6}  record")
-    if pattern is not None and not seqs:
-        raise CliError(f"{inp.label}: no sequence name matches {args.grep!r}")
-    bad = 0
-    for seq in progress(seqs, "list", total=len(seqs)):
-        try:
-            n_tracks, n_keys = map(str, _track_summary(seq))
-        except MotnError as exc:
-            _warn(str(exc.with_context(sequence=seq.name)))
-            n_tracks, n_keys, bad = "error", "-", bad + 1
-        ofs = f"data+0x{seq.data_ofs:06x}" if seq.data_ofs is not None else "-"
-        lines.append(f"{seq.index:>5}  {seq.name:<{width}}  {seq.kind:<9}  {seq.rig:>3}  "
-                     f"{seq.frame_count:>6}  {n_tracks:>6}  {n_keys:>6}  {ofs}")
+    for row in rows:
+        n_tracks, n_keys = ("error", "-") if "error" in row else (row["tracks"], row["keys"])
+        ofs = f"data+0x{row['data_ofs']:06x}" if row["data_ofs"] is not None else "-"
+        lines.append(f"{row['index']:>5}  {row['name']:<{width}}  {row['kind']:<9}  "
+                     f"{row['rig']:>3}  {row['frame_count']:>6}  {n_tracks:>6}  {n_keys:>6}  {ofs}")
     emit("\n".join(lines) + ("\n" if lines else ""), None)
     return EXIT_DAMAGED if bad else EXIT_OK
 
 
-def _regions(inp: Input) -> list[tuple[str, int, int]]:
+def _regions(data: bytes, motn) -> list[tuple[str, int, int]]:
     """(region, absolute offset, size) for each region of the file."""
     from . import spec
-    h = spec.parse(inp.data).header
-    n = len(inp.motn.sequences)
-    trailer = len(inp.motn.trailer)
+    h = spec.parse(data).header
+    n = len(motn.sequences)
+    trailer = len(motn.trailer)
     table_end = h.ofs_sequence_table + 8 * n
     return [("header", 0, h.ofs_sequence_table),
             ("sequence table", h.ofs_sequence_table, 8 * n),
             ("extra data", table_end, h.ofs_name_table - table_end),
             ("name table", h.ofs_name_table, h.ofs_data - h.ofs_name_table),
-            ("data", h.ofs_data, len(inp.data) - trailer - h.ofs_data),
-            ("trailer", len(inp.data) - trailer, trailer)]
+            ("data", h.ofs_data, len(data) - trailer - h.ofs_data),
+            ("trailer", len(data) - trailer, trailer)]
 
 
-def _info_file(inp: Input) -> int:
+def _info_file(inp: Input, as_json: bool) -> int:
     f = inp.motn
     referenced = {id(s.record): s.record for s in f.sequences}
     kinds: dict[str, int] = {}
@@ -198,6 +273,17 @@ def _info_file(inp: Input) -> int:
             seen.add(id(seq.record))
             n_tracks += len(tracks)
             n_keys += sum(t.num_keys for t in tracks)
+    regions = _regions(inp.data, f)
+    if as_json:
+        emit(_json_text({
+            "file": inp.label, "size": len(inp.data), "entries": len(f.sequences),
+            "records": len(referenced), "unreferenced_records": len(f.orphans),
+            "kinds": dict(sorted(kinds.items())), "extra_blocks": len(f.extra_blocks),
+            "tracks": n_tracks, "keys": n_keys, "damaged": bad,
+            "regions": [{"name": n, "offset": o, "size": z} for n, o, z in regions]}), None)
+        for msg in bad:
+            _warn(msg)
+        return EXIT_DAMAGED if bad else EXIT_OK
     lines = [f"file            {inp.label} ({len(inp.data):,} bytes)",
              f"entries         {len(f.sequences):,}",
              f"records         {len(referenced):,} distinct referenced"
@@ -211,7 +297,7 @@ def _info_file(inp: Input) -> int:
         lines.append(f"damaged         {len(bad):,} sequence{plural} (warnings below)")
     lines += [
              "regions           offset         size"]
-    for name, ofs, size in _regions(inp):
+    for name, ofs, size in regions:
         lines.append(f"  {name:<16}0x{ofs:06x}  {size:>9,} bytes")
     emit("\n".join(lines) + "\n", None)
     for msg in bad:
@@ -219,20 +305,20 @@ def _info_file(inp: Input) -> int:
     return EXIT_DAMAGED if bad else EXIT_OK
 
 
-def _fmt_range(track) -> str:
-    import numpy as np
-    vals = np.asarray(track.values, dtype=float)
-    if track.channel == "rot":
-        lo, hi, unit = np.degrees(vals.min()), np.degrees(vals.max()), "deg"
-    else:
-        lo, hi, unit = vals.min(), vals.max(), "m"
-    return f"{lo:9.3f} .. {hi:9.3f} {unit}"
+def _value_range(track, unit: str) -> tuple[float, float, str]:
+    """(lowest, highest, unit) of a track's key values."""
+    from .export import value_unit
+    vals = track.values_in(unit)
+    return float(vals.min()), float(vals.max()), value_unit(track.channel, unit)
 
 
-def _info_sequence(inp: Input, key: str) -> int:
+def _info_sequence(inp: Input, key: str, unit: str, as_json: bool) -> int:
     seq = _find(inp, key)
     shared = [s.name for s in inp.motn.sequences if s.record is seq.record and s is not seq]
     ofs = f"data+0x{seq.data_ofs:x}" if seq.data_ofs is not None else "-"
+    doc = {"index": seq.index, "name": seq.name, "kind": seq.kind, "rig": seq.rig,
+           "frame_count": seq.frame_count, "seconds": seq.frame_count / 30,
+           "data_ofs": seq.data_ofs, "shares_record_with": shared}
     lines = [f"sequence #{seq.index} {seq.name}: {seq.kind}, rig {seq.rig}, "
              f"{seq.frame_count} frames ({seq.frame_count / 30:.2f} s at 30 fps), record at {ofs}"]
     if shared:
@@ -244,28 +330,38 @@ def _info_sequence(inp: Input, key: str) -> int:
         elif seq.kind == "prop":
             seq.prop
     except MotnError as exc:
-        emit("\n".join(lines) + "\n", None)
-        _warn(str(exc.with_context(sequence=seq.name)))
+        doc["error"] = str(exc.with_context(sequence=seq.name))
+        emit(_json_text(doc) if as_json else "\n".join(lines) + "\n", None)
+        _warn(doc["error"])
         return EXIT_DAMAGED
     if seq.kind == "sampled":
         view = seq.sampled
+        doc["sampled"] = {"frame_count": view.frame_count, "len_frame": view.len_frame}
         lines.append(f"a sampled record: {view.frame_count} frames of {view.len_frame} bytes "
-                     f"(`motn dump` writes them; the layout is partly unknown, see docs/FORMAT.md)")
+                     f"(`{inp.command('dump', seq.name)}` writes them; the layout is partly "
+                     "unknown, see docs/FORMAT.md)")
     elif seq.kind == "prop":
         view = seq.prop
-        lines.append(f"a prop record: {len(view.nodes)} nodes (`motn dump` writes their "
-                     "positions, rotations and scales; see docs/FORMAT.md)")
+        doc["prop"] = {"nodes": len(view.nodes)}
+        lines.append(f"a prop record: {len(view.nodes)} nodes (`{inp.command('dump', seq.name)}` "
+                     "writes their positions, rotations and scales; see docs/FORMAT.md)")
     else:
+        doc["tracks"] = []
         lines.append(f"{len(tracks)} tracks, {sum(t.num_keys for t in tracks)} keys; "
-                     "key value ranges (positions in metres, rotations in degrees):")
+                     f"key value ranges (positions in metres, rotations in {UNIT_NAMES[unit]}):")
         lines.append(f"  {'bone':>4}  {'name':<20}  {'chan':<4} {'axis':<4}  {'keys':>4}  range")
         last_bone = None
         for t in tracks:
+            lo, hi, value_unit = _value_range(t, unit)
+            doc["tracks"].append({"bone_id": t.bone_id, "bone_name": t.bone_name,
+                                  "channel": t.channel, "axis": t.axis, "keys": t.num_keys,
+                                  "min": lo, "max": hi, "unit": value_unit})
             bone = f"{t.bone_id:>4}  {(t.bone_name or '?'):<20}" if t.bone_id != last_bone \
                 else f"{'':>4}  {'':<20}"
             last_bone = t.bone_id
-            lines.append(f"  {bone}  {t.channel:<4} {t.axis:<4}  {t.num_keys:>4}  {_fmt_range(t)}")
-    emit("\n".join(lines) + "\n", None)
+            lines.append(f"  {bone}  {t.channel:<4} {t.axis:<4}  {t.num_keys:>4}  "
+                         f"{lo:9.3f} .. {hi:9.3f} {value_unit}")
+    emit(_json_text(doc) if as_json else "\n".join(lines) + "\n", None)
     return EXIT_OK
 
 
@@ -282,23 +378,27 @@ def cmd_info(args: argparse.Namespace) -> int:
     else:
         file, key = None, None
     inp = load_input(file)
-    return _info_file(inp) if key is None else _info_sequence(inp, key)
+    if key is None:
+        return _info_file(inp, args.json)
+    return _info_sequence(inp, key, args.unit, args.json)
 
 
 def cmd_dump(args: argparse.Namespace) -> int:
     from . import export
     out = _out_arg(args)
+    if args.format == "csv" and args.dashgl:
+        raise CliError("dump: --dashgl is a JSON layout; it cannot be combined with --format csv")
     file, keys = _split_file(list(args.items))
     inp = load_input(file)
     seqs = [_find(inp, k) for k in keys] if keys else list(inp.motn.sequences)
-    bar = progress(seqs, "dump", total=len(seqs)) if not keys else seqs
+    seqs = _grep(args.grep, seqs, inp)
+    bar = progress(seqs, "dump", total=len(seqs)) if len(seqs) > 1 else seqs
     errors: list[str] = []
-    if args.format == "csv":
-        if args.dashgl:
-            raise CliError("dump: --dashgl is a JSON layout; it cannot be combined with --format csv")
-        text = export.to_csv(bar, errors)
+    layout = "csv" if args.format == "csv" else "dashgl" if args.dashgl else "json"
+    if layout == "csv":
+        text = export.to_csv(bar, errors, unit=args.unit)
     else:
-        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar)
+        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit)
         errors = export.damaged(doc)
         text = export.to_json(doc, indent=args.indent)
     emit(text, out)
@@ -306,50 +406,92 @@ def cmd_dump(args: argparse.Namespace) -> int:
         _warn(msg)
     if errors:
         _warn(f"{len(errors)} damaged sequence(s) "
-              + ("left out of the CSV" if args.format == "csv" else "written with an \"error\""))
-    return EXIT_DAMAGED if errors else EXIT_OK
+              + ("left out of the CSV" if layout == "csv" else "written with an \"error\""))
+    return max(EXIT_DAMAGED if errors else EXIT_OK, _report_left_out(seqs, layout))
 
 
-def _sampled(seq):
-    """(frame numbers, tracks, values[n_frames, n_tracks]) from Sequence.sample()."""
-    import numpy as np
-    tracks = seq.tracks
-    values = np.asarray(seq.sample(), dtype=float).reshape(len(tracks), seq.frame_count).T
-    return np.arange(seq.frame_count), tracks, values
+def _report_left_out(seqs: list, layout: str) -> int:
+    """Warn about each sequence ``layout`` cannot hold; EXIT_DAMAGED if there is one."""
+    from .export import unrepresentable
+    left_out = unrepresentable(seqs, layout)
+    for msg in left_out:
+        _warn(msg)
+    if left_out:
+        _warn(f"{len(left_out)} sequence(s) left out of the {layout} output")
+    return EXIT_DAMAGED if left_out else EXIT_OK
 
 
-def channel_label(track) -> str:
-    """A column label for a track, e.g. ``9:RightFoot.rot.x``."""
-    name = track.bone_name or "bone"
-    return f"{track.bone_id}:{name}.{track.channel}.{track.axis}"
+def _select_tracks(seq, args: argparse.Namespace) -> list[int]:
+    """Indexes of the tracks that --bone/--channel/--axis select."""
+    from .model import resolve_bone
+    bone = None
+    if args.bone is not None:
+        try:
+            bone = resolve_bone(args.bone, seq.rig)
+        except KeyError as exc:
+            raise CliError(str(exc.args[0])) from None
+    chosen = [i for i, t in enumerate(seq.tracks)
+              if (bone is None or t.bone_id == bone)
+              and (args.channel is None or t.channel == args.channel)
+              and (args.axis is None or t.axis == args.axis)]
+    if not chosen:
+        have = ", ".join(sorted({f"{t.bone_id}:{t.bone_name or 'bone'}" for t in seq.tracks},
+                                key=lambda s: int(s.split(":")[0])))
+        raise CliError(f"{seq.name}: no track matches the selection; its tracks animate "
+                       + (have or "nothing"))
+    return chosen
+
+
+def _table_blocks(labels: list[str], columns: list[list[str]], frames, width: int) -> list[str]:
+    """An aligned table split into blocks of columns that fit ``width`` characters,
+    each block with the frame column."""
+    widths = [max([len(lab)] + [len(v) for v in col]) for lab, col in zip(labels, columns)]
+    lines: list[str] = []
+    i = 0
+    while i < len(labels):
+        j, used = i, 5
+        while j < len(labels) and (j == i or used + 2 + widths[j] <= width):
+            used += 2 + widths[j]
+            j += 1
+        if lines:
+            lines.append("")
+        lines.append(f"{'frame':>5}" + "".join(f"  {labels[k]:>{widths[k]}}" for k in range(i, j)))
+        for r, f in enumerate(frames):
+            lines.append(f"{int(f):>5}"
+                         + "".join(f"  {columns[k][r]:>{widths[k]}}" for k in range(i, j)))
+        i = j
+    return lines
 
 
 def cmd_sample(args: argparse.Namespace) -> int:
+    from .export import value_unit
     out = _out_arg(args)
     file, key = _file_and_seq(list(args.items), "sample")
     inp = load_input(file)
     seq = _find(inp, key)
     if seq.kind != "keyframed":
-        raise CliError(f"{seq.name} is a {seq.kind} record; `motn sample` evaluates keyframed "
-                       f"tracks (`motn dump {seq.name}` writes its per-frame data)")
-    frames, tracks, values = _sampled(seq)
-    labels = [channel_label(t) for t in tracks]
+        raise CliError(f"{seq.name} is a {seq.kind} record; motn sample evaluates keyframed "
+                       f"tracks (`{inp.command('dump', seq.name)}` writes its per-frame data)")
+    table = seq.sample_table(unit=args.unit)
+    chosen = _select_tracks(seq, args)
+    labels = [f"{table.labels[i]} ({value_unit(table.tracks[i].channel, args.unit)})"
+              for i in chosen]
+    values = table.values[chosen]
     if args.csv:
         import csv
         import io
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
         w.writerow(["frame"] + labels)
-        for i, f in enumerate(frames):
-            w.writerow([int(f)] + [repr(float(v)) for v in values[i]])
+        for f in table.frames:
+            w.writerow([int(f)] + [repr(float(v)) for v in values[:, f]])
         text = buf.getvalue()
     else:
-        lines = [f"# {seq.name}: {len(frames)} frames x {len(tracks)} channels; "
-                 "positions in metres, rotations in radians"]
-        width = max([len(s) for s in labels] + [10])
-        lines.append(f"{'frame':>5}  " + "  ".join(f"{s:>{width}}" for s in labels))
-        for i, f in enumerate(frames):
-            lines.append(f"{int(f):>5}  " + "  ".join(f"{v:>{width}.5f}" for v in values[i]))
+        width = args.width or shutil.get_terminal_size((DEFAULT_WIDTH, 24)).columns
+        lines = [f"# {seq.name}: {len(table.frames)} frames x {len(chosen)} channels; "
+                 f"positions in metres, rotations in {UNIT_NAMES[args.unit]}"]
+        columns = [[f"{v:.5f}" for v in row] for row in values.tolist()]
+        lines += _table_blocks(labels, columns, table.frames, width)
         text = "\n".join(lines) + "\n"
     emit(text, out)
     return EXIT_OK
@@ -357,54 +499,87 @@ def cmd_sample(args: argparse.Namespace) -> int:
 
 def cmd_plot(args: argparse.Namespace) -> int:
     from . import plot
-    out = args.output or None
-    if out is not None:
-        check_writable(out)
+    out = args.output
+    if out is not None and out != "-":
+        _plot_format(out)
+        check_writable(out, probe=True)
     file, key = _file_and_seq(list(args.items), "plot")
     inp = load_input(file)
     seq = _find(inp, key)
     target = out or f"{seq.name}.png"
-    check_writable(target)
-    png = plot.render_png(seq, bone=args.bone, dpi=args.dpi)
-    write_atomic(target, png)
-    print(f"wrote {target}", file=sys.stderr)
+    fmt = "png" if target == "-" else _plot_format(target)
+    if target != "-":
+        check_writable(target, probe=True)
+    try:
+        image = plot.render(seq, fmt, bone=args.bone, dpi=args.dpi, unit=args.unit)
+    except (KeyError, ValueError) as exc:
+        if isinstance(exc, MotnError):
+            raise
+        raise CliError(str(exc.args[0])) from None
+    emit(image, target)
+    _wrote(target, "")
     return EXIT_OK
+
+
+def _plot_format(path: str) -> str:
+    from .plot import format_for
+    try:
+        return format_for(path)
+    except ValueError as exc:
+        raise CliError(f"plot: {exc}") from None
 
 
 def cmd_generate(args: argparse.Namespace) -> int:
     from .generator import generate
     from .writer import to_bytes
-    check_writable(args.output)
+    out = _out_arg(args)
     model = generate(args.seed)
-    write_atomic(args.output, to_bytes(model))
-    print(f"wrote {args.output} ({len(model.sequences)} sequences, seed {args.seed})",
-          file=sys.stderr)
+    emit(to_bytes(model), out)
+    _wrote(out, f"{len(model.sequences)} sequences, seed {args.seed}")
     return EXIT_OK
+
+
+def _where(data: bytes, motn, ofs: int) -> str:
+    """The region of the file that byte ``ofs`` falls in."""
+    for name, start, size in _regions(data, motn):
+        if start <= ofs < start + size:
+            return name
+    return "past the end of the input"
 
 
 def cmd_rebuild(args: argparse.Namespace) -> int:
     from . import load
     from .writer import to_bytes
-    check_writable(args.output)
+    out_path = _out_arg(args)
     label, data = read_bytes(args.input)
     try:
         # what writer.rebuild does, on bytes already read, so the result can be compared
-        out = to_bytes(load(data), strict=False)
+        model = load(data)
+        out = to_bytes(model, strict=False)
     except MotnError as exc:
         raise MotnError(f"{label}: {exc}") from None
-    write_atomic(args.output, out)
-    same = "identical to the input" if out == data else "differs from the input"
-    print(f"wrote {args.output} ({len(out):,} bytes, {same})", file=sys.stderr)
-    return EXIT_OK
+    emit(out, out_path)
+    if out == data:
+        _wrote(out_path, f"{len(out):,} bytes, identical to the input")
+        return EXIT_OK
+    first = next((i for i, (a, b) in enumerate(zip(data, out)) if a != b), min(len(data), len(out)))
+    change = len(out) - len(data)
+    size = (f"{-change:,} bytes shorter than" if change < 0 else
+            f"{change:,} bytes longer than" if change > 0 else "the same size as")
+    _wrote(out_path, f"{len(out):,} bytes")
+    for seq, exc in model.damaged():
+        _warn(f"damaged in the input: {exc}")
+    _warn(f"the output is not the input: {size} the input, first difference at 0x{first:x} "
+          f"(in the input's {_where(data, model, first)})")
+    return EXIT_DAMAGED
 
 
 def cmd_audit(args: argparse.Namespace) -> int:
     from . import audit as audit_mod
-    import json
     out = _out_arg(args)
     label, data = read_bytes(args.file)
     report = audit_mod.audit(data)
-    text = (json.dumps(report.to_dict(), indent=2) + "\n") if args.json else report.format()
+    text = _json_text(report.to_dict()) if args.json else f"{label}: {report.format()}"
     if not text.endswith("\n"):
         text += "\n"
     emit(text, out)
@@ -425,103 +600,193 @@ def _add(sub, name: str, func: Callable, help_: str, description: str, examples:
     return p
 
 
-FILE_HELP = "MOTN file, - for stdin (default: the sample bundled with the package)"
+FILE_HELP = "MOTN file; - reads stdin (default: the sample bundled with the package)"
+UNITS = ("rad", "deg", "rev")
+#: The one default rotation unit of every command, as in the Python API.
+DEFAULT_UNIT = "rad"
+
+
+def int_in(lo: int, hi: int | None = None) -> Callable[[str], int]:
+    """An argparse type: an integer from ``lo`` to ``hi`` (no upper bound when None)."""
+    def parse(text: str) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{text!r} is not an integer") from None
+        if value < lo or (hi is not None and value > hi):
+            bound = f"from {lo} to {hi}" if hi is not None else f"of at least {lo}"
+            raise argparse.ArgumentTypeError(f"{value} is out of range: give an integer {bound}")
+        return value
+    parse.__name__ = "integer"
+    return parse
+
+
+def bone_arg(text: str) -> str:
+    """An argparse type: a bone id 0-127 or a bone name of the human rig (any case)."""
+    from .bones import HUMAN_BONES
+    if text.isdigit():
+        if int(text) > 127:
+            raise argparse.ArgumentTypeError(f"bone id {text} is out of range: ids are 0-127")
+        return text
+    if text.lower() not in {n.lower() for n in HUMAN_BONES.values()}:
+        raise argparse.ArgumentTypeError(
+            f"{text!r} is neither a bone id (0-127) nor a bone name ("
+            + ", ".join(HUMAN_BONES.values()) + ")")
+    return text
+
+
+def _add_unit(p) -> None:
+    p.add_argument("--unit", choices=UNITS, default=DEFAULT_UNIT,
+                   help=f"rotation unit: radians, degrees or revolutions (default: {DEFAULT_UNIT});"
+                        " positions are always metres")
+
+
+def _add_output(p, what: str = "OUT") -> None:
+    p.add_argument("-o", "--output", metavar=what,
+                   help="write here (atomically) instead of stdout; - is stdout")
 
 
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser of ``motn``."""
     from . import __version__
+    from .plot import DPI_RANGE
     parser = argparse.ArgumentParser(
         prog=PROG, formatter_class=_Formatter,
         description="Read, export, plot and write Shenmue MOTN motion files (motion.bin).\n"
-                    "With no FILE, commands use the small sample bundled with the package.",
+                    "With no FILE, commands use the small sample bundled with the package;\n"
+                    "FILE - reads stdin.",
         epilog="examples:\n  motn info\n  motn list ../shared/corpus/motion.bin --grep walk\n"
                "  motn dump motion.bin A_WALK_L_02 -o walk.json\n\n"
-               "exit status: 0 ok, 1 some sequences damaged (the rest still written),\n"
-               "2 bad usage or malformed input. See docs/CLI.md.")
+               "exit status: 0 ok, 1 some sequences damaged or left out (the rest still\n"
+               "written), 2 bad usage or malformed input. See docs/CLI.md.")
     parser.add_argument("--version", action="version", version=f"motn-kaitai {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub.required = True
 
     p = _add(sub, "list", cmd_list, "a line per sequence table entry",
              "One line per table entry: index, name, kind, rig, frames, tracks, keys and\n"
              "the record's offset in the data section.",
-             "  motn list\n  motn list motion.bin --grep '^A_WALK'\n")
+             "  motn list\n  motn list motion.bin --grep '^A_WALK'\n  motn list - --json < motion.bin\n")
     p.add_argument("file", nargs="?", metavar="FILE", help=FILE_HELP)
     p.add_argument("--grep", metavar="PATTERN",
                    help="only names matching this regular expression (case-insensitive)")
     p.add_argument("--no-header", action="store_true", help="leave out the column header line")
+    p.add_argument("--json", action="store_true", help="a JSON array of entries instead")
 
     p = _add(sub, "info", cmd_info, "summary of a file or of one sequence",
              "Without SEQ: entries, records, kinds and the size of each region.\n"
-             "With SEQ (a name or a table index): its tracks per bone with bone names,\n"
-             "channels, key counts and key value ranges (metres, degrees).",
-             "  motn info\n  motn info motion.bin\n  motn info motion.bin A_WALK_L_02\n",
-             usage="motn info [-h] [FILE] [SEQ]")
+             "With SEQ (a name or a table index, negative from the end): its tracks per bone\n"
+             "with bone names, channels, key counts and key value ranges.",
+             "  motn info\n  motn info motion.bin\n  motn info motion.bin A_WALK_L_02 --unit deg\n",
+             usage="motn info [-h] [FILE] [SEQ] [--unit {rad,deg,rev}] [--json]")
     p.add_argument("items", nargs="*", metavar="FILE|SEQ", help=FILE_HELP + "; sequence")
+    _add_unit(p)
+    p.add_argument("--json", action="store_true", help="the summary as JSON")
 
     p = _add(sub, "dump", cmd_dump, "export keys as JSON or CSV",
              "Export sequences (all, or the SEQs given) as JSON (layout in docs/DUMP-JSON.md)\n"
              "or CSV (one row per key). A damaged sequence gets an \"error\" in JSON (left out\n"
-             "of CSV), the others are still written; exit status 1 then.",
+             "of CSV), the others are still written; exit status 1 then, and also when a\n"
+             "sequence has no form in the chosen layout (sampled and prop records in CSV).",
              "  motn dump -o sample.json\n  motn dump motion.bin A_WALK_L_02 --format csv\n"
+             "  motn dump motion.bin --grep '^A_WALK' --unit deg -o walks.json\n"
              "  motn dump motion.bin A_WALK_L_02 --dashgl -o walk-dashgl.json\n",
-             usage="motn dump [-h] [FILE] [SEQ...] [--format {json,csv}] [-o OUT] [--dashgl] "
-                   "[--indent N]")
+             usage="motn dump [-h] [FILE] [SEQ...] [--grep PATTERN] [--format {json,csv}] "
+                   "[-o OUT] [--dashgl] [--indent N] [--unit {rad,deg,rev}]")
     p.add_argument("items", nargs="*", metavar="FILE|SEQ",
                    help=FILE_HELP + "; sequence names or table indexes (default: all)")
+    p.add_argument("--grep", metavar="PATTERN",
+                   help="only names matching this regular expression (case-insensitive)")
     p.add_argument("--format", choices=("json", "csv"), default="json", help="default: json")
-    p.add_argument("-o", "--output", metavar="OUT", help="write here instead of stdout (atomically)")
+    _add_output(p)
     p.add_argument("--dashgl", action="store_true",
                    help="the JSON layout of DashGL's Tool-ShenmueMotn (boneId, type, axis, frames)")
-    p.add_argument("--indent", type=int, metavar="N", help="pretty-print JSON with N spaces")
+    p.add_argument("--indent", type=int_in(0, 16), metavar="N",
+                   help="pretty-print JSON with N spaces (0-16)")
+    _add_unit(p)
 
-    p = _add(sub, "sample", cmd_sample, "per-frame values of every channel",
-             "Evaluate every channel of SEQ at every frame (positions in metres, rotations\n"
-             "in radians).",
-             "  motn sample 0\n  motn sample motion.bin A_WALK_L_02 --csv -o walk.csv\n",
-             usage="motn sample [-h] [FILE] SEQ [--csv] [-o OUT]")
+    p = _add(sub, "sample", cmd_sample, "per-frame values of the channels of a sequence",
+             "Evaluate the channels of SEQ at every frame (positions in metres, rotations\n"
+             "in --unit), all of them or those --bone/--channel/--axis select. The table is\n"
+             "split into blocks of columns that fit --width; --csv gives one row per frame\n"
+             "with the unit in each column's header.",
+             "  motn sample 0\n  motn sample motion.bin A_WALK_L_02 --bone RightFoot --channel rot\n"
+             "  motn sample motion.bin A_WALK_L_02 --csv --unit deg -o walk.csv\n",
+             usage="motn sample [-h] [FILE] SEQ [--bone B] [--channel {pos,rot}] [--axis {x,y,z}] "
+                   "[--unit {rad,deg,rev}] [--csv] [--width N] [-o OUT]")
     p.add_argument("items", nargs="+", metavar="FILE|SEQ", help=FILE_HELP + "; sequence")
+    p.add_argument("--bone", type=bone_arg, metavar="B", help="only bone B (an id or a name)")
+    p.add_argument("--channel", choices=("pos", "rot"), help="only this channel")
+    p.add_argument("--axis", choices=("x", "y", "z"), help="only this axis")
+    _add_unit(p)
     p.add_argument("--csv", action="store_true", help="CSV instead of an aligned table")
-    p.add_argument("-o", "--output", metavar="OUT", help="write here instead of stdout (atomically)")
+    p.add_argument("--width", type=int_in(40, 100000), metavar="N",
+                   help=f"table width in characters (default: the terminal's, else {DEFAULT_WIDTH})")
+    _add_output(p)
 
-    p = _add(sub, "plot", cmd_plot, "plot the curves of a sequence to PNG",
+    p = _add(sub, "plot", cmd_plot, "plot the curves of a sequence to PNG, SVG or PDF",
              "Draw each channel's curve over the frames with its keys marked, one panel per\n"
-             "bone and channel (needs matplotlib: pip install 'motn-kaitai[plot]').",
-             "  motn plot 0 -o sample.png\n  motn plot motion.bin A_WALK_L_02 --bone 9 -o foot.png\n",
-             usage="motn plot [-h] [FILE] SEQ [-o OUT.png] [--bone N] [--dpi DPI]")
+             "bone and channel; the format follows OUT's extension (.png, .svg, .pdf; -o -\n"
+             "writes PNG to stdout). Needs matplotlib: pip install 'motn-kaitai[plot]'.",
+             "  motn plot 0 -o sample.png\n"
+             "  motn plot motion.bin A_WALK_L_02 --bone RightFoot --unit deg -o foot.svg\n",
+             usage="motn plot [-h] [FILE] SEQ [-o OUT] [--bone B] [--dpi DPI] "
+                   "[--unit {rad,deg,rev}]")
     p.add_argument("items", nargs="+", metavar="FILE|SEQ", help=FILE_HELP + "; sequence")
-    p.add_argument("-o", "--output", metavar="OUT.png", help="default: SEQNAME.png")
-    p.add_argument("--bone", type=int, metavar="N", help="only bone N")
-    p.add_argument("--dpi", type=int, default=100, help="resolution (default: 100)")
+    p.add_argument("-o", "--output", metavar="OUT",
+                   help="OUT.png, OUT.svg or OUT.pdf; - is PNG on stdout (default: SEQNAME.png)")
+    p.add_argument("--bone", type=bone_arg, metavar="B", help="only bone B (an id or a name)")
+    p.add_argument("--dpi", type=int_in(*DPI_RANGE), default=100,
+                   help=f"resolution, {DPI_RANGE[0]}-{DPI_RANGE[1]} (default: 100)")
+    _add_unit(p)
 
     p = _add(sub, "generate", cmd_generate, "write a random valid MOTN file",
              "Write a synthetic MOTN file made from a seed (the same seed gives the same file).",
-             "  motn generate --seed 1 -o random.motn\n")
-    p.add_argument("--seed", type=int, required=True, help="random seed")
-    p.add_argument("-o", "--output", required=True, metavar="FILE", help="file to write")
+             "  motn generate --seed 1 -o random.motn\n  motn generate --seed 1 -o - | motn info -\n")
+    p.add_argument("--seed", type=int_in(0), required=True, help="random seed (0 or more)")
+    p.add_argument("-o", "--output", required=True, metavar="FILE",
+                   help="file to write; - is stdout")
 
     p = _add(sub, "rebuild", cmd_rebuild, "load a file and write it back",
-             "Load IN into the model and write it to OUT; says whether the bytes are identical.",
+             "Load IN into the model and write it to OUT. Says whether the bytes are\n"
+             "identical; if not (a damaged input), says what differs and exits with 1.",
              "  motn rebuild motion.bin -o rebuilt.bin && cmp motion.bin rebuilt.bin\n")
-    p.add_argument("input", metavar="IN", help="MOTN file to read (- for stdin)")
-    p.add_argument("-o", "--output", required=True, metavar="OUT", help="file to write")
+    p.add_argument("input", metavar="IN", help="MOTN file to read; - reads stdin")
+    p.add_argument("-o", "--output", required=True, metavar="OUT", help="file to write; - is stdout")
 
     p = _add(sub, "audit", cmd_audit, "check that every byte is accounted for",
-             "Check every region and record of FILE; exit status 1 if the audit is not ok.",
+             "Check every region and record of FILE; exit status 1 if the audit is not ok.\n"
+             "(python -m motn_kaitai.audit runs this same command.)",
              "  motn audit\n  motn audit motion.bin --json -o audit.json\n")
     p.add_argument("file", nargs="?", metavar="FILE", help=FILE_HELP)
     p.add_argument("--json", action="store_true", help="the report as JSON")
-    p.add_argument("-o", "--output", metavar="OUT", help="write here instead of stdout (atomically)")
+    _add_output(p)
     return parser
 
 
 def main(argv: Seq[str] | None = None) -> int:
-    """Run ``motn`` with ``argv`` (default: sys.argv[1:]); return the exit status."""
+    """Run ``motn`` with ``argv`` (default: sys.argv[1:]); return the exit status.
+    Usage errors (argparse's) exit through SystemExit with status 2."""
+    try:
+        return _run(argv)
+    except BrokenPipeError:
+        _stdout_gone()
+        return EXIT_OK
+
+
+def _stdout_gone() -> None:
+    """The reader went away (``motn list | head``): not an error. Point stdout at
+    /dev/null so the interpreter's final flush does not complain either."""
+    try:
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+    except (OSError, ValueError, AttributeError):
+        pass
+
+
+def _run(argv: Seq[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    if args.command is None:
-        parser.print_help()
-        return EXIT_OK
     try:
         return args.func(args)
     except (MotnError, CliError, OutputError) as exc:
@@ -534,12 +799,7 @@ def main(argv: Seq[str] | None = None) -> int:
         else:
             _error(f"this install is incomplete: {exc}")
     except BrokenPipeError:
-        # the reader went away (e.g. `motn list | head`); not an error
-        try:
-            sys.stdout = open(os.devnull, "w")
-        except OSError:
-            pass
-        return EXIT_OK
+        raise
     except KeyboardInterrupt:
         print(file=sys.stderr)
         return 130

@@ -18,14 +18,32 @@ class OutputError(OSError):
     """The output cannot be written (missing directory, permissions...)."""
 
 
-def check_writable(path: str | os.PathLike) -> Path:
-    """The target as a Path; raises OutputError if its directory is missing."""
+def check_writable(path: str | os.PathLike, *, probe: bool = False) -> Path:
+    """The target as a Path; raises OutputError if its directory is missing.
+
+    With ``probe``, also make sure it can really be written, before any work:
+    a device or FIFO must be writable, and for a file a temporary file is
+    created (and removed) in its directory, which is what writing will do.
+    """
     target = Path(path)
     parent = target.parent if str(target.parent) else Path(".")
     if not parent.is_dir():
         raise OutputError(f"cannot write {target}: directory {parent} does not exist")
     if target.is_dir():
         raise OutputError(f"cannot write {target}: it is a directory")
+    if probe:
+        if _is_special(target):
+            if not os.access(target, os.W_OK):
+                raise OutputError(f"cannot write {target}: permission denied")
+        else:
+            real = Path(os.path.realpath(target)) if target.is_symlink() else target
+            try:
+                fd, tmp = tempfile.mkstemp(prefix=f".{real.name}.", suffix=".tmp",
+                                           dir=real.parent if str(real.parent) else ".")
+                os.close(fd)
+                os.unlink(tmp)
+            except OSError as exc:
+                raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from None
     return target
 
 

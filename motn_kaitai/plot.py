@@ -3,7 +3,8 @@
 One panel per bone and channel (position or rotation), one line per axis,
 evaluated at every frame, with the stored keys marked: a filled dot for a
 key with data, a cross for a key without data (code 0, value 0).
-Positions are drawn in metres, rotations in degrees.
+Positions are drawn in metres, rotations in the unit asked for (radians by
+default). The image is PNG, SVG or PDF (:data:`FORMATS`).
 """
 from __future__ import annotations
 
@@ -12,10 +13,26 @@ import math
 
 import numpy as np
 
-from .errors import MotnError
+from .model import UNIT_NAMES, resolve_bone, rotation_scale
 
 AXIS_COLOURS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
-CHANNEL_NAMES = {"pos": ("position", "metres"), "rot": ("rotation", "degrees")}
+CHANNEL_NAMES = {"pos": "position", "rot": "rotation"}
+#: Image formats by file extension.
+FORMATS = ("png", "svg", "pdf")
+#: Resolution bounds: below the lower one text is unreadable; above the upper one an image
+#: of a few panels runs to hundreds of megabytes.
+DPI_RANGE = (10, 1000)
+#: Largest image drawn (about 200 MB of RGBA while rendering).
+MAX_PIXELS = 50_000_000
+
+
+def format_for(path: str) -> str:
+    """The image format of an output path from its extension; ValueError if it is not one of FORMATS."""
+    ext = path.rsplit(".", 1)[-1].lower() if "." in path.rsplit("/", 1)[-1] else ""
+    if ext not in FORMATS:
+        raise ValueError(f"cannot tell the image format of {path!r}: give a name ending in "
+                         + ", ".join(f".{f}" for f in FORMATS))
+    return ext
 
 
 def _require_matplotlib():
@@ -29,8 +46,10 @@ def _require_matplotlib():
     return plt
 
 
-def panels(seq, bone: int | None = None) -> list[tuple[int, str, list[int]]]:
-    """(bone_id, channel, [track indexes]) per panel, in track order."""
+def panels(seq, bone: int | str | None = None) -> list[tuple[int, str, list[int]]]:
+    """(bone_id, channel, [track indexes]) per panel, in track order; ``bone`` is an id or a name."""
+    if bone is not None:
+        bone = resolve_bone(bone, seq.rig)
     out: dict[tuple[int, str], list[int]] = {}
     for i, t in enumerate(seq.tracks):
         if bone is None or t.bone_id == bone:
@@ -38,35 +57,52 @@ def panels(seq, bone: int | None = None) -> list[tuple[int, str, list[int]]]:
     return [(b, c, idx) for (b, c), idx in out.items()]
 
 
-def render_png(seq, bone: int | None = None, dpi: int = 100, columns: int = 3) -> bytes:
-    """The PNG bytes of the plot of ``seq`` (only ``bone`` if given)."""
-    plt = _require_matplotlib()
+def render_png(seq, bone: int | str | None = None, dpi: int = 100, columns: int = 3,
+               unit: str = "rad") -> bytes:
+    """The PNG bytes of the plot of ``seq`` (see :func:`render`)."""
+    return render(seq, "png", bone=bone, dpi=dpi, columns=columns, unit=unit)
+
+
+def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 100,
+           columns: int = 3, unit: str = "rad") -> bytes:
+    """The image of the plot of ``seq`` in ``fmt`` ("png", "svg" or "pdf"), only ``bone``
+    (an id or a name) if given, rotations in ``unit``. ValueError for a sequence
+    with nothing to plot or a bad option; MotnError if the sequence is damaged."""
+    if fmt not in FORMATS:
+        raise ValueError(f"format must be one of {', '.join(FORMATS)}, not {fmt!r}")
+    if isinstance(dpi, bool) or not isinstance(dpi, int) or not DPI_RANGE[0] <= dpi <= DPI_RANGE[1]:
+        raise ValueError(f"dpi must be an integer from {DPI_RANGE[0]} to {DPI_RANGE[1]}, not {dpi!r}")
+    rotation_scale(unit)  # a bad unit fails before any work
     if seq.kind != "keyframed":
-        raise MotnError(f"a {seq.kind} record has no keyframed curves to plot", sequence=seq.name)
+        raise ValueError(f"{seq.name}: a {seq.kind} record has no keyframed curves to plot")
     tracks = seq.tracks
     groups = panels(seq, bone)
     if not tracks:
-        raise MotnError("this sequence has no tracks to plot", sequence=seq.name)
+        raise ValueError(f"{seq.name}: this sequence has no tracks to plot")
     if not groups:
         bones = sorted({t.bone_id for t in tracks})
-        raise MotnError(f"no tracks for bone {bone}; this sequence animates bones "
-                        + ", ".join(map(str, bones)), sequence=seq.name)
+        raise ValueError(f"{seq.name}: no tracks for bone {bone}; this sequence animates bones "
+                         + ", ".join(map(str, bones)))
+    plt = _require_matplotlib()
     # sample() is (n_tracks, frame_count)
-    curves = np.asarray(seq.sample(), dtype=float).reshape(len(tracks), seq.frame_count).T
+    curves = np.asarray(seq.sample(unit=unit), dtype=float).reshape(len(tracks), seq.frame_count).T
     frames = np.arange(curves.shape[0])
     cols = min(columns, len(groups))
     rows = math.ceil(len(groups) / cols)
-    fig, axes = plt.subplots(rows, cols, figsize=(max(5.2 * cols, 7.5), 3.0 * rows + 0.9),
-                             squeeze=False, constrained_layout=True)
+    size = (max(5.2 * cols, 7.5), 3.0 * rows + 0.9)
+    if size[0] * size[1] * dpi * dpi > MAX_PIXELS:
+        raise ValueError(f"at {dpi} dpi the plot would be {int(size[0] * dpi):,} x "
+                         f"{int(size[1] * dpi):,} pixels, more than {MAX_PIXELS:,}: lower the dpi "
+                         "or plot one bone")
+    fig, axes = plt.subplots(rows, cols, figsize=size, squeeze=False, constrained_layout=True)
     for ax, (bone_id, channel, idx) in zip(axes.flat, groups):
-        label, unit = CHANNEL_NAMES[channel]
-        scale = math.degrees(1.0) if channel == "rot" else 1.0
+        label = CHANNEL_NAMES[channel]
         no_data = False
         for i in idx:
             t = tracks[i]
             colour = AXIS_COLOURS[t.axis]
-            ax.plot(frames, curves[:, i] * scale, color=colour, lw=1.4, label=t.axis)
-            vals = np.asarray(t.values, dtype=float) * scale
+            ax.plot(frames, curves[:, i], color=colour, lw=1.4, label=t.axis)
+            vals = t.values_in(unit)
             has_data = np.asarray(t.flags) != 0
             ax.plot(t.frames[has_data], vals[has_data], "o", color=colour, ms=4)
             if (~has_data).any():
@@ -75,7 +111,7 @@ def render_png(seq, bone: int | None = None, dpi: int = 100, columns: int = 3) -
         name = tracks[idx[0]].bone_name or "?"
         ax.set_title(f"bone {bone_id} {name}: {label}", fontsize=10)
         ax.set_xlabel("frame (30 per second)", fontsize=8)
-        ax.set_ylabel(unit, fontsize=8)
+        ax.set_ylabel(UNIT_NAMES[unit if channel == "rot" else "m"], fontsize=8)
         ax.tick_params(labelsize=8)
         ax.set_xlim(0, max(seq.frame_count - 1, 1))
         ax.grid(True, alpha=0.3)
@@ -95,6 +131,10 @@ def render_png(seq, bone: int | None = None, dpi: int = 100, columns: int = 3) -
                  "curves: Hermite evaluation per frame; dots: stored keys; "
                  "crosses: keys without data (value 0)", fontsize=11)
     buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
+    fig.savefig(buf, format=fmt, dpi=dpi, metadata=_METADATA[fmt])
     plt.close(fig)
     return buf.getvalue()
+
+
+#: No dates or tool versions in the files, so the same plot gives the same bytes.
+_METADATA = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}

@@ -66,6 +66,7 @@ def motn(*args: str, env: dict | None = None, stdin: str | None = None,
     full_env.pop("MOTN_PROGRESS", None)
     return subprocess.run([sys.executable, "-m", "motn_kaitai", *map(str, args)], cwd=ROOT,
                           env=full_env, input=stdin, stdout=subprocess.PIPE, stderr=stderr,
+                          stdin=subprocess.DEVNULL if stdin is None else None,
                           text=True, timeout=120)
 
 
@@ -147,7 +148,11 @@ def test_info_sequence_shows_units_and_names(small):
     pos = next(line for line in r.stdout.splitlines() if " pos " in line)
     assert pos.split()[-4:] == ["-1.000", "..", "2.000", "m"]
     rot = next(line for line in r.stdout.splitlines() if " rot " in line)
-    assert rot.split()[-4:] == ["0.000", "..", "90.000", "deg"]  # a quarter turn
+    assert rot.split()[-4:] == ["0.000", "..", "1.571", "rad"]  # a quarter turn, default unit
+    for unit, quarter in (("deg", "90.000"), ("rev", "0.250"), ("rad", "1.571")):
+        r = motn("info", small, "WALK", "--unit", unit)
+        rot = next(line for line in r.stdout.splitlines() if " rot " in line)
+        assert rot.split()[-2:] == [quarter, unit]
     # by table index too
     assert motn("info", small, "2").stdout.startswith("sequence #2 IDLE")
 
@@ -222,7 +227,8 @@ def test_dump_csv_one_row_per_key(small):
     rows = list(csv.DictReader(io.StringIO(r.stdout)))
     assert list(rows[0]) == ["sequence_index", "sequence", "bone_id", "bone_name", "channel",
                              "axis", "key", "frame", "flags", "words", "value", "slope_in",
-                             "slope_out"]
+                             "slope_out", "unit"]
+    assert [row["unit"] for row in rows[:5]] == ["m"] * 3 + ["rad"] * 2
     assert len(rows) == 5 + 5 + 2  # WALK, its alias, IDLE
     second = rows[1]
     assert (second["sequence"], second["channel"], second["axis"], second["frame"],
@@ -265,8 +271,8 @@ def test_sample_csv_hits_the_keys(small):
     rows = list(csv.reader(io.StringIO(r.stdout)))
     header, body = rows[0], rows[1:]
     assert header[0] == "frame" and len(header) == 3
-    assert header[1].startswith("0:") and header[1].endswith(".pos.x")
-    assert header[2].endswith(".rot.z")
+    assert header[1].startswith("0:") and header[1].endswith(".pos.x (m)")
+    assert header[2].endswith(".rot.z (rad)")
     assert [int(row[0]) for row in body] == list(range(10))
     px = [float(row[1]) for row in body]
     assert px[0] == pytest.approx(1.0) and px[4] == pytest.approx(2.0)
@@ -281,7 +287,9 @@ def test_sample_table_on_bundled_sample():
     assert lines[0].startswith("# ") and "radians" in lines[0]
     assert lines[1].split()[0] == "frame"
     n_frames = int(lines[0].split(": ", 1)[1].split()[0])
-    assert len(lines) == 2 + n_frames
+    n_blocks = lines.count("") + 1  # column blocks that fit the width, each with a header
+    assert len(lines) == 1 + n_blocks * (1 + n_frames)
+    assert max(map(len, lines[1:])) <= 100
 
 
 def test_sample_needs_a_sequence(small):
@@ -336,7 +344,8 @@ def test_output_into_missing_directory_is_an_error(small, tmp_path):
     assert_one_line_error(r, "does not exist")
     assert not (tmp_path / "no").exists()
     assert_one_line_error(motn("generate", "--seed", "1", "-o", out), "does not exist")
-    assert_one_line_error(motn("plot", small, "WALK", "-o", out), "does not exist")
+    assert_one_line_error(motn("plot", small, "WALK", "-o", out.with_suffix(".png")),
+                          "does not exist")
 
 
 def test_failed_run_leaves_existing_output_intact(small, tmp_path):
@@ -605,6 +614,7 @@ def test_readme_tour_output_is_current(command, expected, tmp_path, request):
     full_env = {**os.environ, "PYTHONPATH": str(ROOT)}
     full_env.pop("MOTN_PROGRESS", None)
     r = subprocess.run([sys.executable, "-m", "motn_kaitai", *words], cwd=tmp_path, env=full_env,
+                       stdin=subprocess.DEVNULL,
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     out = r.stdout + r.stderr
