@@ -39,8 +39,8 @@ HUMAN_BONES: dict[int, str] = {
     36: "LeftHand",
 }
 
-#: Rig ids whose records use the standard human id set (FORMAT-NOTES B.2/G; checked by
-#: tools/evidence). Other rigs use other ids.
+#: Rig ids whose records use the standard human id set (in the real file, rigs 0-0xD all
+#: animate subsets of it; tools/evidence prints the counts). Other rigs use other ids.
 HUMAN_RIGS = frozenset(range(0x0E))
 
 

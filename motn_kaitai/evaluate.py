@@ -2,7 +2,9 @@
 
 Between keys k and k+1 (frames f0 < f1, values v0, v1, out-slope m0 of k,
 in-slope m1 of k+1, slopes per second at 30 frames per second) the curve is
-the cubic Hermite segment (docs/SEMANTICS.md, FORMAT-NOTES F)::
+the cubic Hermite segment (docs/SEMANTICS.md; the memory-read trace of the game
+playing A_WALK_L_02 in the shenmuedojo forum's "Shenmue Animation Debug Thread",
+thread 3054, shows it fetching both tangents of the two bracketing keys)::
 
     d = f1 - f0,  u = (t - f0) / d
     value(t) = h00(u) v0 + h10(u) m0 d/30 + h01(u) v1 + h11(u) m1 d/30
@@ -23,7 +25,7 @@ from .model import Record, rotation_scale
 FPS = 30.0
 #: What a code-0 key (no words stored) means when evaluating:
 #: ``"zero"``: a key of value 0 with flat tangents (the best-supported reading,
-#: FORMAT-NOTES D.2, and what DashGL and ShenmueDK do);
+#: docs/SEMANTICS.md, and what DashGL's Tool-ShenmueMotn and ShenmueDK do);
 #: ``"skip"``: not a key at all: the curve runs between the neighbouring valued
 #: keys and holds the nearest one before the first / after the last (a track
 #: with no valued key is 0). Use it to test the "channel not driven" reading.

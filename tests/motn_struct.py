@@ -1,6 +1,6 @@
 """A tiny MOTN builder on ``struct`` for spec tests, independent of the package's writer.
 
-It lays a file out exactly as FORMAT-NOTES describes, from explicit fields,
+It lays a file out exactly as docs/FORMAT.md describes, from explicit fields,
 so tests state their inputs instead of pasting bytes.
 """
 from __future__ import annotations

@@ -19,7 +19,7 @@ TRAILER = 32
 END_BLOCK = b"\0" * 12 + b"\0\0\0\0"  # block header + the end command (opcode 0)
 
 
-# ---- struct-built pieces (laid out from FORMAT-NOTES, independent of the spec) ----
+# ---- struct-built pieces (laid out from docs/FORMAT.md, independent of the spec) ----
 
 def half(x: float) -> int:
     return struct.unpack("<H", struct.pack("<e", x))[0]
@@ -107,7 +107,7 @@ def test_real_file_orphans_are_the_unreferenced_records(real, real_report):
     base = real.header.ofs_data
     orphans = real_report.orphan_records
     assert len(orphans) == 7 and not set(orphans) & referenced
-    # FORMAT-NOTES A.5 lists them as absolute offsets.
+    # docs/FORMAT.md gives them as absolute offsets.
     assert [base + o for o in orphans] == [0x32AF0, 0x33FB2, 0xB0426, 0xC2A7C, 0xC2CE6, 0xC2E8E, 0xE46D4]
     # The spec's own data-section walk finds the same chain.
     walked = [r.ofs_record - base for r in real.data_section.records]

@@ -1,0 +1,532 @@
+"""What a new user hits first: outputs that say what they did, arguments read
+as documented, options checked up front, the API's conventions and the
+packaging. One test (or more) per point of issue #14."""
+from __future__ import annotations
+
+import ast
+import csv
+import importlib
+import io
+import json
+import math
+import os
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from motn_struct import motn_file
+from test_cli import (ROOT, assert_one_line_error, damaged, idle_record, motn,  # noqa: F401
+                      small, walk_record)
+
+import motn_kaitai
+from motn_kaitai import MotnError, export, load, sample_path
+
+
+def sample_kinds() -> dict[str, str]:
+    """A sequence name of each kind in the bundled sample."""
+    f = load(sample_path())
+    return {kind: next(s.name for s in f.sequences if s.kind == kind)
+            for kind in ("keyframed", "sampled", "prop")}
+
+
+def badname_file(tmp_path: Path) -> Path:
+    """A file whose entry 1 has a name pointer outside the name table."""
+    import struct
+    data = bytearray(motn_file([("WALK", 0), ("WALK_ALIAS", 0), ("IDLE", 1)],
+                               [walk_record(), idle_record()]))
+    ofs_names = struct.unpack_from("<I", data, 4)[0]
+    struct.pack_into("<I", data, ofs_names + 4, len(data) + 100)
+    path = tmp_path / "badname.motn"
+    path.write_bytes(bytes(data))
+    return path
+
+
+def run_in(cwd: Path, *args, stdin=subprocess.DEVNULL, **kw) -> subprocess.CompletedProcess:
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    env.pop("MOTN_PROGRESS", None)
+    return subprocess.run([sys.executable, "-m", "motn_kaitai", *map(str, args)], cwd=cwd,
+                          env=env, stdin=stdin, capture_output=True, timeout=120, **kw)
+
+
+# ----------------------------------------------------------------- 1. -o - is stdout
+
+def test_dash_output_is_stdout_for_every_command(small, tmp_path):
+    r = run_in(tmp_path, "rebuild", small, "-o", "-")
+    assert r.returncode == 0 and r.stdout == small.read_bytes()
+    assert b"wrote" not in r.stderr
+    r = run_in(tmp_path, "generate", "--seed", "5", "-o", "-")
+    run_in(tmp_path, "generate", "--seed", "5", "-o", "g.motn")
+    assert r.returncode == 0 and r.stdout == (tmp_path / "g.motn").read_bytes()
+    for args in (("dump", small), ("sample", small, "WALK"), ("audit", small)):
+        r = run_in(tmp_path, *args, "-o", "-")
+        plain = run_in(tmp_path, *args)
+        assert (r.returncode, r.stdout) == (plain.returncode, plain.stdout) and r.stdout
+    pytest.importorskip("matplotlib")
+    r = run_in(tmp_path, "plot", small, "WALK", "-o", "-")
+    assert r.returncode == 0 and r.stdout.startswith(b"\x89PNG")
+    assert not (tmp_path / "-").exists()
+
+
+# ----------------------------------------------------------------- 2. nothing dropped silently
+
+def test_csv_and_dashgl_say_what_they_leave_out():
+    kinds = sample_kinds()
+    f = load(sample_path())
+    held = {s.name for s in f.sequences if s.kind == "keyframed"}
+    not_held = [s.name for s in f.sequences if s.kind != "keyframed"]
+    r = motn("dump", "--format", "csv")
+    assert r.returncode == 1
+    assert {row["sequence"] for row in csv.DictReader(io.StringIO(r.stdout))} <= held
+    for name in not_held:
+        assert f"sequence {name!r}: a " in r.stderr
+    assert f"{len(not_held)} sequence(s) left out of the csv output" in r.stderr
+    r = motn("dump", kinds["prop"], "--dashgl")
+    assert r.returncode == 1 and "prop record has no dashgl form" in r.stderr
+    # the JSON dump holds every kind: nothing to warn about
+    r = motn("dump", kinds["prop"], kinds["sampled"])
+    assert r.returncode == 0 and r.stderr == ""
+    assert export.unrepresentable(f.sequences, "json") == []
+    assert len(export.unrepresentable(f.sequences, "csv")) == len(not_held)
+    with pytest.raises(ValueError):
+        export.unrepresentable(f.sequences, "xml")
+
+
+# ----------------------------------------------------------------- 3. plot formats
+
+@pytest.mark.parametrize("ext,magic", [("png", b"\x89PNG"), ("svg", b"<?xml"), ("pdf", b"%PDF")])
+def test_plot_format_follows_the_extension(small, tmp_path, ext, magic):
+    pytest.importorskip("matplotlib")
+    out = tmp_path / f"walk.{ext.upper() if ext == 'pdf' else ext}"
+    r = motn("plot", small, "WALK", "-o", out)
+    assert r.returncode == 0, r.stderr
+    assert out.read_bytes().startswith(magic)
+    if ext == "svg":
+        assert b"<svg" in out.read_bytes()[:2000]
+
+
+def test_plot_refuses_an_unknown_extension_before_work(small, tmp_path):
+    for name in ("walk.jpg", "walk"):
+        r = motn("plot", small, "NO_SUCH_SEQUENCE", "-o", tmp_path / name)
+        assert_one_line_error(r, "image format", ".png, .svg, .pdf")
+    assert list(tmp_path.iterdir()) == []
+
+
+# ----------------------------------------------------------------- 4. rebuild says what it lost
+
+def test_rebuild_of_a_damaged_table_says_what_was_lost(tmp_path):
+    src = badname_file(tmp_path)
+    out = tmp_path / "out.motn"
+    r = motn("rebuild", src, "-o", out)
+    assert r.returncode == 1, r.stderr
+    lost = len(src.read_bytes()) - len(out.read_bytes())
+    assert lost > 0
+    assert f"{lost:,} bytes shorter than the input" in r.stderr
+    assert "damaged in the input: sequence #1" in r.stderr and "name pointer" in r.stderr
+    r = motn("rebuild", sample_path(), "-o", out)
+    assert r.returncode == 0 and "identical to the input" in r.stderr
+
+
+# ----------------------------------------------------------------- 5. output checked before work
+
+def test_unwritable_output_fails_before_reading_the_input(tmp_path):
+    garbage = tmp_path / "garbage.bin"
+    garbage.write_bytes(b"not a motn file at all" * 10)
+    if os.geteuid() == 0:
+        target = Path("/proc/motn-test-output.json")  # no one can create files in /proc
+    else:
+        locked = tmp_path / "locked"
+        locked.mkdir()
+        locked.chmod(0o500)
+        target = locked / "out.json"
+    for args in (("dump", garbage), ("sample", garbage, "0"), ("audit", garbage),
+                 ("rebuild", garbage), ("generate", "--seed", "1")):
+        r = motn(*args, "-o", target)
+        assert_one_line_error(r, f"cannot write {target}")  # not the garbage input's error
+
+
+# ----------------------------------------------------------------- 6. audit: one entry point
+
+def test_audit_module_is_the_motn_audit_command(small):
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    for args in ((), (str(small),), (str(small), "--json")):
+        a = subprocess.run([sys.executable, "-m", "motn_kaitai.audit", *args], env=env,
+                           capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=120)
+        b = motn("audit", *args)
+        assert (a.returncode, a.stdout, a.stderr) == (b.returncode, b.stdout, b.stderr)
+    assert "sample.motn [bundled sample]" in motn("audit").stdout
+
+
+@pytest.mark.parametrize("args", [("list",), ("info",), ("dump",), ("sample", "0"), ("audit",),
+                                  ("audit", "--json"), ("generate", "--seed", "1", "-o", "-"),
+                                  ("rebuild", str(sample_path()), "-o", "-"), ("--help",),
+                                  ("-m", "motn_kaitai.audit")])
+def test_a_closed_pipe_is_not_a_traceback(args):
+    read_end, write_end = os.pipe()
+    os.close(read_end)  # the reader has gone (like `| head` after its lines)
+    module = [] if args[0] == "-m" else ["-m", "motn_kaitai"]
+    try:
+        r = subprocess.run([sys.executable, *module, *args], stdout=write_end,
+                           stderr=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True,
+                           env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=120)
+    finally:
+        os.close(write_end)
+    assert "Traceback" not in r.stderr and "BrokenPipe" not in r.stderr, r.stderr
+    assert "Exception ignored" not in r.stderr, r.stderr
+    assert r.returncode == 0
+
+
+# ----------------------------------------------------------------- 7. FILE/SEQ
+
+def test_a_file_name_without_its_suffix_is_pointed_at(tmp_path):
+    (tmp_path / "motion.bin").write_bytes(Path(sample_path()).read_bytes())
+    r = run_in(tmp_path, "info", "motion", text=True)
+    assert_one_line_error(r, "no sequence named 'motion'", "did you mean the file motion.bin")
+    r = run_in(tmp_path, "info", "missing.bin", text=True)
+    assert_one_line_error(r, "cannot read missing.bin", "No such file")
+    r = run_in(tmp_path, "info", "sub/missing", text=True)
+    assert_one_line_error(r, "cannot read sub/missing", "No such file")
+
+
+def test_piped_stdin_without_dash_is_refused(small, tmp_path):
+    with open(small, "rb") as fh:
+        r = run_in(tmp_path, "info", stdin=fh, text=True)
+    assert_one_line_error(r, "stdin", "FILE -")
+    with open(small, "rb") as fh:
+        r = run_in(tmp_path, "info", "-", stdin=fh, text=True)
+    assert r.returncode == 0 and "file            stdin (" in r.stdout
+    assert "- reads stdin" in motn("info", "--help").stdout
+    # an empty stdin (as from /dev/null or cron) is no reason to refuse
+    assert run_in(tmp_path, "info").returncode == 0
+
+
+def test_every_suggested_command_works_as_printed(tmp_path):
+    kinds = sample_kinds()
+    copy = tmp_path / "a copy.motn"  # a name that needs quoting
+    copy.write_bytes(Path(sample_path()).read_bytes())
+    cases = [("sample", kinds["sampled"]), ("sample", str(copy), kinds["prop"]),
+             ("info", kinds["sampled"]), ("info", str(copy), kinds["prop"])]
+    for args in cases:
+        r = run_in(tmp_path, *args, text=True)
+        suggested = re.findall(r"`(motn [^`]+)`", r.stdout + r.stderr)
+        assert suggested, (args, r.stdout, r.stderr)
+        for command in suggested:
+            words = shlex.split(command)
+            assert words[0] == "motn"
+            s = run_in(tmp_path, *words[1:], text=True)
+            assert s.returncode == 0, (command, s.stderr)
+
+
+# ----------------------------------------------------------------- 8. names
+
+def test_names_get_case_insensitive_hints_and_negative_indexes():
+    assert_one_line_error(motn("info", "gen_codes"), "close matches: GEN_CODES")
+    f = load(sample_path())
+    with pytest.raises(KeyError, match="close matches: GEN_CODES"):
+        f["gen_codes"]
+    last = f.sequences[-1]
+    assert motn("info", "-1").stdout.startswith(f"sequence #{last.index} {last.name}:")
+    assert export.lookup(f, "-1") is last and export.lookup(f, -len(f)) is f.sequences[0]
+    assert_one_line_error(motn("info", str(-len(f) - 1)), f"no sequence #{-len(f) - 1}")
+
+
+# ----------------------------------------------------------------- 9. options checked up front
+
+@pytest.mark.parametrize("args,needle", [
+    (("plot", "0", "--dpi", "0"), "--dpi"), (("plot", "0", "--dpi", "-5"), "--dpi"),
+    (("plot", "0", "--dpi", "100000"), "--dpi"), (("plot", "0", "--dpi", "x"), "--dpi"),
+    (("dump", "--indent", "-3"), "--indent"), (("sample", "0", "--width", "3"), "--width"),
+    (("sample", "0", "--bone", "500"), "--bone"), (("plot", "0", "--bone", "Tail"), "--bone"),
+    (("generate", "--seed", "-1", "-o", "x.motn"), "--seed"),
+    (("info", "0", "--unit", "grad"), "--unit"), (("sample", "0", "--axis", "w"), "--axis")])
+def test_bad_option_values_are_usage_errors(args, needle, tmp_path):
+    r = run_in(tmp_path, *args, text=True)
+    assert r.returncode == 2, r.stderr
+    assert r.stderr.startswith("usage: motn ") and needle in r.stderr.splitlines()[-1]
+    assert "internal error" not in r.stderr and "Traceback" not in r.stderr
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_plot_api_bounds_its_resolution(small):
+    from motn_kaitai import plot
+    seq = load(small)["WALK"]
+    for dpi in (0, -5, 100000, 2.5):
+        with pytest.raises(ValueError, match="dpi"):
+            plot.render(seq, "png", dpi=dpi)
+
+
+# ----------------------------------------------------------------- 10. motn alone
+
+def test_motn_alone_is_a_usage_error():
+    r = motn()
+    assert r.returncode == 2 and r.stdout == ""
+    assert r.stderr.startswith("usage: motn ") and "COMMAND" in r.stderr
+
+
+# ----------------------------------------------------------------- 11. sample selection and units
+
+def test_sample_selects_tracks_by_bone_channel_axis(small):
+    rows = list(csv.reader(io.StringIO(motn("sample", small, "WALK", "--csv").stdout)))
+    every = {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(rows[0])}
+    for args in (("--bone", "Root"), ("--bone", "root"), ("--bone", "0")):
+        r = motn("sample", small, "WALK", "--csv", *args)
+        assert r.returncode == 0 and r.stdout == motn("sample", small, "WALK", "--csv").stdout
+    r = motn("sample", small, "WALK", "--csv", "--channel", "rot")
+    header = next(csv.reader(io.StringIO(r.stdout)))
+    assert header == ["frame", "0:Root.rot.z (rad)"]
+    r = motn("sample", small, "WALK", "--csv", "--channel", "rot", "--unit", "deg")
+    sel = list(csv.reader(io.StringIO(r.stdout)))
+    assert sel[0] == ["frame", "0:Root.rot.z (deg)"]
+    assert [float(x[1]) for x in sel[1:]] == pytest.approx(
+        [math.degrees(v) for v in every["0:Root.rot.z (rad)"]])
+    r = motn("sample", small, "WALK", "--axis", "x", "--channel", "pos", "--unit", "rev")
+    assert "rotations in revolutions" in r.stdout.splitlines()[0]
+    assert_one_line_error(motn("sample", small, "WALK", "--bone", "9"), "no track matches",
+                          "0:Root")
+
+
+def test_sample_table_fits_its_width():
+    for width in (60, 100, 200):
+        lines = motn("sample", "GEN_CODES", "--width", str(width)).stdout.splitlines()
+        assert max(map(len, lines[1:])) <= width
+    wide = motn("sample", "GEN_CODES", "--width", "1000").stdout.splitlines()
+    narrow = motn("sample", "GEN_CODES", "--width", "60").stdout.splitlines()
+    assert "" not in wide and narrow.count("") >= 1
+    # the same numbers either way
+    numbers = sorted(w for line in narrow[1:] if line and not line.startswith("frame")
+                     for w in line.split()[1:])
+    assert numbers == sorted(w for line in wide[2:] for w in line.split()[1:])
+
+
+def test_one_unit_option_on_info_sample_dump_and_plot(small, tmp_path):
+    for command in ("info", "sample", "dump", "plot"):
+        help_text = motn(command, "--help").stdout
+        assert "--unit {rad,deg,rev}" in help_text and "default: rad" in help_text
+    rad = json.loads(motn("dump", small, "WALK").stdout)["sequences"][0]["tracks"][1]
+    deg = json.loads(motn("dump", small, "WALK", "--unit", "deg").stdout)["sequences"][0]["tracks"][1]
+    assert rad["channel"] == "rot"
+    assert [k["value"] for k in deg["keyframes"]] == pytest.approx(
+        [math.degrees(k["value"]) for k in rad["keyframes"]])
+    rows = list(csv.DictReader(io.StringIO(motn("dump", small, "WALK", "--format", "csv",
+                                                "--unit", "rev").stdout)))
+    assert {r["unit"] for r in rows if r["channel"] == "rot"} == {"rev"}
+    assert float(rows[-1]["value"]) == 0.25
+    pytest.importorskip("matplotlib")
+    assert motn("plot", small, "WALK", "--unit", "deg", "-o", tmp_path / "w.svg").returncode == 0
+
+
+# ----------------------------------------------------------------- 12. --json, dump --grep
+
+def test_list_and_info_json(small, damaged):
+    rows = json.loads(motn("list", small, "--json").stdout)
+    text = motn("list", small, "--no-header").stdout.splitlines()
+    assert [r["name"] for r in rows] == [line.split()[1] for line in text]
+    assert [(r["tracks"], r["keys"]) for r in rows] == [(2, 5), (2, 5), (1, 2)]
+    r = motn("list", damaged, "--json")
+    assert r.returncode == 1 and "check_block3_end" in json.loads(r.stdout)[1]["error"]
+    info = json.loads(motn("info", small, "--json").stdout)
+    assert (info["entries"], info["records"], info["tracks"], info["keys"]) == (3, 2, 3, 7)
+    assert sum(reg["size"] for reg in info["regions"]) == info["size"] == small.stat().st_size
+    seq = json.loads(motn("info", small, "WALK", "--json", "--unit", "deg").stdout)
+    assert seq["shares_record_with"] == ["WALK_ALIAS"]
+    rot = seq["tracks"][1]
+    assert (rot["channel"], rot["min"], rot["max"], rot["unit"]) == ("rot", 0.0, 90.0, "deg")
+
+
+def test_dump_grep_is_like_list_grep(small):
+    names = [s["name"] for s in json.loads(motn("dump", small, "--grep", "^walk").stdout)["sequences"]]
+    listed = [line.split()[1] for line in motn("list", small, "--grep", "^walk",
+                                                "--no-header").stdout.splitlines()]
+    assert names == listed == ["WALK", "WALK_ALIAS"]
+    assert_one_line_error(motn("dump", small, "--grep", "nothing"), "no sequence name matches")
+    assert_one_line_error(motn("dump", small, "--grep", "("), "bad regular expression")
+
+
+# ----------------------------------------------------------------- 15. short reprs
+
+def test_reprs_are_one_short_line(real_path):
+    f = load(real_path)
+    seq = f["A_WALK_L_02"]
+    objects = [f, seq, seq.record, seq.tracks[0], seq.sample_table(), load(sample_path())]
+    objects += [s.sampled or s.prop for s in f.sequences if s.kind != "keyframed"][:2]
+    for obj in objects:
+        text = repr(obj)
+        assert "\n" not in text and len(text) < 160, text
+    assert repr(f) == "MotnFile(1559 sequences, 1326 records: keyframed 1293, prop 17, sampled 9)"
+
+
+# ----------------------------------------------------------------- 16. what is damaged
+
+def test_damaged_is_reliable_before_any_decoding(tmp_path):
+    from motn_struct import motn_file as build
+    from test_cli import broken_record
+    path = tmp_path / "two-bad.motn"
+    path.write_bytes(build([("WALK", 0), ("BAD", 1), ("BAD_ALIAS", 1), ("IDLE", 2), ("BAD2", 3)],
+                           [walk_record(), broken_record(), idle_record(), broken_record()]))
+    fresh = load(path)
+    before = [(s.name, str(e)) for s, e in fresh.damaged()]
+    assert [n for n, _ in before] == ["BAD", "BAD_ALIAS", "BAD2"]
+    assert all("check_block3_end" in e for _, e in before)
+    decoded = load(path)
+    motn_kaitai.decode_all(decoded)
+    assert [(s.name, str(e)) for s, e in decoded.damaged()] == before
+    touched = []
+    for s in load(path).sequences:
+        try:
+            s.tracks
+        except MotnError:
+            touched.append(s.name)
+    assert touched == [n for n, _ in before]
+    assert load(sample_path()).damaged() == []
+
+
+def test_damaged_entry_alone_is_found(tmp_path):
+    f = load(badname_file(tmp_path))
+    assert [(s.index, "name pointer" in str(e)) for s, e in f.damaged()] == [(1, True)]
+
+
+# ----------------------------------------------------------------- 17. misuse is TypeError/ValueError
+
+def test_api_misuse_raises_type_and_value_errors(small):
+    from motn_kaitai import Record, plot, to_bytes
+    from motn_kaitai.model import Track
+    f = load(small)
+    cases = [(lambda: Record("bogus", 1), ValueError), (lambda: to_bytes("x"), TypeError),
+             (lambda: export.lookup(f, 1.5), TypeError), (lambda: f[None], TypeError),
+             (lambda: f["WALK"].track(0, "scale", "x"), ValueError),
+             (lambda: f["WALK"].track(0, "pos", "w"), ValueError),
+             (lambda: f["WALK"].sample(unit="grad"), ValueError),
+             (lambda: export.dump_dict(f, unit="grad"), ValueError),
+             (lambda: load(small, parser="fast"), ValueError),
+             (lambda: Track.from_values(0, "scale", "x", [0, 1], [0.0, 1.0]), ValueError)]
+    sampled = load(sample_path())[sample_kinds()["sampled"]]
+    cases += [(lambda: sampled.sample(), ValueError),
+              (lambda: plot.render(sampled, "png"), ValueError),
+              (lambda: plot.render(f["WALK"], "gif"), ValueError)]
+    for call, expected in cases:
+        with pytest.raises(expected) as info:
+            call()
+        assert not isinstance(info.value, MotnError), info.value
+
+
+def _docstrings() -> list[tuple[str, str]]:
+    out = []
+    for path in sorted((ROOT / "motn_kaitai").glob("*.py")):
+        tree = ast.parse(path.read_text())
+        for node in ast.walk(tree):
+            if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
+                doc = ast.get_docstring(node)
+                if doc:
+                    out.append((f"{path.name}:{getattr(node, 'name', '<module>')}", doc))
+    return out
+
+
+def test_docstrings_name_functions_that_exist():
+    refs = set()
+    for where, doc in _docstrings():
+        for ref in re.findall(r"\bmotn_kaitai(?:\.[A-Za-z_][A-Za-z0-9_]*)+", doc):
+            refs.add((where, ref.rstrip(".")))
+    assert len(refs) > 5
+    # packages that exist only once installed (pyproject's package-dir maps them)
+    tool = (ROOT / "pyproject.toml").read_text()
+    missing = []
+    for where, ref in sorted(refs):
+        if ref.startswith("motn_kaitai._") and f'"{ref}"' in tool:
+            continue
+        parts = ref.split(".")
+        obj = None
+        for i in range(len(parts), 0, -1):  # the longest importable module, then attributes
+            try:
+                obj = importlib.import_module(".".join(parts[:i]))
+            except ImportError:
+                continue
+            for attr in parts[i:]:
+                obj = getattr(obj, attr, None)
+            break
+        if obj is None:
+            missing.append(f"{where}: {ref}")
+    assert missing == []
+
+
+# ----------------------------------------------------------------- 18. track lookup and labels
+
+def test_track_by_bone_name_channel_axis(real_path):
+    seq = load(real_path)["A_WALK_L_02"]
+    t = seq.track("RightFoot", "rot", "x")
+    assert (t.bone_id, t.bone_name, t.channel, t.axis) == (9, "RightFoot", "rot", "x")
+    assert seq.track(9, "rot", "x") is t and seq.track("rightfoot", "rot", "x") is t
+    with pytest.raises(KeyError, match="no bone named"):
+        seq.track("Tail", "rot", "x")
+
+
+def test_sample_table_carries_labels(small):
+    seq = load(small)["WALK"]
+    table = seq.sample_table(unit="deg")
+    assert table.labels == ["0:Root.pos.x", "0:Root.rot.z"]
+    assert np.array_equal(table.values, seq.sample(unit="deg"))
+    assert np.array_equal(table["0:Root.rot.z"], seq.sample(unit="deg")[1])
+    assert table.tracks == seq.tracks and list(table.frames) == list(range(10))
+    with pytest.raises(KeyError, match="0:Root.pos.x"):
+        table["9:RightFoot.rot.x"]
+    with pytest.raises(KeyError, match="no pos.y track"):
+        seq.track("Root", "pos", "y")
+
+
+# ----------------------------------------------------------------- 19. packaging
+
+def test_licence_metadata_version_and_typing_marker():
+    licence = (ROOT / "LICENSE").read_text()
+    assert "MIT License" in licence and "CC0-1.0" in licence and "motn.ksy" in licence
+    tomllib = pytest.importorskip("tomllib")
+    project = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    assert "MIT" in project["license"]["text"] and "CC0-1.0" in project["license"]["text"]
+    assert project["authors"] and project["urls"]
+    assert "License :: OSI Approved :: MIT License" in project["classifiers"]
+    assert "version" not in project and "version" in project["dynamic"]
+    import yaml
+    meta = yaml.safe_load((ROOT / "motn.ksy").read_text())["meta"]
+    assert meta["license"] == "CC0-1.0"
+    assert (ROOT / "motn_kaitai" / "py.typed").is_file()
+    from importlib.metadata import version
+    assert version("motn-kaitai") == motn_kaitai.__version__
+
+
+# ----------------------------------------------------------------- 20. docs stay inside the repo
+
+def _doc_files() -> list[Path]:
+    return [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+
+
+def test_docs_refer_to_no_file_outside_the_repository():
+    outside = re.compile(r"FORMAT-NOTES|SAMPLED-NOTES|\.\./shared/(?!corpus/motion\.bin)")
+    texts = [(p.name, p.read_text()) for p in _doc_files()]
+    texts += [(where, doc) for where, doc in _docstrings()]
+    texts.append(("motn.ksy", (ROOT / "motn.ksy").read_text()))
+    assert [(name, m.group()) for name, text in texts for m in outside.finditer(text)] == []
+    for path in _doc_files():
+        for target in re.findall(r"\]\(([^)#:]+)(?:#[^)]*)?\)", path.read_text()):
+            assert (path.parent / target).exists(), f"{path.name} links to missing {target}"
+
+
+def test_region_diagram_is_current_and_page_wide():
+    diagram = ROOT / "docs" / "regions.svg"
+    text = diagram.read_text()
+    width = float(re.search(r'<svg[^>]*\bwidth="([0-9.]+)pt"', text).group(1))
+    assert 300 <= width <= 800  # readable at page width, unlike the compiler's graph
+    for label in ("header", "sequence table", "extra data", "name table", "data", "block 5"):
+        assert label in text
+    assert "regions.svg" in (ROOT / "README.md").read_text()
+    if not shutil_which("dot"):
+        pytest.skip("Graphviz's dot is not installed (.ci/run installs it)")
+    r = subprocess.run([sys.executable, str(ROOT / "tools" / "diagram"), "--check"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+
+
+def shutil_which(name: str) -> str | None:
+    import shutil
+    return shutil.which(name)
