@@ -17,7 +17,6 @@ from __future__ import annotations
 import bisect
 import sys
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Callable
 
 from .errors import MotnError
@@ -447,12 +446,8 @@ def audit(data: bytes) -> AuditReport:
     return report
 
 
-def main(argv: list[str] | None = None) -> int:
-    """``python -m motn_kaitai.audit [FILE] [--json] [-o OUT]``: the same command,
-    defaults and output as ``motn audit`` (it runs it)."""
-    from .cli import main as cli_main
-    return cli_main(["audit", *(sys.argv[1:] if argv is None else argv)])
-
-
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    # `python -m motn_kaitai.audit` is `motn audit`: one command, one behaviour. Run as a
+    # script this module sits above every layer, so it may call the command line.
+    from motn_kaitai.cli import main
+    sys.exit(main(["audit", *sys.argv[1:]]))

@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from motn_kaitai import MotnError, spec
-from motn_kaitai.audit import audit, main as audit_main
+from motn_kaitai.audit import audit
+from motn_kaitai.cli import main as cli_main
 from motn_kaitai.kinds import ANGLE_TO_RADIANS, decode_kind, decode_prop, decode_sampled
 from motn_kaitai.spec import Motn
 
@@ -293,7 +294,6 @@ def test_struct_built_file_audit_is_complete():
     assert r.by_structure["extra: block headers"] == 12 and r.by_structure["extra: commands"] == 4
     assert r.by_structure["trailer"] == TRAILER and r.orphan_records == []
     assert r.trailer_text == "Fri Nov 12 16:10:23 1999\n"
-    assert audit_main.__doc__
 
 
 def test_orphan_record_is_found_and_listed():
@@ -387,6 +387,11 @@ def test_bad_header_is_reported_not_raised():
     r = audit(bytes(data))
     assert not r.ok and r.damaged and r.unexplained_bytes == len(data)
     assert "len_file" in r.damaged[0].reason
+
+
+def audit_main(argv: list[str]) -> int:
+    """``motn audit ARGS`` in process (``python -m motn_kaitai.audit`` runs the same)."""
+    return cli_main(["audit", *argv])
 
 
 def test_main_exit_codes(tmp_path, capsys):

@@ -21,11 +21,14 @@ LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 
 
 def _imports(path: Path) -> set[str]:
-    """Package modules ``path`` imports at run time (anywhere in it; not under TYPE_CHECKING)."""
+    """Package modules ``path`` imports at run time (anywhere in it; not under TYPE_CHECKING
+    nor in a script's ``if __name__ == "__main__":`` block)."""
     tree = ast.parse(path.read_text(), str(path))
     skip: set[int] = set()
     for node in ast.walk(tree):
-        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+        # `if __name__ == "__main__":` runs only as a script (python -m), above every layer
+        if isinstance(node, ast.If) and ("TYPE_CHECKING" in ast.unparse(node.test)
+                                         or ast.unparse(node.test) == "__name__ == '__main__'"):
             skip.update(id(n) for b in node.body for n in ast.walk(b))
     found: set[str] = set()
     for node in ast.walk(tree):
