@@ -562,14 +562,13 @@ def cmd_rebuild(args: argparse.Namespace) -> int:
     if out == data:
         _wrote(out_path, f"{len(out):,} bytes, identical to the input")
         return EXIT_OK
+    # never claim success for a copy that is not exact: say what differs and what is damaged
+    from .writer import difference
     first = next((i for i, (a, b) in enumerate(zip(data, out)) if a != b), min(len(data), len(out)))
-    change = len(out) - len(data)
-    size = (f"{-change:,} bytes shorter than" if change < 0 else
-            f"{change:,} bytes longer than" if change > 0 else "the same size as")
     _wrote(out_path, f"{len(out):,} bytes")
     for seq, exc in model.damaged():
         _warn(f"damaged in the input: {exc}")
-    _warn(f"the output is not the input: {size} the input, first difference at 0x{first:x} "
+    _warn(f"the output differs from the input: {difference(data, out)} "
           f"(in the input's {_where(data, model, first)})")
     return EXIT_DAMAGED
 

@@ -200,6 +200,21 @@ def _unchanged(tracks: list[Track], snapshot: _Snapshot) -> bool:
         for t, s in zip(tracks, snapshot))
 
 
+def _same_tracks(a: list[Track], b: list[Track]) -> bool:
+    """Whether two track lists hold the same keys, field by field."""
+    if not isinstance(a, list) or len(a) != len(b):
+        return False
+    for x, y in zip(a, b):
+        if not isinstance(x, Track) or (x.bone_id, x.channel, x.axis, x.rig) != \
+                (y.bone_id, y.channel, y.axis, y.rig):
+            return False
+        for name in ("frames", "flags", "words", "word_offsets"):
+            u, v = np.asarray(getattr(x, name)), np.asarray(getattr(y, name))
+            if u.shape != v.shape or not np.array_equal(u, v):
+                return False
+    return True
+
+
 class Record:
     """One record of the data section; entries that share it share this object.
 
@@ -217,6 +232,8 @@ class Record:
                          :meth:`MotnFile.damaged` to know what is damaged.
         source:          where a keyframed record's keys are decoded from on first
                          use (:class:`KeySource`), or None for a record built in memory.
+        original:        the bytes a loaded record came from (read only; see
+                         :meth:`unchanged_original`).
     """
 
     def __init__(self, kind: str, frame_count: int, *, rig_info: int = 0,
@@ -237,6 +254,49 @@ class Record:
         self._table: KeyTable | None = None
         self._table_made_of: _Snapshot | None = None  # tracks the table holds, once both exist
         self._view: kinds.SampledRecord | kinds.PropRecord | None = None
+        #: (file bytes, start, end, loaded header) when loaded; see :attr:`original`.
+        self._origin: tuple[bytes, int, int, tuple] | None = None
+
+    def _set_origin(self, data: bytes, start: int, end: int) -> None:
+        """Remember where the loader found this record (see :attr:`original`)."""
+        self._origin = (data, start, end,
+                        (self.kind, self.frame_count, self.rig_info, self.wide_key_counts))
+
+    @property
+    def original(self) -> bytes | None:
+        """The bytes this record occupied in the file it was loaded from (up to the next
+        record), or None for a record made in memory."""
+        if self._origin is None:
+            return None
+        data, start, end, _ = self._origin
+        return data[start:end]
+
+    def unchanged_original(self) -> bytes | None:
+        """:attr:`original` while the record still says exactly what those bytes say (same
+        kind, frame count, rig word, key-count width, and the same tracks or raw bytes);
+        None once anything was edited, or for a record made in memory.
+
+        The writer writes these bytes back as they are, so a loaded file is rebuilt
+        byte for byte even where the model cannot express a detail (a bone split
+        over two block-1 words, a frame count of 0, a damaged record), whatever was
+        touched first."""
+        if self._origin is None:
+            return None
+        data, start, end, header = self._origin
+        if (self.kind, self.frame_count, self.rig_info, self.wide_key_counts) != header:
+            return None
+        original = data[start:end]
+        if self.kind != "keyframed" or self.error is not None:
+            return original if self.raw is not None and bytes(self.raw) == original else None
+        if self._tracks is None:
+            return original  # no Track objects yet, so nothing was edited
+        if self.source is None:
+            return None
+        try:
+            fresh = tracks_from_table(self.source.key_table(), header[2] & RIG_ID_MASK)
+        except MotnError:
+            return None
+        return original if _same_tracks(self._tracks, fresh) else None
 
     @property
     def rig(self) -> int:
@@ -537,6 +597,49 @@ class MotnFile:
     attributes_high: int = 0
     header_padding: bytes = b"\0" * 12
     name_padding: bytes | None = None
+
+    #: (file bytes, layout snapshot) when loaded; see :meth:`unchanged_original`.
+    _origin: tuple | None = field(default=None, init=False, repr=False, compare=False)
+
+    def _snapshot(self) -> tuple:
+        """What decides the file's layout: entries (object, name, record object, extra
+        bytes), the record list, the extra blocks, and the bytes around them."""
+        return ([(s, s.name, s.record, bytes(s.extra)) for s in self.sequences],
+                list(self.records), [bytes(b) for b in self.extra_blocks], bytes(self.trailer),
+                self.attributes_high, bytes(self.header_padding),
+                None if self.name_padding is None else bytes(self.name_padding))
+
+    def _set_origin(self, data: bytes) -> None:
+        """Remember the file this model was loaded from (see :meth:`unchanged_original`)."""
+        self._origin = (data, self._snapshot())
+
+    def unchanged_original(self) -> bytes | None:
+        """The bytes this model was loaded from, while nothing in it was edited: the same
+        entries, names, records, extra blocks, padding and trailer, and every record
+        unchanged (:meth:`Record.unchanged_original`); None otherwise.
+
+        The writer returns these bytes as they are, so a file the loader accepts is
+        rebuilt byte for byte, table layout included (names shared or out of order,
+        damaged entries, pointers into other records), which no layout rule could
+        reproduce. Any edit makes the writer lay the whole file out from the model."""
+        if self._origin is None:
+            return None
+        data, (entries, records, extras, *rest) = self._origin
+        now = self._snapshot()
+        if len(now[0]) != len(entries) or len(now[1]) != len(records) or now[2] != extras \
+                or list(now[3:]) != rest:
+            return None
+        if any(a[0] is not b[0] or a[1] != b[1] or a[2] is not b[2] or a[3] != b[3]
+               for a, b in zip(now[0], entries)):
+            return None
+        if any(a is not b for a, b in zip(now[1], records)):
+            return None
+        referenced = {id(s.record): s.record for s in self.sequences}
+        for r in records:
+            referenced.pop(id(r), None)
+        if any(r.unchanged_original() is None for r in [*records, *referenced.values()]):
+            return None
+        return data
 
     def __len__(self) -> int:
         return len(self.sequences)

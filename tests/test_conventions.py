@@ -118,17 +118,22 @@ def test_plot_refuses_an_unknown_extension_before_work(small, tmp_path):
 
 # ----------------------------------------------------------------- 4. rebuild says what it lost
 
-def test_rebuild_of_a_damaged_table_says_what_was_lost(tmp_path):
+def test_rebuild_of_a_damaged_table_keeps_it_or_says_what_was_lost(tmp_path, monkeypatch, capsys):
+    from motn_kaitai import cli, writer
     src = badname_file(tmp_path)
     out = tmp_path / "out.motn"
-    r = motn("rebuild", src, "-o", out)
-    assert r.returncode == 1, r.stderr
-    lost = len(src.read_bytes()) - len(out.read_bytes())
-    assert lost > 0
-    assert f"{lost:,} bytes shorter than the input" in r.stderr
-    assert "damaged in the input: sequence #1" in r.stderr and "name pointer" in r.stderr
-    r = motn("rebuild", sample_path(), "-o", out)
+    r = motn("rebuild", src, "-o", out)  # the damaged name pointer is kept as it was
     assert r.returncode == 0 and "identical to the input" in r.stderr
+    assert out.read_bytes() == src.read_bytes()
+    # a writer that loses bytes (as the writer did for this file before it kept loaded bytes)
+    real_to_bytes = writer.to_bytes
+    monkeypatch.setattr(writer, "to_bytes", lambda m, **kw: real_to_bytes(m, **kw)[:-8])
+    assert cli.main(["rebuild", str(src), "-o", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert "damaged in the input: sequence #1" in err and "name pointer" in err
+    size = len(src.read_bytes())
+    assert f"the output differs from the input: {size - 8:,} bytes instead of {size:,}" in err
+    assert "(in the input's trailer)" in err
 
 
 # ----------------------------------------------------------------- 5. output checked before work
