@@ -15,6 +15,8 @@ import shlex
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
+from unittest import mock
 
 import numpy as np
 import pytest
@@ -46,6 +48,28 @@ def badname_file(tmp_path: Path) -> Path:
     return path
 
 
+def cli(*args, cwd: Path | None = None) -> SimpleNamespace:
+    """Run ``motn ARGS`` in this process (fast; the subprocess tests of test_cli.py
+    cover the real entry point): returncode, stdout (text and bytes) and stderr."""
+    from motn_kaitai.cli import main
+    out, err = io.TextIOWrapper(io.BytesIO(), encoding="utf-8"), io.StringIO()
+    old_cwd = os.getcwd()
+    try:
+        if cwd is not None:
+            os.chdir(cwd)
+        with mock.patch.object(sys, "stdout", out), mock.patch.object(sys, "stderr", err):
+            try:
+                code = main([str(a) for a in args])
+            except SystemExit as exc:  # argparse: --help, usage errors
+                code = exc.code
+            out.flush()
+    finally:
+        os.chdir(old_cwd)
+    data = out.buffer.getvalue()
+    return SimpleNamespace(returncode=code, stdout=data.decode("utf-8", "replace"),
+                           stdout_bytes=data, stderr=err.getvalue())
+
+
 def run_in(cwd: Path, *args, stdin=subprocess.DEVNULL, **kw) -> subprocess.CompletedProcess:
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     env.pop("MOTN_PROGRESS", None)
@@ -56,19 +80,19 @@ def run_in(cwd: Path, *args, stdin=subprocess.DEVNULL, **kw) -> subprocess.Compl
 # ----------------------------------------------------------------- 1. -o - is stdout
 
 def test_dash_output_is_stdout_for_every_command(small, tmp_path):
-    r = run_in(tmp_path, "rebuild", small, "-o", "-")
-    assert r.returncode == 0 and r.stdout == small.read_bytes()
-    assert b"wrote" not in r.stderr
-    r = run_in(tmp_path, "generate", "--seed", "5", "-o", "-")
-    run_in(tmp_path, "generate", "--seed", "5", "-o", "g.motn")
-    assert r.returncode == 0 and r.stdout == (tmp_path / "g.motn").read_bytes()
+    r = cli("rebuild", small, "-o", "-", cwd=tmp_path)
+    assert r.returncode == 0 and r.stdout_bytes == small.read_bytes()
+    assert "wrote" not in r.stderr
+    r = cli("generate", "--seed", "5", "-o", "-", cwd=tmp_path)
+    cli("generate", "--seed", "5", "-o", "g.motn", cwd=tmp_path)
+    assert r.returncode == 0 and r.stdout_bytes == (tmp_path / "g.motn").read_bytes()
     for args in (("dump", small), ("sample", small, "WALK"), ("audit", small)):
-        r = run_in(tmp_path, *args, "-o", "-")
-        plain = run_in(tmp_path, *args)
+        r = cli(*args, "-o", "-", cwd=tmp_path)
+        plain = cli(*args, cwd=tmp_path)
         assert (r.returncode, r.stdout) == (plain.returncode, plain.stdout) and r.stdout
     pytest.importorskip("matplotlib")
-    r = run_in(tmp_path, "plot", small, "WALK", "-o", "-")
-    assert r.returncode == 0 and r.stdout.startswith(b"\x89PNG")
+    r = cli("plot", small, "WALK", "-o", "-", cwd=tmp_path)
+    assert r.returncode == 0 and r.stdout_bytes.startswith(b"\x89PNG")
     assert not (tmp_path / "-").exists()
 
 
@@ -79,16 +103,16 @@ def test_csv_and_dashgl_say_what_they_leave_out():
     f = load(sample_path())
     held = {s.name for s in f.sequences if s.kind == "keyframed"}
     not_held = [s.name for s in f.sequences if s.kind != "keyframed"]
-    r = motn("dump", "--format", "csv")
+    r = cli("dump", "--format", "csv")
     assert r.returncode == 1
     assert {row["sequence"] for row in csv.DictReader(io.StringIO(r.stdout))} <= held
     for name in not_held:
         assert f"sequence {name!r}: a " in r.stderr
     assert f"{len(not_held)} sequence(s) left out of the csv output" in r.stderr
-    r = motn("dump", kinds["prop"], "--dashgl")
+    r = cli("dump", kinds["prop"], "--dashgl")
     assert r.returncode == 1 and "prop record has no dashgl form" in r.stderr
     # the JSON dump holds every kind: nothing to warn about
-    r = motn("dump", kinds["prop"], kinds["sampled"])
+    r = cli("dump", kinds["prop"], kinds["sampled"])
     assert r.returncode == 0 and r.stderr == ""
     assert export.unrepresentable(f.sequences, "json") == []
     assert len(export.unrepresentable(f.sequences, "csv")) == len(not_held)
@@ -102,7 +126,7 @@ def test_csv_and_dashgl_say_what_they_leave_out():
 def test_plot_format_follows_the_extension(small, tmp_path, ext, magic):
     pytest.importorskip("matplotlib")
     out = tmp_path / f"walk.{ext.upper() if ext == 'pdf' else ext}"
-    r = motn("plot", small, "WALK", "-o", out)
+    r = cli("plot", small, "WALK", "-o", out)
     assert r.returncode == 0, r.stderr
     assert out.read_bytes().startswith(magic)
     if ext == "svg":
@@ -111,7 +135,7 @@ def test_plot_format_follows_the_extension(small, tmp_path, ext, magic):
 
 def test_plot_refuses_an_unknown_extension_before_work(small, tmp_path):
     for name in ("walk.jpg", "walk"):
-        r = motn("plot", small, "NO_SUCH_SEQUENCE", "-o", tmp_path / name)
+        r = cli("plot", small, "NO_SUCH_SEQUENCE", "-o", tmp_path / name)
         assert_one_line_error(r, "image format", ".png, .svg, .pdf")
     assert list(tmp_path.iterdir()) == []
 
@@ -119,16 +143,16 @@ def test_plot_refuses_an_unknown_extension_before_work(small, tmp_path):
 # ----------------------------------------------------------------- 4. rebuild says what it lost
 
 def test_rebuild_of_a_damaged_table_keeps_it_or_says_what_was_lost(tmp_path, monkeypatch, capsys):
-    from motn_kaitai import cli, writer
+    from motn_kaitai import cli as cli_module, writer
     src = badname_file(tmp_path)
     out = tmp_path / "out.motn"
-    r = motn("rebuild", src, "-o", out)  # the damaged name pointer is kept as it was
+    r = cli("rebuild", src, "-o", out)  # the damaged name pointer is kept as it was
     assert r.returncode == 0 and "identical to the input" in r.stderr
     assert out.read_bytes() == src.read_bytes()
     # a writer that loses bytes (as the writer did for this file before it kept loaded bytes)
     real_to_bytes = writer.to_bytes
     monkeypatch.setattr(writer, "to_bytes", lambda m, **kw: real_to_bytes(m, **kw)[:-8])
-    assert cli.main(["rebuild", str(src), "-o", str(out)]) == 1
+    assert cli_module.main(["rebuild", str(src), "-o", str(out)]) == 1
     err = capsys.readouterr().err
     assert "damaged in the input: sequence #1" in err and "name pointer" in err
     size = len(src.read_bytes())
@@ -150,7 +174,7 @@ def test_unwritable_output_fails_before_reading_the_input(tmp_path):
         target = locked / "out.json"
     for args in (("dump", garbage), ("sample", garbage, "0"), ("audit", garbage),
                  ("rebuild", garbage), ("generate", "--seed", "1")):
-        r = motn(*args, "-o", target)
+        r = cli(*args, "-o", target)
         assert_one_line_error(r, f"cannot write {target}")  # not the garbage input's error
 
 
@@ -161,9 +185,9 @@ def test_audit_module_is_the_motn_audit_command(small):
     for args in ((), (str(small),), (str(small), "--json")):
         a = subprocess.run([sys.executable, "-m", "motn_kaitai.audit", *args], env=env,
                            capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=120)
-        b = motn("audit", *args)
+        b = cli("audit", *args)
         assert (a.returncode, a.stdout, a.stderr) == (b.returncode, b.stdout, b.stderr)
-    assert "sample.motn [bundled sample]" in motn("audit").stdout
+    assert "sample.motn [bundled sample]" in cli("audit").stdout
 
 
 @pytest.mark.parametrize("args", [("list",), ("info",), ("dump",), ("sample", "0"), ("audit",),
@@ -189,11 +213,11 @@ def test_a_closed_pipe_is_not_a_traceback(args):
 
 def test_a_file_name_without_its_suffix_is_pointed_at(tmp_path):
     (tmp_path / "motion.bin").write_bytes(Path(sample_path()).read_bytes())
-    r = run_in(tmp_path, "info", "motion", text=True)
+    r = cli("info", "motion", cwd=tmp_path)
     assert_one_line_error(r, "no sequence named 'motion'", "did you mean the file motion.bin")
-    r = run_in(tmp_path, "info", "missing.bin", text=True)
+    r = cli("info", "missing.bin", cwd=tmp_path)
     assert_one_line_error(r, "cannot read missing.bin", "No such file")
-    r = run_in(tmp_path, "info", "sub/missing", text=True)
+    r = cli("info", "sub/missing", cwd=tmp_path)
     assert_one_line_error(r, "cannot read sub/missing", "No such file")
 
 
@@ -204,7 +228,7 @@ def test_piped_stdin_without_dash_is_refused(small, tmp_path):
     with open(small, "rb") as fh:
         r = run_in(tmp_path, "info", "-", stdin=fh, text=True)
     assert r.returncode == 0 and "file            stdin (" in r.stdout
-    assert "- reads stdin" in motn("info", "--help").stdout
+    assert "- reads stdin" in cli("info", "--help").stdout
     # an empty stdin (as from /dev/null or cron) is no reason to refuse
     assert run_in(tmp_path, "info").returncode == 0
 
@@ -216,27 +240,27 @@ def test_every_suggested_command_works_as_printed(tmp_path):
     cases = [("sample", kinds["sampled"]), ("sample", str(copy), kinds["prop"]),
              ("info", kinds["sampled"]), ("info", str(copy), kinds["prop"])]
     for args in cases:
-        r = run_in(tmp_path, *args, text=True)
+        r = cli(*args, cwd=tmp_path)
         suggested = re.findall(r"`(motn [^`]+)`", r.stdout + r.stderr)
         assert suggested, (args, r.stdout, r.stderr)
         for command in suggested:
             words = shlex.split(command)
             assert words[0] == "motn"
-            s = run_in(tmp_path, *words[1:], text=True)
+            s = cli(*words[1:], cwd=tmp_path)
             assert s.returncode == 0, (command, s.stderr)
 
 
 # ----------------------------------------------------------------- 8. names
 
 def test_names_get_case_insensitive_hints_and_negative_indexes():
-    assert_one_line_error(motn("info", "gen_codes"), "close matches: GEN_CODES")
+    assert_one_line_error(cli("info", "gen_codes"), "close matches: GEN_CODES")
     f = load(sample_path())
     with pytest.raises(KeyError, match="close matches: GEN_CODES"):
         f["gen_codes"]
     last = f.sequences[-1]
-    assert motn("info", "-1").stdout.startswith(f"sequence #{last.index} {last.name}:")
+    assert cli("info", "-1").stdout.startswith(f"sequence #{last.index} {last.name}:")
     assert export.lookup(f, "-1") is last and export.lookup(f, -len(f)) is f.sequences[0]
-    assert_one_line_error(motn("info", str(-len(f) - 1)), f"no sequence #{-len(f) - 1}")
+    assert_one_line_error(cli("info", str(-len(f) - 1)), f"no sequence #{-len(f) - 1}")
 
 
 # ----------------------------------------------------------------- 9. options checked up front
@@ -249,7 +273,7 @@ def test_names_get_case_insensitive_hints_and_negative_indexes():
     (("generate", "--seed", "-1", "-o", "x.motn"), "--seed"),
     (("info", "0", "--unit", "grad"), "--unit"), (("sample", "0", "--axis", "w"), "--axis")])
 def test_bad_option_values_are_usage_errors(args, needle, tmp_path):
-    r = run_in(tmp_path, *args, text=True)
+    r = cli(*args, cwd=tmp_path)
     assert r.returncode == 2, r.stderr
     assert r.stderr.startswith("usage: motn ") and needle in r.stderr.splitlines()[-1]
     assert "internal error" not in r.stderr and "Traceback" not in r.stderr
@@ -267,7 +291,7 @@ def test_plot_api_bounds_its_resolution(small):
 # ----------------------------------------------------------------- 10. motn alone
 
 def test_motn_alone_is_a_usage_error():
-    r = motn()
+    r = cli()
     assert r.returncode == 2 and r.stdout == ""
     assert r.stderr.startswith("usage: motn ") and "COMMAND" in r.stderr
 
@@ -275,31 +299,31 @@ def test_motn_alone_is_a_usage_error():
 # ----------------------------------------------------------------- 11. sample selection and units
 
 def test_sample_selects_tracks_by_bone_channel_axis(small):
-    rows = list(csv.reader(io.StringIO(motn("sample", small, "WALK", "--csv").stdout)))
+    rows = list(csv.reader(io.StringIO(cli("sample", small, "WALK", "--csv").stdout)))
     every = {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(rows[0])}
     for args in (("--bone", "Root"), ("--bone", "root"), ("--bone", "0")):
-        r = motn("sample", small, "WALK", "--csv", *args)
-        assert r.returncode == 0 and r.stdout == motn("sample", small, "WALK", "--csv").stdout
-    r = motn("sample", small, "WALK", "--csv", "--channel", "rot")
+        r = cli("sample", small, "WALK", "--csv", *args)
+        assert r.returncode == 0 and r.stdout == cli("sample", small, "WALK", "--csv").stdout
+    r = cli("sample", small, "WALK", "--csv", "--channel", "rot")
     header = next(csv.reader(io.StringIO(r.stdout)))
     assert header == ["frame", "0:Root.rot.z (rad)"]
-    r = motn("sample", small, "WALK", "--csv", "--channel", "rot", "--unit", "deg")
+    r = cli("sample", small, "WALK", "--csv", "--channel", "rot", "--unit", "deg")
     sel = list(csv.reader(io.StringIO(r.stdout)))
     assert sel[0] == ["frame", "0:Root.rot.z (deg)"]
     assert [float(x[1]) for x in sel[1:]] == pytest.approx(
         [math.degrees(v) for v in every["0:Root.rot.z (rad)"]])
-    r = motn("sample", small, "WALK", "--axis", "x", "--channel", "pos", "--unit", "rev")
+    r = cli("sample", small, "WALK", "--axis", "x", "--channel", "pos", "--unit", "rev")
     assert "rotations in revolutions" in r.stdout.splitlines()[0]
-    assert_one_line_error(motn("sample", small, "WALK", "--bone", "9"), "no track matches",
+    assert_one_line_error(cli("sample", small, "WALK", "--bone", "9"), "no track matches",
                           "0:Root")
 
 
 def test_sample_table_fits_its_width():
     for width in (60, 100, 200):
-        lines = motn("sample", "GEN_CODES", "--width", str(width)).stdout.splitlines()
+        lines = cli("sample", "GEN_CODES", "--width", str(width)).stdout.splitlines()
         assert max(map(len, lines[1:])) <= width
-    wide = motn("sample", "GEN_CODES", "--width", "1000").stdout.splitlines()
-    narrow = motn("sample", "GEN_CODES", "--width", "60").stdout.splitlines()
+    wide = cli("sample", "GEN_CODES", "--width", "1000").stdout.splitlines()
+    narrow = cli("sample", "GEN_CODES", "--width", "60").stdout.splitlines()
     assert "" not in wide and narrow.count("") >= 1
     # the same numbers either way
     numbers = sorted(w for line in narrow[1:] if line and not line.startswith("frame")
@@ -309,46 +333,46 @@ def test_sample_table_fits_its_width():
 
 def test_one_unit_option_on_info_sample_dump_and_plot(small, tmp_path):
     for command in ("info", "sample", "dump", "plot"):
-        help_text = motn(command, "--help").stdout
+        help_text = cli(command, "--help").stdout
         assert "--unit {rad,deg,rev}" in help_text and "default: rad" in help_text
-    rad = json.loads(motn("dump", small, "WALK").stdout)["sequences"][0]["tracks"][1]
-    deg = json.loads(motn("dump", small, "WALK", "--unit", "deg").stdout)["sequences"][0]["tracks"][1]
+    rad = json.loads(cli("dump", small, "WALK").stdout)["sequences"][0]["tracks"][1]
+    deg = json.loads(cli("dump", small, "WALK", "--unit", "deg").stdout)["sequences"][0]["tracks"][1]
     assert rad["channel"] == "rot"
     assert [k["value"] for k in deg["keyframes"]] == pytest.approx(
         [math.degrees(k["value"]) for k in rad["keyframes"]])
-    rows = list(csv.DictReader(io.StringIO(motn("dump", small, "WALK", "--format", "csv",
+    rows = list(csv.DictReader(io.StringIO(cli("dump", small, "WALK", "--format", "csv",
                                                 "--unit", "rev").stdout)))
     assert {r["unit"] for r in rows if r["channel"] == "rot"} == {"rev"}
     assert float(rows[-1]["value"]) == 0.25
     pytest.importorskip("matplotlib")
-    assert motn("plot", small, "WALK", "--unit", "deg", "-o", tmp_path / "w.svg").returncode == 0
+    assert cli("plot", small, "WALK", "--unit", "deg", "-o", tmp_path / "w.svg").returncode == 0
 
 
 # ----------------------------------------------------------------- 12. --json, dump --grep
 
 def test_list_and_info_json(small, damaged):
-    rows = json.loads(motn("list", small, "--json").stdout)
-    text = motn("list", small, "--no-header").stdout.splitlines()
+    rows = json.loads(cli("list", small, "--json").stdout)
+    text = cli("list", small, "--no-header").stdout.splitlines()
     assert [r["name"] for r in rows] == [line.split()[1] for line in text]
     assert [(r["tracks"], r["keys"]) for r in rows] == [(2, 5), (2, 5), (1, 2)]
-    r = motn("list", damaged, "--json")
+    r = cli("list", damaged, "--json")
     assert r.returncode == 1 and "check_block3_end" in json.loads(r.stdout)[1]["error"]
-    info = json.loads(motn("info", small, "--json").stdout)
+    info = json.loads(cli("info", small, "--json").stdout)
     assert (info["entries"], info["records"], info["tracks"], info["keys"]) == (3, 2, 3, 7)
     assert sum(reg["size"] for reg in info["regions"]) == info["size"] == small.stat().st_size
-    seq = json.loads(motn("info", small, "WALK", "--json", "--unit", "deg").stdout)
+    seq = json.loads(cli("info", small, "WALK", "--json", "--unit", "deg").stdout)
     assert seq["shares_record_with"] == ["WALK_ALIAS"]
     rot = seq["tracks"][1]
     assert (rot["channel"], rot["min"], rot["max"], rot["unit"]) == ("rot", 0.0, 90.0, "deg")
 
 
 def test_dump_grep_is_like_list_grep(small):
-    names = [s["name"] for s in json.loads(motn("dump", small, "--grep", "^walk").stdout)["sequences"]]
-    listed = [line.split()[1] for line in motn("list", small, "--grep", "^walk",
+    names = [s["name"] for s in json.loads(cli("dump", small, "--grep", "^walk").stdout)["sequences"]]
+    listed = [line.split()[1] for line in cli("list", small, "--grep", "^walk",
                                                 "--no-header").stdout.splitlines()]
     assert names == listed == ["WALK", "WALK_ALIAS"]
-    assert_one_line_error(motn("dump", small, "--grep", "nothing"), "no sequence name matches")
-    assert_one_line_error(motn("dump", small, "--grep", "("), "bad regular expression")
+    assert_one_line_error(cli("dump", small, "--grep", "nothing"), "no sequence name matches")
+    assert_one_line_error(cli("dump", small, "--grep", "("), "bad regular expression")
 
 
 # ----------------------------------------------------------------- 15. short reprs
