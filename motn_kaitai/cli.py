@@ -18,12 +18,15 @@ import shutil
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Sequence as Seq
+from typing import TYPE_CHECKING, Callable, Sequence as Seq
 
 from .errors import MotnError
 from .model import UNIT_NAMES
 from .output import OutputError, check_writable, emit, write_atomic
 from .progress import progress
+
+if TYPE_CHECKING:
+    from .model import MotnFile
 
 PROG = "motn"
 EXIT_OK, EXIT_DAMAGED, EXIT_ERROR = 0, 1, 2
@@ -45,7 +48,7 @@ class Input:
     FILE argument as given (None for the bundled sample), to build commands to suggest."""
     label: str
     data: bytes
-    motn: object  # MotnFile
+    motn: MotnFile
     file: str | None = None
 
     def command(self, *words: str) -> str:
@@ -566,8 +569,8 @@ def cmd_rebuild(args: argparse.Namespace) -> int:
     from .writer import difference
     first = next((i for i, (a, b) in enumerate(zip(data, out)) if a != b), min(len(data), len(out)))
     _wrote(out_path, f"{len(out):,} bytes")
-    for seq, exc in model.damaged():
-        _warn(f"damaged in the input: {exc}")
+    for _, error in model.damaged():
+        _warn(f"damaged in the input: {error}")
     _warn(f"the output differs from the input: {difference(data, out)} "
           f"(in the input's {_where(data, model, first)})")
     return EXIT_DAMAGED

@@ -24,3 +24,21 @@ def real_path() -> Path:
 @pytest.fixture(scope="session")
 def real_bytes(real_path: Path) -> bytes:
     return real_path.read_bytes()
+
+
+@pytest.fixture(scope="session")
+def small(tmp_path_factory) -> Path:
+    """A small good file (tests/cli_files.py small_file: WALK, WALK_ALIAS, IDLE)."""
+    from cli_files import small_file
+    path = tmp_path_factory.mktemp("small") / "small.motn"
+    path.write_bytes(small_file())
+    return path
+
+
+@pytest.fixture(scope="session")
+def damaged(tmp_path_factory) -> Path:
+    """A file with one damaged sequence (tests/cli_files.py damaged_file: WALK, BAD)."""
+    from cli_files import damaged_file
+    path = tmp_path_factory.mktemp("damaged") / "damaged.motn"
+    path.write_bytes(damaged_file())
+    return path

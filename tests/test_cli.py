@@ -16,69 +16,11 @@ from pathlib import Path
 
 import pytest
 
-from motn_struct import keyframed_record, motn_file
+from cli_files import (H05, H1, H2, HM1, ROOT, assert_one_line_error,
+                       idle_record, motn, walk_record)
+from motn_struct import motn_file
 
-ROOT = Path(__file__).resolve().parent.parent
 COMMANDS = ("list", "info", "dump", "sample", "plot", "generate", "rebuild", "audit")
-
-# Half-float words used below: 1.0, 0.5, 2.0, -1.0, 0.25, 0.125.
-H1, H05, H2, HM1, H025, H0125 = 0x3C00, 0x3800, 0x4000, 0xBC00, 0x3400, 0x3000
-
-
-def walk_record() -> bytes:
-    """10 frames; bone 0: pos x keys at 0/4/9 with codes 1/2/3, rot z keys 0 and 0.25 turn."""
-    return keyframed_record(10, [(0, 0x100 | 0x08)],
-                            [([4], [1, 2, 3], [[H1], [H05, H2], [0, 0, HM1]]),
-                             ([], [1, 1], [[0], [H025]])])
-
-
-def idle_record() -> bytes:
-    """5 frames; bone 5 rot x: a key without data, then 1/8 turn."""
-    return keyframed_record(5, [(5, 0x20)], [([], [0, 1], [[], [H0125]])])
-
-
-def broken_record() -> bytes:
-    """A record whose block 3 overruns the block-4 offset (check_block3_end)."""
-    rec = bytearray(keyframed_record(10, [(0, 0x1C0)], [([4], [1, 1, 1], [[1], [2], [3]])] * 3))
-    struct.pack_into("<H", rec, 8, struct.unpack_from("<H", rec, 8)[0] - 1)
-    return bytes(rec)
-
-
-@pytest.fixture(scope="module")
-def small(tmp_path_factory) -> Path:
-    path = tmp_path_factory.mktemp("small") / "small.motn"
-    path.write_bytes(motn_file([("WALK", 0), ("WALK_ALIAS", 0), ("IDLE", 1)],
-                               [walk_record(), idle_record()]))
-    return path
-
-
-@pytest.fixture(scope="module")
-def damaged(tmp_path_factory) -> Path:
-    path = tmp_path_factory.mktemp("damaged") / "damaged.motn"
-    path.write_bytes(motn_file([("WALK", 0), ("BAD", 1)], [walk_record(), broken_record()]))
-    return path
-
-
-def motn(*args: str, env: dict | None = None, stdin: str | None = None,
-         stderr=subprocess.PIPE) -> subprocess.CompletedProcess:
-    """Run the command line from this checkout, stdout and stderr piped."""
-    full_env = {**os.environ, "PYTHONPATH": str(ROOT), **(env or {})}
-    full_env.pop("MOTN_PROGRESS", None)
-    return subprocess.run([sys.executable, "-m", "motn_kaitai", *map(str, args)], cwd=ROOT,
-                          env=full_env, input=stdin, stdout=subprocess.PIPE, stderr=stderr,
-                          stdin=subprocess.DEVNULL if stdin is None else None,
-                          text=True, timeout=120)
-
-
-def assert_one_line_error(r: subprocess.CompletedProcess, *needles: str) -> None:
-    assert r.returncode == 2, (r.stdout, r.stderr)
-    lines = r.stderr.splitlines()
-    assert len(lines) == 1, r.stderr
-    assert lines[0].startswith("motn: error: "), r.stderr
-    assert "Traceback" not in r.stderr
-    for needle in needles:
-        assert needle in lines[0], lines[0]
-
 
 # ------------------------------------------------------------------------- help
 

@@ -22,8 +22,7 @@ import numpy as np
 import pytest
 
 from motn_struct import motn_file
-from test_cli import (ROOT, assert_one_line_error, damaged, idle_record, motn,  # noqa: F401
-                      small, walk_record)
+from cli_files import ROOT, assert_one_line_error, broken_record, idle_record, walk_record
 
 import motn_kaitai
 from motn_kaitai import MotnError, export, load, sample_path
@@ -392,7 +391,6 @@ def test_reprs_are_one_short_line(real_path):
 
 def test_damaged_is_reliable_before_any_decoding(tmp_path):
     from motn_struct import motn_file as build
-    from test_cli import broken_record
     path = tmp_path / "two-bad.motn"
     path.write_bytes(build([("WALK", 0), ("BAD", 1), ("BAD_ALIAS", 1), ("IDLE", 2), ("BAD2", 3)],
                            [walk_record(), broken_record(), idle_record(), broken_record()]))
