@@ -351,12 +351,14 @@ def _info_sequence(inp: Input, key: str, unit: str, as_json: bool) -> int:
                           "bone_ids": view.bone_ids}
         lines.append(f"a sampled record: one {view.len_frame}-byte frame per frame, bones "
                      f"{', '.join(map(str, view.bone_ids))} (hinge bones: one angle, axis "
-                     "undecided, shown as x; see docs/SEMANTICS.md)")
+                     f"undecided, shown as x; see docs/SEMANTICS.md); "
+                     f"`{inp.command('sample', seq.name)}` prints every frame")
     elif seq.kind == "prop":
         view = seq.prop
         doc["prop"] = {"nodes": len(view.nodes), "num_samples": view.num_samples}
         lines.append(f"a prop record: {len(view.nodes)} nodes, {view.num_samples} samples per "
-                     "channel (tracks by node index, not bone; see docs/SEMANTICS.md)")
+                     "channel (tracks by node index, not bone; see docs/SEMANTICS.md); "
+                     f"`{inp.command('sample', seq.name)}` prints every frame")
     doc["tracks"] = []
     what = "key" if seq.kind == "keyframed" else "sample"
     scales = ", scales as factors" if seq.kind == "prop" else ""

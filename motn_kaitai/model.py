@@ -182,7 +182,7 @@ class FrameTrack(Track):
     (``encoding="angle16"``, 0x10000 = 360 degrees) or a binary16 float
     (``"binary16"``); slopes are 0. A constant channel of a prop node repeats
     its one stored word. For a sampled record ``words`` is a view of the
-    record's frames (:attr:`motn_kaitai.kinds.SampledRecord.words`); to change
+    record's frames (the ``words`` array of its ``SampledRecord``); to change
     data use the views' ``set_values`` (``Sequence.sampled``, ``Sequence.prop``).
 
     Extra attributes:

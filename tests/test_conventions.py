@@ -100,21 +100,22 @@ def test_dash_output_is_stdout_for_every_command(small, tmp_path):
 def test_csv_and_dashgl_say_what_they_leave_out():
     kinds = sample_kinds()
     f = load(sample_path())
-    held = {s.name for s in f.sequences if s.kind == "keyframed"}
-    not_held = [s.name for s in f.sequences if s.kind != "keyframed"]
+    # The CSV holds every kind (sampled and prop records as one row per frame): nothing left out.
     r = cli("dump", "--format", "csv")
-    assert r.returncode == 1
-    assert {row["sequence"] for row in csv.DictReader(io.StringIO(r.stdout))} <= held
-    for name in not_held:
-        assert f"sequence {name!r}: a " in r.stderr
-    assert f"{len(not_held)} sequence(s) left out of the csv output" in r.stderr
+    assert r.returncode == 0 and r.stderr == ""
+    with_rows = {s.name for s in f.sequences if s.tracks}  # GEN_NO_TRACKS has no keys to list
+    assert {row["sequence"] for row in csv.DictReader(io.StringIO(r.stdout))} == with_rows
+    assert {s.name for s in f.sequences if s.kind != "keyframed"} <= with_rows
+    assert export.unrepresentable(f.sequences, "csv") == []
+    # DashGL's layout has no per-frame kinds: it says what it leaves out.
+    not_held = [s.name for s in f.sequences if s.kind != "keyframed"]
     r = cli("dump", kinds["prop"], "--dashgl")
     assert r.returncode == 1 and "prop record has no dashgl form" in r.stderr
+    assert len(export.unrepresentable(f.sequences, "dashgl")) == len(not_held)
     # the JSON dump holds every kind: nothing to warn about
     r = cli("dump", kinds["prop"], kinds["sampled"])
     assert r.returncode == 0 and r.stderr == ""
     assert export.unrepresentable(f.sequences, "json") == []
-    assert len(export.unrepresentable(f.sequences, "csv")) == len(not_held)
     with pytest.raises(ValueError):
         export.unrepresentable(f.sequences, "xml")
 
@@ -236,8 +237,7 @@ def test_every_suggested_command_works_as_printed(tmp_path):
     kinds = sample_kinds()
     copy = tmp_path / "a copy.motn"  # a name that needs quoting
     copy.write_bytes(Path(sample_path()).read_bytes())
-    cases = [("sample", kinds["sampled"]), ("sample", str(copy), kinds["prop"]),
-             ("info", kinds["sampled"]), ("info", str(copy), kinds["prop"])]
+    cases = [("info", kinds["sampled"]), ("info", str(copy), kinds["prop"])]
     for args in cases:
         r = cli(*args, cwd=tmp_path)
         suggested = re.findall(r"`(motn [^`]+)`", r.stdout + r.stderr)
@@ -431,8 +431,9 @@ def test_api_misuse_raises_type_and_value_errors(small):
              (lambda: load(small, parser="fast"), ValueError),
              (lambda: Track.from_values(0, "scale", "x", [0, 1], [0.0, 1.0]), ValueError)]
     sampled = load(sample_path())[sample_kinds()["sampled"]]
-    cases += [(lambda: sampled.sample(), ValueError),
-              (lambda: plot.render(sampled, "png"), ValueError),
+    cases += [(lambda: sampled.sample(unit="grad"), ValueError),
+              (lambda: sampled.sample(code0="nope"), ValueError),
+              (lambda: plot.render(sampled, "png", unit="grad"), ValueError),
               (lambda: plot.render(f["WALK"], "gif"), ValueError)]
     for call, expected in cases:
         with pytest.raises(expected) as info:
