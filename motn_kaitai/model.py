@@ -683,10 +683,13 @@ class MotnFile:
         return out
 
     def __repr__(self) -> str:
+        referenced = {id(s.record): s.record for s in self.sequences}
         kinds: dict[str, int] = {}
-        for r in {id(s.record): s.record for s in self.sequences}.values():
+        for r in referenced.values():
             kinds[r.kind] = kinds.get(r.kind, 0) + 1
-        return (f"MotnFile({len(self.sequences)} sequences, {len(self.records)} records: "
+        orphans = sum(id(r) not in referenced for r in self.records)
+        return (f"MotnFile({len(self.sequences)} sequences, {len(referenced)} records"
+                + (f" (+{orphans} unreferenced)" if orphans else "") + ": "
                 + ", ".join(f"{k} {v}" for k, v in sorted(kinds.items())) + ")")
 
     @property

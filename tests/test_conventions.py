@@ -384,7 +384,8 @@ def test_reprs_are_one_short_line(real_path):
     for obj in objects:
         text = repr(obj)
         assert "\n" not in text and len(text) < 160, text
-    assert repr(f) == "MotnFile(1559 sequences, 1326 records: keyframed 1293, prop 17, sampled 9)"
+    assert repr(f) == ("MotnFile(1559 sequences, 1319 records (+7 unreferenced): "
+                       "keyframed 1293, prop 17, sampled 9)")
 
 
 # ----------------------------------------------------------------- 16. what is damaged
@@ -409,6 +410,30 @@ def test_damaged_is_reliable_before_any_decoding(tmp_path):
             touched.append(s.name)
     assert touched == [n for n, _ in before]
     assert load(sample_path()).damaged() == []
+
+
+def test_damaged_on_a_damaged_real_file(real_bytes):
+    """The real file with every 25th keyframed record broken (in memory): damaged() finds
+    each, the same whether or not decode_all ran first; Record.error alone does not."""
+    import struct
+    data = bytearray(real_bytes)
+    loaded = load(real_bytes)
+    ofs_data = struct.unpack_from("<I", data, 8)[0]
+    broken = [r for r in loaded.records if r.kind == "keyframed"][::25]
+    for r in broken:  # block 4 one byte early: check_block3_end fails
+        at = ofs_data + r.data_ofs + 8
+        struct.pack_into("<H", data, at, struct.unpack_from("<H", data, at)[0] - 1)
+    fresh = load(bytes(data))
+    known_at_load = sum(s.record.error is not None for s in fresh.sequences)
+    found = [(s.name, str(e)) for s, e in fresh.damaged()]
+    assert known_at_load < len(found)  # lazily decoded: Record.error alone misses most
+    referenced = {s.record.data_ofs for s in loaded.sequences}
+    assert {s.record.data_ofs for s, _ in fresh.damaged()} == \
+        {r.data_ofs for r in broken if r.data_ofs in referenced}
+    assert all("field keyframed_body." in e for _, e in found)  # check_block3_end, or the order rule
+    after = load(bytes(data))
+    motn_kaitai.decode_all(after)
+    assert [(s.name, str(e)) for s, e in after.damaged()] == found
 
 
 def test_damaged_entry_alone_is_found(tmp_path):
