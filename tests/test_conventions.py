@@ -279,12 +279,18 @@ def test_bad_option_values_are_usage_errors(args, needle, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_plot_api_bounds_its_resolution(small):
+def test_plot_api_bounds_its_resolution(small, monkeypatch):
     from motn_kaitai import plot
     seq = load(small)["WALK"]
     for dpi in (0, -5, 100000, 2.5):
         with pytest.raises(ValueError, match="dpi"):
             plot.render(seq, "png", dpi=dpi)
+    pytest.importorskip("matplotlib")
+    monkeypatch.setattr(plot, "MAX_PIXELS", 10_000)  # a tiny budget: refused before drawing
+    with pytest.raises(ValueError, match="pixels, more than 10,000: lower the dpi"):
+        plot.render(seq, "png", dpi=100)
+    r = cli("plot", small, "WALK", "-o", "-")
+    assert_one_line_error(r, "lower the dpi")
 
 
 # ----------------------------------------------------------------- 10. motn alone
