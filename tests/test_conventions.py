@@ -588,3 +588,20 @@ def test_region_diagram_is_current_and_page_wide():
 def shutil_which(name: str) -> str | None:
     import shutil
     return shutil.which(name)
+
+
+def test_cli_doc_names_every_option():
+    """docs/CLI.md's table shows every command and option the parser has."""
+    import argparse
+    from motn_kaitai.cli import build_parser
+    text = (ROOT / "docs" / "CLI.md").read_text()
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    missing = []
+    for name, parser in sub.choices.items():
+        if f"`motn {name}" not in text:
+            missing.append(name)
+        for action in parser._actions:
+            spellings = [o for o in action.option_strings if o not in ("-h", "--help")]
+            if spellings and not any(f"{o} " in text or f"{o}]" in text for o in spellings):
+                missing.append(f"{name} {'/'.join(spellings)}")
+    assert missing == []
