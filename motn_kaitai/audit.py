@@ -18,7 +18,8 @@ import bisect
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
+from collections.abc import Callable
 
 from .errors import MotnError
 from .layout import ENTRY_SIZE, HEADER_SIZE, TRAILER_LEN
@@ -245,7 +246,7 @@ def _parse_extra_block(root: Motn, ofs: int) -> tuple[Any, int]:
         io.seek(ofs)
         block = Motn.ExtraBlock(ofs, io, root, root)
         return block, block.ofs_end
-    except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+    except Exception as exc:
         err = wrap_kaitai_error(exc)
         raise MotnError(f"extra block at 0x{ofs:x}: {err}", offset=ofs, field=err.field) from exc
     finally:
@@ -327,7 +328,7 @@ def _data_section(root: Motn, b: _Builder, report: AuditReport, end: int) -> Non
     def parse_at(pos: int) -> tuple[Any, int]:
         try:
             return parse_record(root, pos)
-        except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+        except Exception as exc:
             err = wrap_kaitai_error(exc, sequence=names.get(pos))
             where = f"record at 0x{pos:x} (data+0x{pos - base:x})"
             raise MotnError(f"{where}: {err}", offset=pos, field=err.field, sequence=err.sequence) from exc
@@ -413,7 +414,8 @@ def audit(data: bytes) -> AuditReport:
             raise MotnError("the sequence or name table overruns the next region",
                             offset=h.ofs_sequence_table, field="file_header")
         for e in entries:
-            if not h.ofs_data <= e.ofs_record < len(data) or not root.ofs_extra_region <= e.ofs_extra < h.ofs_name_table:
+            if not h.ofs_data <= e.ofs_record < len(data) \
+                    or not root.ofs_extra_region <= e.ofs_extra < h.ofs_name_table:
                 raise MotnError(f"entry #{e.index} points outside its regions (record 0x{e.ofs_record:x}, "
                                 f"extra 0x{e.ofs_extra:x})", offset=h.ofs_sequence_table + 8 * e.index,
                                 field="entry")

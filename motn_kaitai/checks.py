@@ -27,7 +27,7 @@ from __future__ import annotations
 import bisect
 import struct
 from dataclasses import dataclass
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -200,8 +200,8 @@ def check_record(data: bytes, ofs_record: int, limit: int | None = None,
     before it say: block 1 ends in its 0 word at ``ofs_block2``, block 2
     has one count per track, block 3 the sum of the counts, block 4 the
     packed codes (no bit pair set after a track's last key), and block 5
-    (the sum of the codes in words) ends inside the limit. Sampled and prop records must fit their frame and node
-    arrays.
+    (the sum of the codes in words) ends inside the limit. Sampled and prop
+    records must fit their frame and node arrays.
     """
     size = len(data)
     limit = size if limit is None else min(limit, size)

@@ -14,7 +14,7 @@ import re
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Callable, Sequence as Seq
+from collections.abc import Callable, Sequence as Seq
 
 from .errors import MotnError
 from .output import OutputError, check_writable, emit, write_atomic
@@ -240,9 +240,9 @@ def _info_sequence(inp: Input, key: str) -> int:
     try:
         tracks = seq.tracks
         if seq.kind == "sampled":
-            seq.sampled
+            _ = seq.sampled  # decoded for its error
         elif seq.kind == "prop":
-            seq.prop
+            _ = seq.prop
     except MotnError as exc:
         emit("\n".join(lines) + "\n", None)
         _warn(str(exc.with_context(sequence=seq.name)))
@@ -543,7 +543,7 @@ def main(argv: Seq[str] | None = None) -> int:
     except KeyboardInterrupt:
         print(file=sys.stderr)
         return 130
-    except Exception as exc:  # noqa: BLE001 - a user never gets a traceback
+    except Exception as exc:
         if os.environ.get("MOTN_DEBUG"):
             raise
         _error(f"internal error ({type(exc).__name__}: {exc}); "

@@ -312,8 +312,8 @@ def decode_many(data: bytes, offsets: list[int], *,
     h = hb[:, 0::2] | (hb[:, 1::2] << 8)
     fi, b2, b3, b4, b5 = h[:, 0], h[:, 2], h[:, 3], h[:, 4], h[:, 5]
     fc = fi & FRAME_COUNT_MASK
-    ok &= ((fi & WIDE_COUNTS_BIT) == 0) & (fc <= MAX_U1_FRAME_COUNT) & (b2 >= MIN_OFS_BLOCK2) & (b3 >= b2) & (b4 >= b3) & (b5 >= b4) \
-        & (Oc + b5 <= n) & (b2 % 2 == 0) & (Oc % 2 == 0)
+    ok &= ((fi & WIDE_COUNTS_BIT) == 0) & (fc <= MAX_U1_FRAME_COUNT) & (b2 >= MIN_OFS_BLOCK2) \
+        & (b3 >= b2) & (b4 >= b3) & (b5 >= b4) & (Oc + b5 <= n) & (b2 % 2 == 0) & (Oc % 2 == 0)
     u16 = np.frombuffer(data, "<u2", n // 2)  # records are 2-aligned: read words as u16
     # Work per record is bounded by its header (block offsets; block 4 gives at most 4 keys
     # and 12 words per byte). Records of a damaged file may overlap, so bound the batch too.

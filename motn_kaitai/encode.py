@@ -12,10 +12,13 @@ Every value and slope is encoded to IEEE binary16 with round-to-nearest-even
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from .errors import MotnError
-from .layout import MAX_BONE_ID, SLOT_INDEX, TWO_PI, float_to_half, half_to_float
+from .layout import TWO_PI, float_to_half, half_to_float
+from .validate import check_identity, check_keys, int_array, track_label
 
 __all__ = ["encode_half", "encoded", "choose_codes", "track_arrays"]
 
@@ -59,25 +62,6 @@ def choose_codes(slope_in_words: np.ndarray, slope_out_words: np.ndarray) -> np.
 
 def _fail(label: str, reason: str, field: str) -> MotnError:
     return MotnError(f"{label}: {reason}", field=field)
-
-
-def _frames(label: str, frames) -> np.ndarray:
-    frame_arr = np.asarray(frames)
-    if frame_arr.ndim != 1 or (frame_arr.size and not np.issubdtype(frame_arr.dtype, np.integer)):
-        raise _fail(label, "frames must be a 1-D array of integers", "track_frames.inner")
-    frame_arr = frame_arr.astype(np.int64)
-    n = len(frame_arr)
-    if n < 2:
-        raise _fail(label, f"a track needs at least 2 keys (frame 0 and the last frame), got {n}",
-                    "track_frames.inner")
-    if frame_arr[0] != 0:
-        raise _fail(label, f"key 0 must be at frame 0, got {int(frame_arr[0])}", "track_frames.inner")
-    down = np.flatnonzero(np.diff(frame_arr) < 0)
-    if down.size:
-        j = int(down[0]) + 1
-        raise _fail(label, f"key {j}: frame {int(frame_arr[j])} comes after frame "
-                    f"{int(frame_arr[j - 1])}; frames must not decrease", "track_frames.inner")
-    return frame_arr
 
 
 def _check_codes(label: str, code_arr: np.ndarray, v: np.ndarray, s_in: np.ndarray,
@@ -130,13 +114,9 @@ def track_arrays(bone_id: int, channel: str, axis: str, frames, values, slope_in
     Raises MotnError naming the track and key for anything that cannot be
     stored as given.
     """
-    label = f"track (bone {bone_id} {channel}.{axis})"
-    if (channel, axis) not in SLOT_INDEX:
-        raise MotnError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'",
-                        field="channel_set.raw")
-    if not isinstance(bone_id, (int, np.integer)) or not 0 <= bone_id <= MAX_BONE_ID:
-        raise _fail(label, f"bone id {bone_id!r} is outside 0..{MAX_BONE_ID}", "channel_set.bone_id")
-    frame_arr = _frames(label, frames)
+    label = track_label(None, bone_id, channel, axis)
+    check_identity(label, bone_id, channel, axis)
+    frame_arr = int_array(frames, f"{label}: frames", "track_frames.inner")
     n = len(frame_arr)
     rotation = channel == "rot"
 
@@ -167,5 +147,20 @@ def track_arrays(bone_id: int, channel: str, axis: str, frames, values, slope_in
             raise _fail(label, f"codes must be {n} integers 0-3", "track_codes.packed")
         code_arr = code_arr.astype(np.uint8)
         _check_codes(label, code_arr, v, s_in, s_out)
-    offsets = np.concatenate(([0], np.cumsum(code_arr, dtype=np.int64)))
-    return frame_arr, code_arr, _key_words(code_arr, v, s_in, s_out), offsets
+    words = _key_words(code_arr, v, s_in, s_out)
+    # The frames (and what the writer checks of every track) by the one validator.
+    check_keys([_Arrays(bone_id, channel, axis, frame_arr, code_arr, words)], None,
+               label=lambda i, t: label)
+    return frame_arr, code_arr, words, np.concatenate(([0], np.cumsum(code_arr, dtype=np.int64)))
+
+
+@dataclass
+class _Arrays:
+    """A track's arrays before it is a Track (what :func:`~motn_kaitai.validate.check_keys` reads)."""
+
+    bone_id: int
+    channel: str
+    axis: str
+    frames: np.ndarray
+    flags: np.ndarray
+    words: np.ndarray

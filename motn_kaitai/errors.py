@@ -32,7 +32,7 @@ class MotnError(ValueError):
         return (", ".join(where) + ": " if where else "") + self.reason
 
     def with_context(self, *, sequence: str | int | None = None, offset: int | None = None,
-                     field: str | None = None) -> "MotnError":
+                     field: str | None = None) -> MotnError:
         """A copy with missing context filled in (existing context wins)."""
         return MotnError(self.reason,
                          offset=self.offset if self.offset is not None else offset,

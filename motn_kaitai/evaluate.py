@@ -15,7 +15,7 @@ of numpy operations (one ``searchsorted`` over every (track, frame) pair).
 from __future__ import annotations
 
 from typing import Protocol
-from typing import Sequence as Seq
+from collections.abc import Sequence as Seq
 
 import numpy as np
 

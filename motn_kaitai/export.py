@@ -12,7 +12,8 @@ import csv
 import io
 import json
 import math
-from typing import Any, Iterable
+from typing import Any
+from collections.abc import Iterable
 
 import numpy as np
 

@@ -41,7 +41,7 @@ def _parse(raw: bytes, expected: str, frame_count: int | None):
     """The generated record parsed from ``raw`` (record offset 0), checked to be of ``expected`` kind."""
     try:
         record = Motn.Record(0, KaitaiStream(BytesIO(bytes(raw))), None, None)
-    except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+    except Exception as exc:
         raise wrap_kaitai_error(exc) from exc
     if record.kind.name != expected:
         raise MotnError(f"record is {record.kind.name}, not {expected} (rig word 0x{record.rig_info:04x})",

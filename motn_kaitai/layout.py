@@ -16,7 +16,8 @@ the spec (and the generated parser) so the two cannot drift apart.
 """
 from __future__ import annotations
 
-from typing import Final, Literal, Sequence
+from typing import Final, Literal
+from collections.abc import Sequence
 
 import numpy as np
 

@@ -17,7 +17,7 @@ from __future__ import annotations
 import os
 import struct
 from pathlib import Path
-from typing import BinaryIO, Union
+from typing import BinaryIO
 
 import numpy as np
 
@@ -30,7 +30,7 @@ from .model import MotnFile, Record, Sequence, Track, tracks_from_table
 __all__ = ["load", "decode_all", "read_source", "tracks_from_table", "tracks_from_kaitai",
            "FileSpan", "PARSERS", "Source"]
 
-Source = Union[str, os.PathLike, bytes, bytearray, memoryview, BinaryIO]
+Source = str | os.PathLike | bytes | bytearray | memoryview | BinaryIO
 
 PARSERS = ("numpy", "kaitai")
 
@@ -156,7 +156,7 @@ def _tables_kaitai(root, size: int) -> tuple[list[int], list[int], list[str], li
         entries = root.entries
         names = [e.name for e in entries]
         pointers = root.ofs_names
-    except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+    except Exception as exc:
         raise spec.wrap_kaitai_error(exc, io_size=size) from exc
     ends = [p + len(nm) + 1 for p, nm in zip(pointers, names)]
     return ([e.ofs_record_rel for e in entries], [e.ofs_extra for e in entries], names, ends)
@@ -333,7 +333,7 @@ class FileSpan:
         try:
             rec, rec_end = spec.parse_record(root, self.start)
             tracks = tracks_from_kaitai(rec, rec.rig_id)
-        except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+        except Exception as exc:
             raise spec.wrap_kaitai_error(exc) from exc
         _check_end(rec_end, self.start, self.end)
         table = decode.table_from_tracks(tracks, rec.num_frames, rec_end)

@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass, field
-from typing import Iterator, Protocol
+from typing import Protocol
+from collections.abc import Iterator
 
 import numpy as np
 
@@ -21,7 +22,7 @@ from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, RIG_ID_MASK,
+from .layout import (AXES, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
                      ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
 
 __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
@@ -134,7 +135,7 @@ class Track:
 
     @classmethod
     def from_values(cls, bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
-                    slope_out=None, codes=None, rig: int = 0) -> "Track":
+                    slope_out=None, codes=None, rig: int = 0) -> Track:
         """A track from frames and values in real units (metres, radians, per second),
         encoded to binary16 with round-to-nearest-even; see
         :func:`motn_kaitai.encode.track_arrays` for the arguments. ``rig`` is the

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import os
 import sys
-from typing import IO, Iterable, Iterator, TypeVar
+from typing import IO, TypeVar
+from collections.abc import Iterable, Iterator
 
 T = TypeVar("T")
 

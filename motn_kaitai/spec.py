@@ -51,7 +51,7 @@ def parse(data: bytes) -> Motn:
     """
     try:
         return Motn.from_bytes(bytes(data))
-    except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+    except Exception as exc:
         raise wrap_kaitai_error(exc, io_size=len(data)) from exc
 
 

@@ -16,25 +16,26 @@ from __future__ import annotations
 
 import os
 import struct
+from dataclasses import dataclass
 from typing import BinaryIO
 
 import numpy as np
 
 from .errors import MotnError
 from .layout import (ATTRIBUTES_HIGH_SHIFT, BLOCK1_OFS, BONE_SHIFT, CHANNEL_BITS, ENTRY_SIZE,
-                     FRAME_COUNT_MASK, HALF_EXP_MASK, HEADER_RESERVED_LEN, HEADER_SIZE,
+                     FRAME_COUNT_MASK, HEADER_RESERVED_LEN, HEADER_SIZE,
                      MAX_BONE_ID, MAX_ENTRIES, MAX_FRAME_COUNT, MAX_U1_INNER_KEYS,
                      NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT, SLOT_INDEX, TRAILER_LEN, WIDE_COUNTS_BIT,
                      U2_MAX, U4_MAX, code_bytes, frame_width)
 from .model import MotnFile, Record, Sequence, Track
 from .output import write_atomic
+from .validate import check_identity, check_keys, track_label
 
 __all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "MAX_FRAME_COUNT",
            "MAX_BONE_ID", "MAX_ENTRIES"]
 
 #: Channel slot (block-1 bit order: px py pz rx ry rz) of each (channel, axis).
 SLOTS = SLOT_INDEX
-_HALF_EXP = HALF_EXP_MASK
 
 
 def _err(reason: str, *, sequence: str | int | None, field: str | None = None) -> MotnError:
@@ -42,81 +43,7 @@ def _err(reason: str, *, sequence: str | int | None, field: str | None = None) -
 
 
 def _track_label(i: int, track: Track) -> str:
-    return f"track {i} (bone {track.bone_id} {track.channel}.{track.axis})"
-
-
-def _int_array(values, what: str, sequence, field: str) -> np.ndarray:
-    """``values`` as a 1-D int64 array, or MotnError if it holds anything else."""
-    try:
-        arr = np.asarray(values)
-    except (TypeError, ValueError):
-        raise _err(f"{what} must be a 1-D array of integers", sequence=sequence, field=field) from None
-    if arr.ndim != 1:
-        raise _err(f"{what} must be a 1-D array, got shape {arr.shape}", sequence=sequence, field=field)
-    if arr.size and not np.issubdtype(arr.dtype, np.integer):
-        raise _err(f"{what} must hold integers, got {arr.dtype}", sequence=sequence, field=field)
-    return arr.astype(np.int64)
-
-
-def _check_track(i: int, track: Track, frame_count: int, sequence, strict: bool
-                 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Validate one track; return its frames, codes and words as int arrays."""
-    label = _track_label(i, track)
-    frames = _int_array(track.frames, f"{label}: frames", sequence, "track_frames.inner")
-    codes = _int_array(track.flags, f"{label}: flags", sequence, "track_codes.packed")
-    words = _int_array(track.words, f"{label}: words", sequence, "key.words")
-    if len(frames) < 2:
-        raise _err(f"{label}: a track needs at least 2 keys (first at frame 0, last at frame "
-                   f"{frame_count - 1}), got {len(frames)}", sequence=sequence, field="track_frames.inner")
-    if len(codes) != len(frames):
-        raise _err(f"{label}: {len(codes)} flags for {len(frames)} keys", sequence=sequence,
-                   field="track_codes.packed")
-    bad = np.flatnonzero((codes < 0) | (codes > 3))
-    if bad.size:
-        j = int(bad[0])
-        raise _err(f"{label}, key {j}: flag code {int(codes[j])} is not 0-3", sequence=sequence,
-                   field="track_codes.packed")
-    if frames[0] != 0:
-        raise _err(f"{label}, key 0: the first key must be at frame 0, got {int(frames[0])}",
-                   sequence=sequence, field="track_frames.inner")
-    if frames[-1] != frame_count - 1:
-        raise _err(f"{label}, key {len(frames) - 1}: the last key must be at frame "
-                   f"{frame_count - 1} (frame_count - 1), got {int(frames[-1])}",
-                   sequence=sequence, field="track_frames.inner")
-    out = np.flatnonzero((frames < 0) | (frames > frame_count - 1))
-    if out.size:
-        j = int(out[0])
-        raise _err(f"{label}, key {j}: frame {int(frames[j])} is outside 0..{frame_count - 1}",
-                   sequence=sequence, field="track_frames.inner")
-    if strict:
-        down = np.flatnonzero(np.diff(frames) < 0)
-        if down.size:
-            j = int(down[0]) + 1
-            raise _err(f"{label}, key {j}: frame {int(frames[j])} comes after frame "
-                       f"{int(frames[j - 1])}; frames must not decrease", sequence=sequence,
-                       field="track_frames.inner")
-    n_words = int(codes.sum())
-    if len(words) != n_words:
-        raise _err(f"{label}: {len(words)} words, but the flag codes call for {n_words}",
-                   sequence=sequence, field="key.words")
-    offsets = getattr(track, "word_offsets", None)
-    if offsets is not None:
-        expected = np.concatenate(([0], np.cumsum(codes)))
-        offsets = np.asarray(offsets)
-        if offsets.shape != expected.shape or not np.array_equal(offsets, expected):
-            raise _err(f"{label}: word_offsets disagree with the flag codes", sequence=sequence,
-                       field="key.words")
-    bad = np.flatnonzero((words < 0) | (words > U2_MAX))
-    if bad.size:
-        raise _err(f"{label}: word {int(words[bad[0]])} does not fit u16", sequence=sequence,
-                   field="key.words")
-    if strict and words.size:
-        bad = np.flatnonzero((words & _HALF_EXP) == _HALF_EXP)
-        if bad.size:
-            j = int(np.searchsorted(np.cumsum(codes), int(bad[0]), side="right"))
-            raise _err(f"{label}, key {j}: word 0x{int(words[bad[0]]):04x} is not a finite binary16 "
-                       f"value", sequence=sequence, field="key.words")
-    return frames, codes, words
+    return track_label(i, track.bone_id, track.channel, track.axis)
 
 
 def _block1(tracks: list[Track], sequence, strict: bool) -> list[int]:
@@ -124,98 +51,29 @@ def _block1(tracks: list[Track], sequence, strict: bool) -> list[int]:
     words: list[int] = []
     prev_bone, prev_slot = -1, -1
     for i, track in enumerate(tracks):
-        label = _track_label(i, track)
         key = (track.channel, track.axis)
-        if key not in SLOTS:
-            raise _err(f"track {i}: unknown channel/axis {track.channel!r}/{track.axis!r}; expected "
-                       f"channel 'pos' or 'rot' and axis 'x', 'y' or 'z'", sequence=sequence,
-                       field="channel_set.raw")
+        try:
+            slot = check_identity(lambda: _track_label(i, track),  # noqa: B023 - called at once
+                                  track.bone_id, track.channel, track.axis)
+        except MotnError as exc:
+            raise exc.with_context(sequence=sequence) from None
         bone = track.bone_id
-        if not isinstance(bone, (int, np.integer)) or not 0 <= bone <= MAX_BONE_ID:
-            raise _err(f"{label}: bone id {bone!r} is outside 0..{MAX_BONE_ID}", sequence=sequence,
-                       field="channel_set.bone_id")
-        slot = SLOTS[key]
         if bone == prev_bone:
             if slot <= prev_slot:
+                label = _track_label(i, track)
                 what = "repeats" if slot == prev_slot else "comes after a later channel of"
                 raise _err(f"{label} {what} bone {bone}; a bone's tracks go px py pz rx ry rz, "
                            f"each once", sequence=sequence, field="channel_set.raw")
             words[-1] |= CHANNEL_BITS[key]
         else:
             if strict and bone < prev_bone:
+                label = _track_label(i, track)
                 raise _err(f"{label}: bone {bone} comes after bone {prev_bone}; bones must ascend "
                            f"and each bone's tracks must be together", sequence=sequence,
                            field="channel_set.bone_id")
             words.append(int(bone) << BONE_SHIFT | CHANNEL_BITS[key])
         prev_bone, prev_slot = bone, slot
     return words
-
-
-def _record_arrays(tracks: list[Track], frame_count: int, strict: bool):
-    """All keys of a record as flat arrays, checked as a whole.
-
-    Returns (n_keys per track, frames, codes, words) or None when any check
-    fails (or an array is malformed); the caller then runs the per-track
-    checks, which name the track and key.
-    """
-    if not tracks:
-        empty = np.zeros(0, dtype=np.int64)
-        return empty, empty, empty, empty
-    try:
-        frames_l = [np.asarray(t.frames) for t in tracks]
-        codes_l = [np.asarray(t.flags) for t in tracks]
-        words_l = [np.asarray(t.words) for t in tracks]
-        n_keys = np.array([len(f) for f in frames_l], dtype=np.int64)
-        n_codes = np.array([len(c) for c in codes_l], dtype=np.int64)
-        n_words = np.array([len(w) for w in words_l], dtype=np.int64)
-        frames = np.concatenate(frames_l)
-        codes = np.concatenate(codes_l)
-        words = np.concatenate(words_l) if n_words.sum() else np.zeros(0, dtype=np.int64)
-    except (TypeError, ValueError):
-        return None
-    if any(a.ndim != 1 for a in (*frames_l, *codes_l, *words_l)):
-        return None
-    for arr in (frames, codes, words):
-        if arr.size and not np.issubdtype(arr.dtype, np.integer):
-            return None
-    frames, codes, words = frames.astype(np.int64), codes.astype(np.int64), words.astype(np.int64)
-    if n_keys.min() < 2 or not np.array_equal(n_keys, n_codes):
-        return None
-    if codes.min() < 0 or codes.max() > 3:
-        return None
-    starts = np.concatenate(([0], np.cumsum(n_keys)[:-1]))
-    ends = starts + n_keys
-    if np.any(frames[starts] != 0) or np.any(frames[ends - 1] != frame_count - 1):
-        return None
-    if frames.min() < 0 or frames.max() > frame_count - 1:
-        return None
-    if strict:
-        steps = np.diff(frames)
-        steps[ends[:-1] - 1] = 0  # a track boundary is no step
-        if steps.min(initial=0) < 0:
-            return None
-    if not np.array_equal(np.add.reduceat(codes, starts), n_words):
-        return None
-    if words.size and (words.min() < 0 or words.max() > U2_MAX):
-        return None
-    if strict and np.any((words & _HALF_EXP) == _HALF_EXP):
-        return None
-    offsets_l = [getattr(t, "word_offsets", None) for t in tracks]
-    given = [i for i, o in enumerate(offsets_l) if o is not None]
-    if given:
-        try:
-            offsets = np.concatenate([np.asarray(offsets_l[i]) for i in given])
-        except (TypeError, ValueError):
-            return None
-        running = np.cumsum(codes)
-        within = running - np.repeat(running[starts] - codes[starts], n_keys)
-        expected = np.insert(within, starts, 0)  # per track: 0, then its running word count
-        if len(given) < len(tracks):
-            bounds = np.concatenate(([0], np.cumsum(n_keys + 1)))
-            expected = np.concatenate([expected[bounds[i]:bounds[i + 1]] for i in given])
-        if offsets.shape != expected.shape or not np.array_equal(offsets, expected):
-            return None
-    return n_keys, frames, codes, words
 
 
 def _pack_codes(n_keys: np.ndarray, codes: np.ndarray) -> bytes:
@@ -237,13 +95,11 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
                    f"(bit 15 marks the other kinds)", sequence=sequence, field="record.rig_info")
     tracks = record.tracks
     block1 = _block1(tracks, sequence, strict)
-    flat = _record_arrays(tracks, frame_count, strict)
-    if flat is None:  # find and name the first bad track and key
-        checked = [_check_track(i, t, frame_count, sequence, strict) for i, t in enumerate(tracks)]
-        n_keys = np.array([len(f) for f, _, _ in checked], dtype=np.int64)
-        frames, codes, words = (np.concatenate([c[k] for c in checked]) for k in range(3))
-    else:
-        n_keys, frames, codes, words = flat
+    try:
+        keys = check_keys(tracks, frame_count, strict=strict, label=_track_label)
+    except MotnError as exc:
+        raise exc.with_context(sequence=sequence) from None
+    n_keys, frames, codes, words = keys.n_keys, keys.frames, keys.codes, keys.words
     inner_counts = n_keys - 2
     if inner_counts.size and inner_counts.max() > U2_MAX:
         i = int(np.argmax(inner_counts))
@@ -302,7 +158,7 @@ def encode_record(record: Record, *, sequence: str | int | None = None, strict: 
             return _encode_keyframed(record, sequence, strict)
         except MotnError as exc:
             if record.error is None:  # a decoding failure marks the record damaged: fall back to raw
-                raise exc.with_context(sequence=sequence)
+                raise exc.with_context(sequence=sequence) from None
     if record.raw is None:
         what = "damaged" if record.error is not None else record.kind
         raise _err(f"a {what} record is written from its raw bytes, but raw is None",
@@ -402,6 +258,50 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     Raises MotnError (naming the sequence, track and key) before producing
     any output.
     """
+    sequences, header_padding = _check_model(model)
+    names = [_encode_name(s, i) for i, s in enumerate(sequences)]
+    records = _record_order(model)
+    blobs = _encode_records(records, sequences, strict)
+    blocks, extra_index = _extra_order(model)
+    if strict:
+        for i, block in enumerate(blocks):
+            _check_extra(i, block, [s.name for s, j in zip(sequences, extra_index) if j == i])
+    tables = _Tables.lay_out(len(sequences), blocks, names, model.name_padding, strict)
+    rec_ofs = {}
+    pos = 0
+    for rec, blob in zip(records, blobs):
+        rec_ofs[id(rec)] = pos
+        pos += len(blob)
+    trailer = bytes(model.trailer)
+    if strict and len(trailer) != TRAILER_LEN:
+        raise MotnError(f"the trailer is {len(trailer)} bytes; a file ends with a {TRAILER_LEN}-byte "
+                        f"build stamp (model.BUILD_STAMP by default)", field="data_section.trailer")
+    size = tables.ofs_data + pos + len(trailer)
+    if size > U4_MAX:
+        raise MotnError(f"the file would be {size:,} bytes; its offsets are u32",
+                        field="file_header.len_file")
+
+    n = len(sequences)
+    out = bytearray(struct.pack("<5I", HEADER_SIZE, tables.ofs_names, tables.ofs_data,
+                                (n + 1) | model.attributes_high << ATTRIBUTES_HIGH_SHIFT, size))
+    out += header_padding
+    for seq, i in zip(sequences, extra_index):
+        out += struct.pack("<2I", rec_ofs[id(seq.record)], tables.extra_ofs[i])
+    for block in blocks:
+        out += block
+    out += struct.pack(f"<{n}I", *tables.pointers)
+    for raw in names:
+        out += raw
+    out += tables.name_padding
+    for blob in blobs:
+        out += blob
+    out += trailer
+    assert len(out) == size
+    return bytes(out)
+
+
+def _check_model(model: MotnFile) -> tuple[list[Sequence], bytes]:
+    """The model's sequences and header padding, after the checks of the file-level fields."""
     if not isinstance(model, MotnFile):
         raise MotnError(f"expected a MotnFile, got {type(model).__name__}")
     sequences = list(model.sequences)
@@ -419,76 +319,49 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     if len(header_padding) != HEADER_RESERVED_LEN:
         raise MotnError(f"header_padding must be 12 bytes, got {len(header_padding)}",
                         field="file_header.reserved")
-    names = [_encode_name(s, i) for i, s in enumerate(sequences)]
+    return sequences, header_padding
 
-    records = _record_order(model)
+
+def _encode_records(records: list[Record], sequences: list[Sequence], strict: bool) -> list[bytes]:
+    """Each record's bytes; errors name the first sequence using the record (or the orphan)."""
     users: dict[int, str] = {}
     for seq in sequences:
         users.setdefault(id(seq.record), seq.name)
-    blobs = []
-    for k, rec in enumerate(records):
-        who = users.get(id(rec), f"orphan record #{k}")
-        blobs.append(encode_record(rec, sequence=who, strict=strict))
+    return [encode_record(rec, sequence=users.get(id(rec), f"orphan record #{k}"), strict=strict)
+            for k, rec in enumerate(records)]
 
-    blocks, extra_index = _extra_order(model)
-    if strict:
-        for i, block in enumerate(blocks):
-            _check_extra(i, block, [s.name for s, j in zip(sequences, extra_index) if j == i])
 
-    ofs_table = HEADER_SIZE
-    ofs_extra = ofs_table + ENTRY_SIZE * n
-    extra_ofs = []
-    pos = ofs_extra
-    for block in blocks:
-        extra_ofs.append(pos)
-        pos += len(block)
-    ofs_names = pos
-    strings_start = ofs_names + NAME_POINTER_SIZE * n
-    pointers = []
-    pos = strings_start
-    for raw in names:
-        pointers.append(pos)
-        pos += len(raw)
-    names_end = pos
-    if model.name_padding is None:
-        name_padding = b"\0" * (-names_end % 4)
-    else:
-        name_padding = bytes(model.name_padding)
-    ofs_data = names_end + len(name_padding)
-    if strict and (ofs_data % 4 or name_padding.strip(b"\0")):
-        raise MotnError(f"name_padding of {len(name_padding)} bytes puts the data section at "
-                        f"0x{ofs_data:x}; it must be zero bytes up to a 4-byte boundary (or None)",
-                        field="name_strings.padding")
-    rec_ofs = {}
-    pos = 0
-    for rec, blob in zip(records, blobs):
-        rec_ofs[id(rec)] = pos
-        pos += len(blob)
-    trailer = bytes(model.trailer)
-    if strict and len(trailer) != TRAILER_LEN:
-        raise MotnError(f"the trailer is {len(trailer)} bytes; a file ends with a {TRAILER_LEN}-byte "
-                        f"build stamp (model.BUILD_STAMP by default)", field="data_section.trailer")
-    size = ofs_data + pos + len(trailer)
-    if size > U4_MAX:
-        raise MotnError(f"the file would be {size:,} bytes; its offsets are u32",
-                        field="file_header.len_file")
+@dataclass(frozen=True)
+class _Tables:
+    """Where the extra blocks, the name table and the data section go."""
 
-    out = bytearray(struct.pack("<5I", ofs_table, ofs_names, ofs_data,
-                                (n + 1) | model.attributes_high << ATTRIBUTES_HIGH_SHIFT, size))
-    out += header_padding
-    for seq, i in zip(sequences, extra_index):
-        out += struct.pack("<2I", rec_ofs[id(seq.record)], extra_ofs[i])
-    for block in blocks:
-        out += block
-    out += struct.pack(f"<{n}I", *pointers)
-    for raw in names:
-        out += raw
-    out += name_padding
-    for blob in blobs:
-        out += blob
-    out += trailer
-    assert len(out) == size
-    return bytes(out)
+    extra_ofs: list[int]
+    ofs_names: int
+    pointers: list[int]
+    name_padding: bytes
+    ofs_data: int
+
+    @classmethod
+    def lay_out(cls, n: int, blocks: list[bytes], names: list[bytes], name_padding: bytes | None,
+                strict: bool) -> _Tables:
+        pos = HEADER_SIZE + ENTRY_SIZE * n
+        extra_ofs = []
+        for block in blocks:
+            extra_ofs.append(pos)
+            pos += len(block)
+        ofs_names = pos
+        pos = ofs_names + NAME_POINTER_SIZE * n
+        pointers = []
+        for raw in names:
+            pointers.append(pos)
+            pos += len(raw)
+        padding = b"\0" * (-pos % 4) if name_padding is None else bytes(name_padding)
+        ofs_data = pos + len(padding)
+        if strict and (ofs_data % 4 or padding.strip(b"\0")):
+            raise MotnError(f"name_padding of {len(padding)} bytes puts the data section at "
+                            f"0x{ofs_data:x}; it must be zero bytes up to a 4-byte boundary (or None)",
+                            field="name_strings.padding")
+        return cls(extra_ofs, ofs_names, pointers, padding, ofs_data)
 
 
 def write(model: MotnFile, path_or_file: str | os.PathLike | BinaryIO, *, strict: bool = True) -> None:

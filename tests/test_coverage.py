@@ -207,7 +207,7 @@ def test_real_prop_records_size_formula(real, real_bytes):
         for node in view.nodes:
             rot = node.rotations
             assert rot.shape == (fc + 1, 3) and np.all(np.abs(rot) <= math.pi + 1e-9)
-            for axis, samples in enumerate(node.angle_arrays):
+            for samples in node.angle_arrays:
                 if samples is not None:
                     steps.extend(np.abs(np.angle(np.exp(1j * np.diff(samples)))))
     # As 16-bit angles the arrays are smooth: a few degrees per frame, across wrap-around.

@@ -113,7 +113,7 @@ def test_real_loops_close_and_hermite_is_smoother_than_linear(real_bytes):
     f = motn_kaitai.load(real_bytes)
     loops = [s for s in f.sequences if s.name.endswith("_LP") and s.kind == "keyframed"]
     assert len(loops) == 82
-    wrap = lambda d: np.abs((d + np.pi) % (2 * np.pi) - np.pi)  # noqa: E731
+    wrap = lambda d: np.abs((d + np.pi) % (2 * np.pi) - np.pi)
     closed = 0
     seam = {"hermite": [], "linear": []}
     for s in loops:

@@ -40,7 +40,7 @@ def test_real_file_record_kinds_and_exact_consumption(real, real_bytes):
         first.setdefault(e.ofs_record, e)
     kinds = {}
     ends = {}
-    for ofs, entry in first.items():
+    for ofs in first:
         record, end = spec.parse_record(real, ofs)
         kinds[record.kind.name] = kinds.get(record.kind.name, 0) + 1
         if record.kind == Motn.RecordKind.keyframed:

@@ -470,24 +470,25 @@ def raw_track_lists(draw):
 @settings(max_examples=150, deadline=None)
 @given(raw_track_lists(), st.booleans())
 def test_property_any_tracks_are_an_error_or_round_trip(drawn, strict):
-    from motn_kaitai.writer import _check_track, _record_arrays
+    from motn_kaitai.validate import check_keys
     fc, tracks = drawn
-    # the whole-record fast path and the per-track checks agree on every input
-    fast_ok = _record_arrays(tracks, fc, strict) is not None
+    # the writer checks keys with the one validator: what it rejects, the writer rejects
+    # with the same error (block-1 checks of bones and channels may come first)
     try:
-        for i, t in enumerate(tracks):
-            _check_track(i, t, fc, "T", strict)
-        slow_ok = True
-    except MotnError:
-        slow_ok = False
-    assert fast_ok == slow_ok
+        check_keys(tracks, fc, strict=strict)
+        verdict = None
+    except MotnError as exc:
+        verdict = exc
     model = one_file(Record("keyframed", fc, tracks=tracks), names=["T"])
     try:
         data = to_bytes(model, strict=strict)
     except MotnError as exc:
         assert exc.sequence == "T"
+        if exc.field not in ("channel_set.raw", "channel_set.bone_id"):
+            assert verdict is not None and (exc.reason, exc.field) == (verdict.reason, verdict.field)
         event(f"rejected: {exc.field}")
         return
+    assert verdict is None
     event("written")
     back = model_from_spec(data)["T"].tracks
     assert len(back) == len(tracks)

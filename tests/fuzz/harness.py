@@ -16,7 +16,7 @@ import tracemalloc
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Iterable
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -151,7 +151,7 @@ def _run_spec(data: bytes, wanted: Iterable[int] | None, out: Outcome, parser: s
                 out.digests[i] = (name,) + _walk_record(entries[i].record)
             except MotnError:
                 raise
-            except Exception as exc:  # noqa: BLE001
+            except Exception as exc:
                 raise spec.wrap_kaitai_error(exc, sequence=i) from exc
         except MotnError as exc:
             out.damaged[i] = exc

@@ -11,7 +11,8 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass, field
-from typing import Callable, Protocol, Sequence
+from typing import Protocol
+from collections.abc import Callable, Sequence
 
 from motn_kaitai import checks
 
@@ -51,7 +52,7 @@ class FileMap:
     boundaries: list[int]             # structure starts and ends, for truncation
 
     @classmethod
-    def of(cls, data: bytes) -> "FileMap":
+    def of(cls, data: bytes) -> FileMap:
         layout = checks.check_header(data)
         fields: list[Field] = [Field(f"header.{n}", 4 * i, 4 * i + 4, 4) for i, n in enumerate(
             ("ofs_sequence_table", "ofs_name_table", "ofs_data", "attributes", "len_file"))]
@@ -102,7 +103,7 @@ def _record_fields(data: bytes, shape: checks.RecordShape) -> list[Field]:
         for w in range(r + 12, r + b[0], 2):
             out.append(Field("keyframed.block1_word", w, w + 2, 2, record=r))
         spans = [("block2", b[0], b[1], 1), ("block3", b[1], b[2], 1), ("block4", b[2], b[3], 1)]
-        for name, lo, hi, width in spans:
+        for name, lo, hi, _width in spans:
             if hi > lo:
                 out.append(Field(f"keyframed.{name}", r + lo, r + hi, 0, record=r))
         if shape.end > r + b[3]:

@@ -1,14 +1,14 @@
 """The fuzz properties, as a function both the tests and tools/fuzz run on each case."""
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import harness
 import mutators
 import seeds
 
 
-@lru_cache(maxsize=None)
+@cache
 def file_map(label: str) -> mutators.FileMap:
     """The FileMap of a base: a small file's label, or ``"real"``."""
     data = seeds.real_file() if label == "real" else dict(seeds.small_files())[label]
@@ -79,7 +79,7 @@ def check(label: str, m: mutators.Mutation, **exercise_args) -> tuple[harness.Ou
                     broken.append(f"untouched entry broke: {out.damaged[i].field}")
                 elif out.digests[i] != ref[i]:
                     broken.append("untouched entry changed")
-        for i, err in out.damaged.items():
+        for err in out.damaged.values():
             if err.sequence is None:
                 broken.append(f"error names no sequence: {err.field}")
     return out, sorted(set(broken))

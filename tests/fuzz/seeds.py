@@ -8,7 +8,7 @@ every record kind and layout rule is covered even without the generator.
 from __future__ import annotations
 
 import struct
-from functools import lru_cache
+from functools import cache
 
 import motn_kaitai
 from corpus import real_file_path
@@ -52,7 +52,7 @@ def struct_built() -> bytes:
     return motn_file(entries, records, extra=struct.pack("<3I", 0x121, 0, 0) + b"\0" * 4)
 
 
-@lru_cache(maxsize=None)
+@cache
 def small_files() -> tuple[tuple[str, bytes], ...]:
     """(label, bytes) of the small intact bases."""
     out = [("struct_built", struct_built())]

@@ -73,7 +73,7 @@ def test_generated_parser_layers_only_raise_motn_error(data):
     for layer, parser in (("load", "kaitai"), ("spec", "")):
         out = harness.exercise(m.data, layer=layer, parser=parser)
         assert out.ok, f"{layer}/{parser}: {m.description}: escape {out.signature}: {out.escape!r}"
-        for i, err in out.damaged.items():
+        for err in out.damaged.values():
             assert err.sequence is not None, f"{layer}: {m.description}: {err}"
 
 
