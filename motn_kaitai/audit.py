@@ -401,7 +401,7 @@ def _sweep(size: int, b: _Builder, report: AuditReport) -> None:
 
 def _subtract_damage(gaps: list[tuple[int, int, str]], damaged: list[Damage]) -> list[tuple[int, int, str]]:
     """Gaps minus the damaged ranges, which are reported with their own reason."""
-    out = []
+    out: list[tuple[int, int, str]] = []
     for s, e, why in gaps:
         pieces = [(s, e)]
         for d in damaged:

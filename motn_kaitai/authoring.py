@@ -19,13 +19,13 @@ import numpy as np
 
 from .encode import choose_codes, encode_half, encoded
 from .errors import MotnError
-from .layout import RIG_ID_MASK, SLOT_INDEX
+from .layout import RIG_ID_MASK, SLOT_INDEX, Axis, Channel
 from .model import Record, Track
 
 __all__ = ["track_from_values", "keyframed_record", "encode_half", "encoded", "choose_codes"]
 
 
-def track_from_values(bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
+def track_from_values(bone_id: int, channel: Channel, axis: Axis, frames, values, slope_in=None,
                       slope_out=None, codes=None, rig: int = 0) -> Track:
     """A :class:`Track` from frames and values in real units (see
     :func:`motn_kaitai.encode.track_arrays` for the arguments); ``rig`` is the record's

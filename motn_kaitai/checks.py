@@ -305,6 +305,40 @@ def _check_keyframed(data: bytes, r: int, frame_info: int, limit: int,
     return RecordShape(r, "keyframed", num_frames, num_tracks, end)
 
 
+class _Chains:
+    """Whether the chain of records from a start is coherent (see :func:`check_record_spans`)."""
+
+    def __init__(self, data: bytes, shapes: dict[int, RecordShape], known: set[int],
+                 limit: int) -> None:
+        self.data, self.shapes, self.known, self.limit = data, shapes, known, limit
+        self.data_ends = {len(data), len(data) - TRAILER_LEN}
+        self.memo: dict[int, bool | None] = {}
+
+    def coherent(self, s: int) -> bool | None:
+        """True if the chain of records from ``s`` reaches a known start (or ends the
+        data), False if it breaks, None if a prop record's unknown extent hides it.
+        Depends only on the bytes and the known starts, so it is computed once per start
+        (a hostile file may pack thousands of starts into one overlapping run)."""
+        if s not in self.memo:
+            self.memo[s] = self._follow(self.shapes[s])
+        return self.memo[s]
+
+    def _follow(self, shape: RecordShape) -> bool | None:
+        if not shape.exact:
+            return None
+        for _ in range(MAX_CHAIN):
+            if not shape.exact:
+                return True  # the chain reached a sound prop header; its extent is unknown
+            p = shape.end
+            if p in self.known or p in self.data_ends:
+                return True
+            try:
+                shape = check_record(self.data, p, self.limit)
+            except MotnError:
+                return False
+        return False
+
+
 def check_record_spans(data: bytes, starts: Iterable[int],
                        limit: int | None = None) -> tuple[dict[int, RecordShape], dict[int, MotnError]]:
     """Check every record start in ``starts`` and how the records tile.
@@ -329,40 +363,12 @@ def check_record_spans(data: bytes, starts: Iterable[int],
             errors[s] = exc
     if not shapes:
         return shapes, errors
-    known_set = set(known)
+    chains = _Chains(data, shapes, set(known), limit)
     # Where an intact file's last record may end: the file end, or a 32-byte build stamp
     # (the retail file and the writer's files end in one), or the last start's record end.
-    data_ends = {size, size - TRAILER_LEN}
     if known[-1] in shapes:
-        data_ends.add(shapes[known[-1]].end)
-    memo: dict[int, bool | None] = {}
-
-    def coherent(s: int) -> bool | None:
-        """True if the chain of records from ``s`` reaches a known start (or ends the
-        data), False if it breaks, None if a prop record's unknown extent hides it.
-        Depends only on the bytes and the known starts, so it is computed once per start
-        (a hostile file may pack thousands of starts into one overlapping run)."""
-        if s in memo:
-            return memo[s]
-        shape = shapes[s]
-        verdict: bool | None = False
-        if not shape.exact:
-            verdict = None
-        else:
-            for _ in range(MAX_CHAIN):
-                if not shape.exact:
-                    verdict = True  # the chain reached a sound prop header; its extent is unknown
-                    break
-                p = shape.end
-                if p in known_set or p in data_ends:
-                    verdict = True
-                    break
-                try:
-                    shape = check_record(data, p, limit)
-                except MotnError:
-                    break
-        memo[s] = verdict
-        return verdict
+        chains.data_ends.add(shapes[known[-1]].end)
+    coherent = chains.coherent
 
     # Per start, as arrays (index = position in ``known``): failed its own check, or was
     # blamed since; is a keyframed record; its chain is coherent. The pair loop below works

@@ -17,6 +17,7 @@ from pathlib import Path
 from collections.abc import Callable, Sequence as Seq
 
 from .errors import MotnError
+from .model import MotnFile
 from .output import OutputError, check_writable, emit, write_atomic
 from .progress import progress
 
@@ -37,7 +38,7 @@ class Input:
     """A loaded input file: its label for messages, its bytes and its model."""
     label: str
     data: bytes
-    motn: object  # MotnFile
+    motn: MotnFile
 
 
 def _sample_path() -> Path:

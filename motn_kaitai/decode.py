@@ -302,7 +302,7 @@ def decode_many(data: bytes, offsets: list[int], *,
     """
     n = len(data)
     u8 = np.frombuffer(data, np.uint8)
-    O = np.asarray(offsets, dtype=np.int64)
+    O = np.asarray(offsets, dtype=np.int64)  # noqa: E741 - O and R as in the formulas
     R = len(O)
     if R == 0:
         return []

@@ -14,7 +14,7 @@ of numpy operations (one ``searchsorted`` over every (track, frame) pair).
 """
 from __future__ import annotations
 
-from typing import Protocol
+from typing import Protocol, cast
 from collections.abc import Sequence as Seq
 
 import numpy as np
@@ -46,8 +46,11 @@ _FAST_CHUNK = 1 << 19
 class Sampleable(Protocol):
     """What evaluation needs of a record (:class:`motn_kaitai.model.Record` is one)."""
 
-    kind: str
-    frame_count: int
+    @property
+    def kind(self) -> str: ...
+
+    @property
+    def frame_count(self) -> int: ...
 
     @property
     def key_table(self) -> KeyTable: ...
@@ -95,11 +98,7 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str
     _check_options(code0, unit, method)
     fcs = [max(int(fc), 0) for fc in frame_counts]
     for t, fc in zip(tables, fcs):
-        if t.n_tracks * fc > MAX_SAMPLE_VALUES:
-            raise MotnError(f"sampling {t.n_tracks} tracks at {fc} frames would make "
-                            f"{t.n_tracks * fc:,} values, more than the {MAX_SAMPLE_VALUES:,} "
-                            f"this allows (the retail file's largest record needs 25,830)",
-                            offset=t.start, field="record.frame_info")
+        _check_size(t.n_tracks, fc, t.start)
     out: list[np.ndarray | None] = [None] * len(tables)
     idx = []
     for i, (t, fc) in enumerate(zip(tables, fcs)):
@@ -108,87 +107,127 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str
             out[i] = _sample_general(t, fc, code0, unit, method)
         else:
             idx.append(i)
-    if not idx:
-        return out
-    cat = np.concatenate
-    frames = cat([tables[i].frames for i in idx]).astype(np.int64)
-    n_keys_all = cat([np.diff(tables[i].key_offsets) for i in idx])
-    keys_per_table = np.array([len(tables[i].frames) for i in idx])
-    fc_of_key = np.repeat(np.array([fcs[i] for i in idx]), keys_per_table)
-    n = len(frames)
-    ends = np.cumsum(n_keys_all) - 1
-    is_last = np.zeros(n, dtype=bool)
-    is_last[ends] = True
-    is_first = np.zeros(n, dtype=bool)
-    is_first[ends - n_keys_all + 1] = True
-    nxt = np.minimum(np.arange(1, n + 1), n - 1)
-    d = np.where(is_last, 0, frames[nxt] - frames)
-    bad_key = (is_first & (frames != 0)) | (is_last & (frames != fc_of_key - 1)) | (d < 0)
-    if bad_key.any():
-        table_of_key = np.repeat(np.arange(len(idx)), keys_per_table)
-        bad = set(table_of_key[bad_key].tolist())
-        for j in bad:
-            out[idx[j]] = _sample_general(tables[idx[j]], fcs[idx[j]], code0, unit, method)
-        good = [i for j, i in enumerate(idx) if j not in bad]
-        rest = sample_tables([tables[i] for i in good], [fcs[i] for i in good], code0=code0,
-                             unit=unit, method=method) if good else []
-        for i, x in zip(good, rest):
-            out[i] = x
-        return out
-    scale = rotation_scale(unit)
-    flags = cat([tables[i].flags for i in idx])
-    words = cat([tables[i].words for i in idx])
-    word_offsets = np.zeros(n + 1, dtype=np.int64)
-    np.cumsum(flags, out=word_offsets[1:])
-    rot_track = cat([tables[i].slot >= FIRST_ROTATION_SLOT for i in idx])
-    key_scale = np.repeat(np.where(rot_track, scale, 1.0), n_keys_all)
-    values = half_to_float(key_value_words(flags, word_offsets, words)) * key_scale
-    seg = ~is_last & (d > 0)
-    v1 = values[nxt]
-    dv = np.where(seg, v1 - values, 0.0)
-    if method == "linear":
-        c1, c2, c3 = dv, np.zeros(n), np.zeros(n)
-    else:
+    if idx:
+        chosen = [tables[i] for i in idx]
+        keys = _Segments.of(chosen, [fcs[i] for i in idx])
+        bad = keys.malformed_tables()
+        if bad:  # frames not well formed: those tables take the general path
+            for j in bad:
+                out[idx[j]] = _sample_general(chosen[j], fcs[idx[j]], code0, unit, method)
+            good = [i for j, i in enumerate(idx) if j not in bad]
+            rest = sample_tables([tables[i] for i in good], [fcs[i] for i in good], code0=code0,
+                                 unit=unit, method=method) if good else []
+            for i, x in zip(good, rest):
+                out[i] = x
+        else:
+            acc = keys.expand(*keys.cubics(chosen, rotation_scale(unit), method))
+            pos = 0
+            for i in idx:
+                size = tables[i].n_tracks * fcs[i]
+                out[i] = acc[pos:pos + size].reshape(tables[i].n_tracks, fcs[i])
+                pos += size
+    return cast("list[np.ndarray]", out)  # every entry is set above
+
+
+def _check_size(n_tracks: int, frame_count: int, offset: int | None) -> None:
+    """Frame and track counts come from the file: refuse a result too large to allocate."""
+    if n_tracks * frame_count > MAX_SAMPLE_VALUES:
+        raise MotnError(f"sampling {n_tracks} tracks at {frame_count} frames would make "
+                        f"{n_tracks * frame_count:,} values, more than the {MAX_SAMPLE_VALUES:,} "
+                        f"this allows (the retail file's largest record needs 25,830)",
+                        offset=offset, field="record.frame_info")
+
+
+class _Segments:
+    """The keys of many tables back to back, as segments: key k runs to key k+1 of its
+    track over ``d[k]`` frames (the last key of a track covers its own frame only)."""
+
+    def __init__(self, frames: np.ndarray, n_keys: np.ndarray, keys_per_table: np.ndarray,
+                 fc_of_key: np.ndarray) -> None:
+        n = len(frames)
+        self.frames, self.n_keys, self.keys_per_table, self.fc_of_key = \
+            frames, n_keys, keys_per_table, fc_of_key
+        ends = np.cumsum(n_keys) - 1
+        self.is_last = np.zeros(n, dtype=bool)
+        self.is_last[ends] = True
+        self.is_first = np.zeros(n, dtype=bool)
+        self.is_first[ends - n_keys + 1] = True
+        self.nxt = np.minimum(np.arange(1, n + 1), n - 1)
+        self.d = np.where(self.is_last, 0, frames[self.nxt] - frames)
+
+    @classmethod
+    def of(cls, tables: list[KeyTable], frame_counts: list[int]) -> _Segments:
+        keys_per_table = np.array([len(t.frames) for t in tables])
+        return cls(np.concatenate([t.frames for t in tables]).astype(np.int64),
+                   np.concatenate([np.diff(t.key_offsets) for t in tables]), keys_per_table,
+                   np.repeat(np.array(frame_counts), keys_per_table))
+
+    def malformed_tables(self) -> set[int]:
+        """Tables whose tracks do not start at 0, end at frame_count - 1 and never go back."""
+        bad_key = (self.is_first & (self.frames != 0)) \
+            | (self.is_last & (self.frames != self.fc_of_key - 1)) | (self.d < 0)
+        if not bad_key.any():
+            return set()
+        table_of_key = np.repeat(np.arange(len(self.keys_per_table)), self.keys_per_table)
+        return set(table_of_key[bad_key].tolist())
+
+    def cubics(self, tables: list[KeyTable], scale: float, method: str
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Per segment the cubic's coefficients (v0, c1, c2, c3) in u = (t - f0) / d."""
+        cat = np.concatenate
+        n = len(self.frames)
+        flags = cat([t.flags for t in tables])
+        words = cat([t.words for t in tables])
+        word_offsets = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(flags, out=word_offsets[1:])
+        rot_track = cat([t.slot >= FIRST_ROTATION_SLOT for t in tables])
+        key_scale = np.repeat(np.where(rot_track, scale, 1.0), self.n_keys)
+        values = half_to_float(key_value_words(flags, word_offsets, words)) * key_scale
+        d, nxt = self.d, self.nxt
+        seg = ~self.is_last & (d > 0)
+        dv = np.where(seg, values[nxt] - values, 0.0)
+        if method == "linear":
+            return values, dv, np.zeros(n), np.zeros(n)
         s_in_w, s_out_w = key_slope_words(flags, word_offsets, words)
         s_in = half_to_float(s_in_w) * key_scale
         s_out = half_to_float(s_out_w) * key_scale
         m0 = np.where(seg, s_out * d / FPS, 0.0)
         m1 = np.where(seg, s_in[nxt] * d / FPS, 0.0)
-        c1 = m0
-        c2 = 3 * dv - 2 * m0 - m1
-        c3 = m0 + m1 - 2 * dv
-    counts = np.where(is_last, 1, d)
-    inv_d = np.where(seg, 1.0 / np.where(d > 0, d, 1), 0.0)
-    q_end = np.cumsum(counts)
-    q_start = q_end - counts
-    total = int(q_end[-1]) if n else 0
-    acc = np.empty(total)
-    # Whole segments at a time, about _FAST_CHUNK frames per pass, so the temporaries stay
-    # a few chunk-sized arrays however large the output.
-    cuts = [0] + np.searchsorted(q_end, np.arange(_FAST_CHUNK, total, _FAST_CHUNK)).tolist() + [n]
-    for s0, s1 in zip(cuts, cuts[1:]):
-        if s1 <= s0:
-            continue
-        cnt = counts[s0:s1]
-        q0, q1 = int(q_start[s0]), int(q_end[s1 - 1])
-        # u = (frame - f0) / d per frame; Horner ((c3 u + c2) u + c1) u + v0 is exactly v0 at u = 0.
-        u = np.arange(q0, q1, dtype=np.float64)
-        u -= np.repeat(q_start[s0:s1].astype(np.float64), cnt)
-        u *= np.repeat(inv_d[s0:s1], cnt)
-        a = np.repeat(c3[s0:s1], cnt)
-        a *= u
-        a += np.repeat(c2[s0:s1], cnt)
-        a *= u
-        a += np.repeat(c1[s0:s1], cnt)
-        a *= u
-        a += np.repeat(values[s0:s1], cnt)
-        acc[q0:q1] = a
-    pos = 0
-    for i in idx:
-        size = tables[i].n_tracks * fcs[i]
-        out[i] = acc[pos:pos + size].reshape(tables[i].n_tracks, fcs[i])
-        pos += size
-    return out
+        return values, m0, 3 * dv - 2 * m0 - m1, m0 + m1 - 2 * dv
+
+    def expand(self, values: np.ndarray, c1: np.ndarray, c2: np.ndarray, c3: np.ndarray
+               ) -> np.ndarray:
+        """Every segment's cubic at each frame it covers, all tracks back to back."""
+        n = len(self.frames)
+        d = self.d
+        seg = ~self.is_last & (d > 0)
+        counts = np.where(self.is_last, 1, d)
+        inv_d = np.where(seg, 1.0 / np.where(d > 0, d, 1), 0.0)
+        q_end = np.cumsum(counts)
+        q_start = q_end - counts
+        total = int(q_end[-1]) if n else 0
+        acc = np.empty(total)
+        # Whole segments at a time, about _FAST_CHUNK frames per pass, so the temporaries stay
+        # a few chunk-sized arrays however large the output.
+        cuts = [0] + np.searchsorted(q_end, np.arange(_FAST_CHUNK, total, _FAST_CHUNK)).tolist() + [n]
+        for s0, s1 in zip(cuts, cuts[1:]):
+            if s1 <= s0:
+                continue
+            cnt = counts[s0:s1]
+            q0, q1 = int(q_start[s0]), int(q_end[s1 - 1])
+            # u = (frame - f0) / d per frame; Horner ((c3 u + c2) u + c1) u + v0 is exactly v0 at u = 0.
+            u = np.arange(q0, q1, dtype=np.float64)
+            u -= np.repeat(q_start[s0:s1].astype(np.float64), cnt)
+            u *= np.repeat(inv_d[s0:s1], cnt)
+            a = np.repeat(c3[s0:s1], cnt)
+            a *= u
+            a += np.repeat(c2[s0:s1], cnt)
+            a *= u
+            a += np.repeat(c1[s0:s1], cnt)
+            a *= u
+            a += np.repeat(values[s0:s1], cnt)
+            acc[q0:q1] = a
+        return acc
 
 
 def _check_options(code0: str, unit: str, method: str) -> None:
@@ -211,10 +250,7 @@ def _sample_general(table: KeyTable, frame_count: int, code0: str, unit: str,
     scale = rotation_scale(unit)
     n_tracks = table.n_tracks
     fc = max(int(frame_count), 0)
-    if n_tracks * fc > MAX_SAMPLE_VALUES:
-        raise MotnError(f"sampling {n_tracks} tracks at {fc} frames would make {n_tracks * fc:,} "
-                        f"values, more than the {MAX_SAMPLE_VALUES:,} this allows (the retail "
-                        f"file's largest record needs 25,830)", field="record.frame_info")
+    _check_size(n_tracks, fc, None)
     out = np.zeros((n_tracks, fc))
     if n_tracks == 0 or fc == 0:
         return out

@@ -176,9 +176,8 @@ def _is_leaf(obj: Any) -> bool:
 
 
 def _pretty(obj: Any, indent: int, level: int, out: list[str]) -> None:
-    compact = {"separators": (", ", ": "), "allow_nan": False}
     if not isinstance(obj, (dict, list)) or not obj or _is_leaf(obj):
-        out.append(json.dumps(obj, **compact))
+        out.append(json.dumps(obj, separators=(", ", ": "), allow_nan=False))
         return
     pad, inner = " " * (indent * level), " " * (indent * (level + 1))
     items = list(obj.items()) if isinstance(obj, dict) else list(enumerate(obj))

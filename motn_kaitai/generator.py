@@ -37,7 +37,7 @@ from pathlib import Path
 import numpy as np
 
 from .authoring import keyframed_record, track_from_values
-from .layout import (NOT_KEYFRAMED_BIT, PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS,
+from .layout import (NOT_KEYFRAMED_BIT, PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS, Axis, Channel,
                      TRAILER_LEN)
 from .model import MotnFile, Record, Sequence, Track
 
@@ -50,7 +50,7 @@ SAMPLE_RANDOM = 8
 _SLOTS = SLOTS
 
 
-def _mask_channels(mask: int) -> list[tuple[str, str]]:
+def _mask_channels(mask: int) -> list[tuple[Channel, Axis]]:
     """The (channel, axis) pairs of a 6-bit mask, bit 5 = pos x ... bit 0 = rot z."""
     return [ca for i, ca in enumerate(_SLOTS) if mask >> (5 - i) & 1]
 
@@ -68,7 +68,7 @@ class _Gen:
             inner[n_inner // 2] = inner[n_inner // 2 - 1]
         return [0, *inner, fc - 1]
 
-    def track(self, bone: int, channel: str, axis: str, fc: int, n_inner: int, *,
+    def track(self, bone: int, channel: Channel, axis: Axis, fc: int, n_inner: int, *,
               codes: list[int] | None = None, repeats: bool = False, rig: int = 0,
               code_weights=(1, 3, 4, 1)) -> Track:
         rng = self.rng
@@ -238,7 +238,7 @@ def generate(seed: int = 0, *, num_random: int = 24) -> MotnFile:
     if left.extra is right.extra:  # one record with two blocks, always
         right.extra = next(b for b in pool if b is not left.extra)
         extras[right.index] = right.extra
-    used = []
+    used: list[bytes] = []
     for extra in extras:  # file order of the blocks: first use
         if not any(extra is u for u in used):
             used.append(extra)
@@ -253,4 +253,4 @@ def sample_model() -> MotnFile:
 
 def sample_path() -> Path:
     """Path of the bundled sample file, ``motn_kaitai/data/sample.motn`` (made by tools/make-sample)."""
-    return Path(str(resources.files("motn_kaitai").joinpath("data", "sample.motn")))
+    return Path(str(resources.files("motn_kaitai").joinpath("data").joinpath("sample.motn")))

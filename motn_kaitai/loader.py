@@ -210,33 +210,13 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
     pos = ofs_data
     end = ofs_data
 
-    frame_words, rig_words, extents = record_extents(data, inside) if inside else ([], [], [])
+    frame_words, rig_words, extents = record_extents(data, inside)
     if any(e is not None and e > nxt for e, nxt in zip(extents, inside[1:])):
-        # Records overlap: find which entries point into the middle of another record
-        # (only in damaged files, so the slower record-by-record checks are affordable).
-        shapes, span_errors = checks.check_record_spans(data, inside)
-        bogus = {}
-        shape_starts = sorted(shapes)
-        reach = np.maximum.accumulate([shapes[a].end for a in shape_starts]).tolist() \
-            if shape_starts else []
-        for st, err in span_errors.items():
-            # The first good record that covers st: the first whose running end passes st.
-            k = bisect.bisect_right(reach, st)
-            outer = ((shape_starts[k], shapes[shape_starts[k]].end)
-                     if k < len(shape_starts) and shape_starts[k] < st else None)
-            if outer is not None:  # also when the start itself is not a valid record
-                err = MotnError(f"record offset 0x{st:x} points into the middle of the record at "
-                                f"0x{outer[0]:x}..0x{outer[1]:x}", offset=st,
-                                field="entry.ofs_record_rel")
-            if err.field == "entry.ofs_record_rel":
-                bogus[st] = err
-        for st, err in bogus.items():
-            fi, ri = struct.unpack_from("<2H", data, st)
-            by_ofs[st] = Record(record_kind(ri), fi & FRAME_COUNT_MASK, rig_info=ri, raw=b"",
-                                data_ofs=st - ofs_data, error=err)
+        bogus = _bogus_starts(data, inside, ofs_data)
+        by_ofs.update(bogus)
         if bogus:
             inside = [st for st in inside if st not in bogus]
-            frame_words, rig_words, extents = record_extents(data, inside) if inside else ([], [], [])
+            frame_words, rig_words, extents = record_extents(data, inside)
     n_inside = len(inside)
     for i, start in enumerate(inside):
         nxt = inside[i + 1] if i + 1 < n_inside else None
@@ -247,46 +227,82 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
             rec = Record("keyframed", frame_info & FRAME_COUNT_MASK, rig_info=rig_info,
                          wide_key_counts=bool(frame_info & WIDE_COUNTS_BIT),
                          data_ofs=start - ofs_data, source=FileSpan(data, start, e, parser))
-            records.append(rec)
-            by_ofs[start] = rec
-            pos = end = e
-            continue
-        while pos < start:  # unreferenced bytes: orphan records
-            o_rig = struct.unpack_from("<H", data, pos + 2)[0] if pos + 4 <= start else 0
-            o_kind = record_kind(o_rig)
-            o_end = record_extent(data, pos) if pos + 4 <= start else None
-            if o_end is not None and pos < o_end <= start:
-                records.append(_make_record(data, pos, o_end, o_kind, ofs_data, parser))
-            else:
-                o_end = start
-                records.append(_damaged(data, pos, o_end, ofs_data, MotnError(
-                    "unreferenced bytes that do not parse as a record", offset=pos,
-                    field="record")))
-            pos = o_end
-        kind = record_kind(rig_info)
-        limit = nxt if nxt is not None else size
-        if e is not None and e > limit:
-            # Blocks run into the next record: damaged, reported when touched (the decode
-            # error first if there is one), and written back as the bytes up to the next record.
-            rec = (_make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info)
-                   if kind == "keyframed"
-                   else _damaged(data, start, limit, ofs_data, MotnError(
-                       "the record runs past the next record", offset=start, field="record")))
-            e = limit
-        elif e is None:
-            if nxt is None:
-                limit = size - TRAILER_LEN if size - TRAILER_LEN >= start + 4 else size
-            if kind == "keyframed":
-                rec = _damaged(data, start, limit, ofs_data, _header_error(data, start))
-            else:
-                rec = _make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info)
-            e = limit
         else:
-            rec = _make_record(data, start, e, kind, ofs_data, parser, frame_info, rig_info)
+            records += _orphans(data, pos, start, ofs_data, parser)
+            rec, e = _referenced(data, start, nxt, e, frame_info, rig_info, ofs_data, parser)
         records.append(rec)
         by_ofs[start] = rec
         pos = end = e
     return records, by_ofs, data[end:]
+
+
+def _bogus_starts(data: bytes, inside: list[int], ofs_data: int) -> dict[int, Record]:
+    """Records overlap: the damaged records of the entries that point into the middle of
+    another record (only in damaged files, so the record-by-record checks are affordable)."""
+    shapes, span_errors = checks.check_record_spans(data, inside)
+    bogus = {}
+    shape_starts = sorted(shapes)
+    reach = np.maximum.accumulate([shapes[a].end for a in shape_starts]).tolist() \
+        if shape_starts else []
+    for st, err in span_errors.items():
+        # The first good record that covers st: the first whose running end passes st.
+        k = bisect.bisect_right(reach, st)
+        outer = ((shape_starts[k], shapes[shape_starts[k]].end)
+                 if k < len(shape_starts) and shape_starts[k] < st else None)
+        if outer is not None:  # also when the start itself is not a valid record
+            err = MotnError(f"record offset 0x{st:x} points into the middle of the record at "
+                            f"0x{outer[0]:x}..0x{outer[1]:x}", offset=st,
+                            field="entry.ofs_record_rel")
+        if err.field == "entry.ofs_record_rel":
+            bogus[st] = err
+    out = {}
+    for st, err in bogus.items():
+        fi, ri = struct.unpack_from("<2H", data, st)
+        out[st] = Record(record_kind(ri), fi & FRAME_COUNT_MASK, rig_info=ri, raw=b"",
+                         data_ofs=st - ofs_data, error=err)
+    return out
+
+
+def _orphans(data: bytes, pos: int, start: int, ofs_data: int, parser: str) -> list[Record]:
+    """The unreferenced records in [pos, start): each that parses, then one damaged
+    record for bytes that do not."""
+    out = []
+    while pos < start:
+        o_rig = struct.unpack_from("<H", data, pos + 2)[0] if pos + 4 <= start else 0
+        o_kind = record_kind(o_rig)
+        o_end = record_extent(data, pos) if pos + 4 <= start else None
+        if o_end is not None and pos < o_end <= start:
+            out.append(_make_record(data, pos, o_end, o_kind, ofs_data, parser))
+        else:
+            o_end = start
+            out.append(_damaged(data, pos, o_end, ofs_data, MotnError(
+                "unreferenced bytes that do not parse as a record", offset=pos, field="record")))
+        pos = o_end
+    return out
+
+
+def _referenced(data: bytes, start: int, nxt: int | None, e: int | None, frame_info: int,
+                rig_info: int, ofs_data: int, parser: str) -> tuple[Record, int]:
+    """The record an entry points at (outside the common case) and where it ends: its
+    extent ``e`` from the header, else the next record (or the trailer)."""
+    size = len(data)
+    kind = record_kind(rig_info)
+    limit = nxt if nxt is not None else size
+    if e is not None and e > limit:
+        # Blocks run into the next record: damaged, reported when touched (the decode
+        # error first if there is one), and written back as the bytes up to the next record.
+        rec = (_make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info)
+               if kind == "keyframed"
+               else _damaged(data, start, limit, ofs_data, MotnError(
+                   "the record runs past the next record", offset=start, field="record")))
+        return rec, limit
+    if e is None:
+        if nxt is None:
+            limit = size - TRAILER_LEN if size - TRAILER_LEN >= start + 4 else size
+        if kind == "keyframed":
+            return _damaged(data, start, limit, ofs_data, _header_error(data, start)), limit
+        return _make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info), limit
+    return _make_record(data, start, e, kind, ofs_data, parser, frame_info, rig_info), e
 
 
 def _remember_originals(data: bytes, ofs_data: int, records) -> None:

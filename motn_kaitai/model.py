@@ -22,7 +22,7 @@ from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
+from .layout import (AXES, Axis, Channel, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
                      ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
 
 __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
@@ -54,8 +54,8 @@ class Track:
     """
 
     bone_id: int
-    channel: str
-    axis: str
+    channel: Channel
+    axis: Axis
     frames: np.ndarray
     flags: np.ndarray
     words: np.ndarray
@@ -134,7 +134,7 @@ class Track:
                 f"keys={self.num_keys})")
 
     @classmethod
-    def from_values(cls, bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
+    def from_values(cls, bone_id: int, channel: Channel, axis: Axis, frames, values, slope_in=None,
                     slope_out=None, codes=None, rig: int = 0) -> Track:
         """A track from frames and values in real units (metres, radians, per second),
         encoded to binary16 with round-to-nearest-even; see

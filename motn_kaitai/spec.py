@@ -13,7 +13,7 @@ import re
 import sys
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import kaitaistruct
 import yaml
@@ -33,13 +33,17 @@ def _load_generated():
         if not path.is_file():
             raise ImportError("the generated parser is missing; run tools/regen and reinstall") from None
         module_spec = importlib.util.spec_from_file_location("motn_kaitai._generated.motn", path)
+        assert module_spec is not None and module_spec.loader is not None
         module = importlib.util.module_from_spec(module_spec)
         sys.modules[module_spec.name] = module
         module_spec.loader.exec_module(module)
         return module
 
 
-Motn = _load_generated().Motn
+if TYPE_CHECKING:  # the generated parser has no type hints: its objects are Any to mypy
+    Motn = Any
+else:
+    Motn = _load_generated().Motn
 
 __all__ = ["Motn", "parse", "parse_record", "ksy", "field_for_src_path", "wrap_kaitai_error"]
 
@@ -55,7 +59,7 @@ def parse(data: bytes) -> Motn:
         raise wrap_kaitai_error(exc, io_size=len(data)) from exc
 
 
-def parse_record(root: Motn, ofs_record: int) -> tuple[Motn.Record, int]:
+def parse_record(root: Motn, ofs_record: int) -> tuple[Any, int]:
     """Parse the record at absolute ``ofs_record`` eagerly; return it and its end offset."""
     io = root._io
     saved = io.pos()
@@ -164,7 +168,7 @@ def _io_base(obj: Any) -> int:
 def _generated_frame(exc: BaseException) -> tuple[str | None, int | None]:
     """The ksy field and absolute offset of the innermost generated-parser frame
     in ``exc``'s traceback (for errors that carry no ``src_path``: EOF, bad ASCII)."""
-    generated = Path(sys.modules[Motn.__module__].__file__).resolve()
+    generated = Path(str(sys.modules[Motn.__module__].__file__)).resolve()
     found = None
     tb = exc.__traceback__
     while tb is not None:
@@ -177,7 +181,7 @@ def _generated_frame(exc: BaseException) -> tuple[str | None, int | None]:
     if not isinstance(obj, kaitaistruct.KaitaiStruct):
         return None, None
     type_name = "motn" if type(obj) is Motn else _snake(type(obj).__name__)
-    attr = found.tb_frame.f_code.co_name
+    attr: str | None = found.tb_frame.f_code.co_name
     if attr in ("_read", "__init__"):
         line = linecache.getline(str(generated), found.tb_lineno)
         match = re.search(r"self\.(?:_raw_|_m_)?([a-z]\w*)\s*(?:=|\.append)", line)

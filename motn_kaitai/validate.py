@@ -51,7 +51,7 @@ def check_identity(label: str | Callable[[], str], bone_id: object, channel: obj
                    axis: object) -> int:
     """A track's channel and axis are known and its bone id fits block 1's 7 bits; returns
     its slot. ``label`` (or what it returns, made only for an error) names the track."""
-    slot = SLOT_INDEX.get((channel, axis))  # type: ignore[call-overload]
+    slot = _SLOT_OF.get((channel, axis))
     if slot is None:
         raise MotnError(f"{_text(label)}: unknown channel/axis {channel!r}/{axis!r}; expected "
                         f"channel 'pos' or 'rot' and axis 'x', 'y' or 'z'", field="channel_set.raw")
@@ -59,6 +59,10 @@ def check_identity(label: str | Callable[[], str], bone_id: object, channel: obj
         raise MotnError(f"{_text(label)}: bone id {bone_id!r} is outside 0..{MAX_BONE_ID}",
                         field="channel_set.bone_id")
     return slot
+
+
+#: SLOT_INDEX keyed by any pair, for looking up what a caller's track says.
+_SLOT_OF: dict[tuple[object, object], int] = {k: v for k, v in SLOT_INDEX.items()}
 
 
 def _text(label: str | Callable[[], str]) -> str:
@@ -171,7 +175,7 @@ def _gather(tracks: Sequence[TrackLike], frame_count: int | None,
             return _Flat(frames, codes, words,
                          [None if o is None else np.asarray(o) for o in offsets]), None
     # A malformed track: take the tracks before it, track by track.
-    parts = []
+    parts: list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray | None]] = []
     for i, track in enumerate(tracks):
         checked = _shape(name, i, track, frame_count)
         if isinstance(checked, MotnError):
@@ -264,6 +268,7 @@ def _offsets_bad(flat: _Flat) -> np.ndarray:
         s, e = int(flat.key_start[t]), int(bounds[t])
         want = running[s:e + 1] - running[s]
         o = flat.offsets[t]
+        assert o is not None
         bad[t] = o.shape != want.shape or not np.array_equal(o, want)
     return bad
 
@@ -292,7 +297,7 @@ def _word_rules(flat: _Flat, strict: bool) -> list[_Rule]:
 
 
 def check_keys(tracks: Sequence[TrackLike], frame_count: int | None, *, strict: bool = True,
-               label: Callable[[int, TrackLike], str] | None = None) -> CheckedKeys:
+               label: Callable[[int, Any], str] | None = None) -> CheckedKeys:
     """Check the keys of a record's tracks and gather them.
 
     Per track, in this order: frames, flags and words are 1-D integer arrays; at least 2

@@ -31,8 +31,8 @@ from .model import MotnFile, Record, Sequence, Track
 from .output import write_atomic
 from .validate import check_identity, check_keys, track_label
 
-__all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "encode_model", "difference", "MAX_FRAME_COUNT",
-           "MAX_BONE_ID", "MAX_ENTRIES"]
+__all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "encode_model", "difference",
+           "MAX_FRAME_COUNT", "MAX_BONE_ID", "MAX_ENTRIES"]
 
 #: Channel slot (block-1 bit order: px py pz rx ry rz) of each (channel, axis).
 SLOTS = SLOT_INDEX
@@ -209,8 +209,8 @@ def _extra_order(model: MotnFile) -> tuple[list[bytes], list[int]]:
     blocks = [bytes(b) for b in model.extra_blocks]
     by_id = {id(b): i for i, b in enumerate(model.extra_blocks)}
     by_value: dict[bytes, int] = {}
-    for i, b in enumerate(blocks):
-        by_value.setdefault(b, i)
+    for k, b in enumerate(blocks):
+        by_value.setdefault(b, k)
     index = []
     for seq in model.sequences:
         extra = seq.extra
@@ -269,6 +269,11 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     Raises MotnError (naming the sequence, track and key) before producing
     any output.
     """
+    if not isinstance(model, MotnFile):
+        raise MotnError(f"expected a MotnFile, got {type(model).__name__}")
+    original = model.unchanged_original()
+    if original is not None:
+        return original  # loaded and not edited: the file it came from, exactly
     sequences, header_padding = _check_model(model)
     names = [_encode_name(s, i) for i, s in enumerate(sequences)]
     records = _record_order(model)
@@ -315,9 +320,6 @@ def _check_model(model: MotnFile) -> tuple[list[Sequence], bytes]:
     """The model's sequences and header padding, after the checks of the file-level fields."""
     if not isinstance(model, MotnFile):
         raise MotnError(f"expected a MotnFile, got {type(model).__name__}")
-    original = model.unchanged_original()
-    if original is not None:
-        return original  # loaded and not edited: the file it came from, exactly
     sequences = list(model.sequences)
     n = len(sequences)
     if n > MAX_ENTRIES:

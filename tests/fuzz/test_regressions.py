@@ -139,7 +139,7 @@ def _mutated_files() -> dict[str, bytes]:
     struct.pack_into("<I", d, 16, cut)                 # truncated, len_file patched
     out["truncated, length patched"] = bytes(d)
     d = bytearray(base)
-    a, b = _rec(4), _rec(5)
+    a = _rec(4)
     d[ofs_data + len(a):ofs_data + len(a) + len(a)] = a   # A's bytes copied over B's
     out["record copied over another"] = bytes(d)
     d = bytearray(base)
