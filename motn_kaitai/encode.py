@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MotnError
-from .layout import TWO_PI, float_to_half, half_to_float
+from .layout import SLOT_INDEX, TWO_PI, float_to_half, half_to_float
 from .validate import check_identity, check_keys, int_array, track_label
 
 __all__ = ["encode_half", "encoded", "choose_codes", "track_arrays"]
@@ -115,6 +115,8 @@ def track_arrays(bone_id: int, channel: str, axis: str, frames, values, slope_in
     stored as given.
     """
     label = track_label(None, bone_id, channel, axis)
+    if (channel, axis) not in SLOT_INDEX:  # a misuse of the API, not bad data
+        raise ValueError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'")
     check_identity(label, bone_id, channel, axis)
     frame_arr = int_array(frames, f"{label}: frames", "track_frames.inner")
     n = len(frame_arr)
