@@ -566,8 +566,8 @@ def cmd_rebuild(args: argparse.Namespace) -> int:
     from .writer import difference
     first = next((i for i, (a, b) in enumerate(zip(data, out)) if a != b), min(len(data), len(out)))
     _wrote(out_path, f"{len(out):,} bytes")
-    for _seq, err in model.damaged():
-        _warn(f"damaged in the input: {err}")
+    for _, error in model.damaged():
+        _warn(f"damaged in the input: {error}")
     _warn(f"the output differs from the input: {difference(data, out)} "
           f"(in the input's {_where(data, model, first)})")
     return EXIT_DAMAGED
