@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass, field
-from typing import Iterator, Protocol
+from typing import Protocol
+from collections.abc import Iterator
 
 import numpy as np
 
@@ -21,7 +22,7 @@ from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, RIG_ID_MASK,
+from .layout import (AXES, Axis, Channel, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
                      ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
 
 __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
@@ -57,8 +58,8 @@ class Track:
     """
 
     bone_id: int
-    channel: str
-    axis: str
+    channel: Channel
+    axis: Axis
     frames: np.ndarray
     flags: np.ndarray
     words: np.ndarray
@@ -137,8 +138,8 @@ class Track:
                 f"keys={self.num_keys})")
 
     @classmethod
-    def from_values(cls, bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
-                    slope_out=None, codes=None, rig: int = 0) -> "Track":
+    def from_values(cls, bone_id: int, channel: Channel, axis: Axis, frames, values, slope_in=None,
+                    slope_out=None, codes=None, rig: int = 0) -> Track:
         """A track from frames and values in real units (metres, radians, per second),
         encoded to binary16 with round-to-nearest-even; see
         :func:`motn_kaitai.encode.track_arrays` for the arguments. ``rig`` is the
@@ -500,7 +501,7 @@ class Sequence:
                 return t
         raise KeyError(f"{self.name} has no {channel}.{axis} track for bone {bone_id}")
 
-    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> "SampleTable":
+    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> SampleTable:
         """:meth:`sample` with its labels: a :class:`SampleTable` whose ``values`` row i
         is ``tracks[i]`` labelled ``labels[i]`` (``"9:RightFoot.rot.x"``)."""
         values = self.sample(code0=code0, unit=unit)
@@ -675,9 +676,7 @@ class MotnFile:
         out = []
         for seq in self.sequences:
             try:
-                seq.tracks
-                seq.sampled
-                seq.prop
+                _ = seq.tracks, seq.sampled, seq.prop  # decoded for their errors
             except MotnError as exc:
                 out.append((seq, exc))
         return out
