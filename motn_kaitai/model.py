@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass, field
-from typing import Protocol
+from typing import Protocol, cast
 from collections.abc import Iterator
 
 import numpy as np
@@ -222,12 +222,14 @@ class FrameTrack(Track):
                 f"{', hinge' if self.hinge else ''}, keys={self.num_keys})")
 
 
-def frame_tracks(view: "kinds.SampledRecord | kinds.PropRecord", rig: int = 0) -> list[FrameTrack]:
+def frame_tracks(view: kinds.SampledRecord | kinds.PropRecord, rig: int = 0) -> list[FrameTrack]:
     """The :class:`FrameTrack` objects of a sampled or prop view, one per channel."""
     out = []
     for c in view.channels():
         n = len(c.words)
-        out.append(FrameTrack(c.bone_id, c.channel, c.axis, np.arange(n, dtype=np.int64),
+        # "scale" (prop nodes) is outside keyframed Track's channel set: FrameTrack allows it.
+        out.append(FrameTrack(c.bone_id, cast(Channel, c.channel), cast(Axis, c.axis),
+                              np.arange(n, dtype=np.int64),
                               np.ones(n, dtype=np.uint8), c.words, np.arange(n + 1, dtype=np.int64),
                               rig, encoding=c.encoding, hinge=c.hinge, node_index=c.node_index,
                               constant=c.constant))
@@ -436,7 +438,7 @@ class Record:
         if self.error is not None:
             raise self.error
         if self.kind != "keyframed" and self._tracks is None:
-            return frame_tracks(self._kind_view(self.kind), self.rig)
+            return list[Track](frame_tracks(self._kind_view(self.kind), self.rig))
         if self._tracks is None:
             if self.kind != "keyframed":
                 self._tracks = []
