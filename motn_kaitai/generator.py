@@ -37,9 +37,11 @@ from pathlib import Path
 import numpy as np
 
 from .authoring import keyframed_record, track_from_values
+from .errors import MotnError
 from .model import CHANNEL_BITS, MotnFile, Record, Sequence, Track
+from .writer import encode_record
 
-__all__ = ["generate", "sample_model", "sample_path", "SAMPLE_SEED", "SAMPLE_RANDOM"]
+__all__ = ["generate", "PROFILES", "COVERAGE_FIXED", "sample_model", "sample_path", "SAMPLE_SEED", "SAMPLE_RANDOM"]
 
 #: Seed and random-sequence count of the bundled sample (tools/make-sample).
 SAMPLE_SEED = 1999
@@ -168,12 +170,35 @@ class _Gen:
         return head + cmds + events + bytes(4)
 
 
-def generate(seed: int = 0, *, num_random: int = 24) -> MotnFile:
-    """A synthetic, valid MOTN model covering every branch of the format (see the module doc).
+#: The generator's profiles: "coverage" (every branch, this module) and "realistic"
+#: (statistics of the game's file, :mod:`motn_kaitai.realistic`).
+PROFILES = ("coverage", "realistic")
+#: Entries of the fixed coverage set (before the random sequences).
+COVERAGE_FIXED = 27
 
-    ``num_random`` random sequences are added to the fixed coverage set.
-    The same arguments always give the same model, hence the same bytes.
+
+def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
+             sequences: int | None = None, target_size: int | None = None) -> MotnFile:
+    """A synthetic, valid MOTN model. The same arguments always give the same bytes.
+
+    ``profile="coverage"`` (the default) covers every branch of the format (see the module
+    doc): the fixed coverage set plus ``num_random`` random sequences; ``sequences`` sets the
+    total number of entries instead (at least :data:`COVERAGE_FIXED`), and ``target_size``
+    adds random sequences until the file has at least that many bytes.
+
+    ``profile="realistic"`` draws a file from the statistics of the game's file
+    (:func:`motn_kaitai.realistic.generate_realistic`; ``num_random`` is not used there).
     """
+    if profile not in PROFILES:
+        raise MotnError(f"profile must be one of {', '.join(PROFILES)}, not {profile!r}")
+    if profile == "realistic":
+        from .realistic import generate_realistic
+        return generate_realistic(seed, sequences=sequences, target_size=target_size)
+    if sequences is not None:
+        if sequences < COVERAGE_FIXED:
+            raise MotnError(f"the coverage profile has {COVERAGE_FIXED} fixed sequences; "
+                            f"{sequences} is too few")
+        num_random = sequences - COVERAGE_FIXED
     g = _Gen(seed)
     rng = g.rng
     named: list[tuple[str, Record]] = []
@@ -221,8 +246,16 @@ def generate(seed: int = 0, *, num_random: int = 24) -> MotnFile:
     named.extend([("GEN_ALIAS_2", shared3), ("GEN_ALIAS_3", shared3)])
     named.append(("GEN_ALIAS_OF_SAMPLED", sampled))
     add("GEN_" + "LONG_NAME_" * 24 + "END", g.record(3, [(0, 0o07)]))
-    for k in range(num_random):
-        add(f"GEN_RANDOM_{k:03d}", g.random_record())
+    # a lower bound of the file size: header, trailer, records, table entries and names
+    size = 64 + sum(len(encode_record(r)) for r in data) + sum(13 + len(n) for n, _ in named) \
+        if target_size else 0
+    k = 0
+    while k < num_random or (target_size is not None and size < target_size
+                             and (sequences is None or k < num_random)):
+        rec = add(f"GEN_RANDOM_{k:03d}", g.random_record())
+        if target_size:
+            size += len(encode_record(rec)) + 13 + len(f"GEN_RANDOM_{k:03d}")
+        k += 1
     add("GEN_LAST", g.record(9, [(0, 0o77)]))  # the data section ends with a keyframed record
 
     rng.shuffle(named)  # table order differs from data order, as in the retail file
