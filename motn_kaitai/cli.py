@@ -375,9 +375,27 @@ def cmd_generate(args: argparse.Namespace) -> int:
     from .generator import generate
     from .writer import to_bytes
     check_writable(args.output)
-    model = generate(args.seed)
-    write_atomic(args.output, to_bytes(model))
-    print(f"wrote {args.output} ({len(model.sequences)} sequences, seed {args.seed})",
+    model = generate(args.seed, profile=args.profile, sequences=args.sequences,
+                     target_size=args.target_size)
+    data = to_bytes(model)
+    write_atomic(args.output, data)
+    print(f"wrote {args.output} ({len(data):,} bytes, {len(model.sequences)} sequences, "
+          f"{args.profile} profile, seed {args.seed})", file=sys.stderr)
+    return EXIT_OK
+
+
+def size_arg(text: str) -> int:
+    """A byte count for --target-size: digits with an optional k or M suffix (1024-based)."""
+    m = re.fullmatch(r"\s*(\d+)\s*([kKmM]?)\s*", text)
+    if not m:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a size (e.g. 200000, 500k, 2M)")
+    return int(m.group(1)) << {"": 0, "k": 10, "m": 20}[m.group(2).lower()]
+
+
+def cmd_corpus(args: argparse.Namespace) -> int:
+    from .conformance import write_suite
+    manifest = write_suite(args.directory, force=args.force)
+    print(f"wrote {args.directory}: {len(manifest['files'])} files, manifest.json and README.md",
           file=sys.stderr)
     return EXIT_OK
 
@@ -495,10 +513,30 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dpi", type=int, default=100, help="resolution (default: 100)")
 
     p = _add(sub, "generate", cmd_generate, "write a random valid MOTN file",
-             "Write a synthetic MOTN file made from a seed (the same seed gives the same file).",
-             "  motn generate --seed 1 -o random.motn\n")
+             "Write a synthetic MOTN file made from a seed (the same arguments give the same\n"
+             "file). Profile coverage reaches every branch of the format; realistic draws from\n"
+             "the statistics of the game's file (docs/WRITING.md).",
+             "  motn generate --seed 1 -o random.motn\n"
+             "  motn generate --profile realistic --seed 7 --sequences 300 -o real-like.motn\n"
+             "  motn generate --profile realistic --seed 7 --target-size 2M -o big.motn\n")
     p.add_argument("--seed", type=int, required=True, help="random seed")
     p.add_argument("-o", "--output", required=True, metavar="FILE", help="file to write")
+    p.add_argument("--profile", choices=("coverage", "realistic"), default="coverage",
+                   help="coverage (default): every branch; realistic: looks like the game's data")
+    p.add_argument("--sequences", type=int, metavar="N",
+                   help="number of table entries (coverage: at least its 27 fixed ones; "
+                        "realistic default: 120)")
+    p.add_argument("--target-size", type=size_arg, metavar="SIZE",
+                   help="add sequences until the file has at least SIZE bytes (k, M suffixes)")
+
+    p = _add(sub, "corpus", cmd_corpus, "write a conformance suite for MOTN readers",
+             "Write files of both profiles into DIR with, for each, the expected JSON dump\n"
+             "(and per-frame samples for some), a manifest.json (sha256, what each file\n"
+             "exercises, profile, seed) and a README.md on checking a reader against them.",
+             "  motn corpus motn-conformance/\n")
+    p.add_argument("directory", metavar="DIR", help="directory to write (created if missing)")
+    p.add_argument("--force", action="store_true",
+                   help="write into a DIR that is not empty (its suite files are replaced)")
 
     p = _add(sub, "rebuild", cmd_rebuild, "load a file and write it back",
              "Load IN into the model and write it to OUT; says whether the bytes are identical.",

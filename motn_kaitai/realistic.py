@@ -215,6 +215,10 @@ class _Realistic:
             elif rng.random() < inner[3] / max(inner[2] + inner[3], 1e-9):
                 c[j] = 3
         c[0], c[-1] = first, last
+        if n > 3 and first == 0 and rng.random() < codes["zero_run_longer"]:
+            c[1] = 0  # a run of code-0 keys, as in the game's file
+        if n > 3 and last == 0 and rng.random() < codes["zero_run_longer"]:
+            c[-2] = 0
         s_in, s_out = list(slopes), list(slopes)
         for j in range(n):
             if c[j] in (0, 1):
@@ -229,7 +233,7 @@ class _Realistic:
                 else:  # a kink: the two sides differ a little
                     s_in[j] = slopes[j] * rng.uniform(0.6, 1.0)
                     s_out[j] = slopes[j] * rng.uniform(1.0, 1.4)
-        if n > 3 and rng.random() < self.p["repeated_frames_per_key"] * n * 1.2:
+        if n > 3 and rng.random() < self.p["repeated_frames_per_key"] * n * 1.3:
             j = rng.randrange(1, n - 2)  # a step: a second key on the same frame
             frames.insert(j + 1, frames[j])
             for arr, v in ((values, values[j] + span * rng.uniform(-0.1, 0.1)), (s_in, 0.0),

@@ -204,6 +204,9 @@ def build_profile(motn: MotnFile) -> dict[str, Any]:
         "constant_last": shares(last & valued_track & ~moving_track),
         "leading_zero": _share(lead.sum(), np.sum(first & moving_track)),
         "trailing_zero": _share(trail.sum(), np.sum(last & moving_track)),
+        "zero_run_longer": _share(np.sum(lead & (code[nxt] == 0) & ~last[nxt])
+                                  + np.sum(trail & (code[prv] == 0) & ~first[prv]),
+                                  lead.sum() + trail.sum()),
         "code1_at_extrema": _share(np.sum(ext & (code == 1)), np.sum(moving_inner & (code == 1))),
         "code2_at_extrema": _share(np.sum(ext & (code == 2)), np.sum(moving_inner & (code == 2))),
         "code3_first_in_zero": _share(np.sum(first & (code == 3) & (k["slope"] == 0)),
