@@ -110,7 +110,9 @@ class _Realistic:
 
     # --- curves and keys --------------------------------------------------------------------
     def curve(self, fc: int, level: float, span: float, loop: bool, flat_start: bool,
-              flat_end: bool) -> _Curve:
+              flat_end: bool, zero_start: int = 0, zero_end: int = 0) -> _Curve:
+        """A spline through random knots 4-10 frames apart spanning ``span`` from ``level``;
+        ``zero_start``/``zero_end`` knots at either end are 0 and flat (code-0 runs)."""
         rng = self.rng
         knots = [0]
         while knots[-1] < fc - 1:
@@ -139,12 +141,16 @@ class _Realistic:
             slopes[0] = 0.0
         if flat_end:
             slopes[-1] = 0.0
+        zero_start, zero_end = min(zero_start, len(knots) - 1), min(zero_end, len(knots) - 1)
+        for i in list(range(zero_start)) + list(range(len(knots) - zero_end, len(knots))):
+            values[i] = slopes[i] = 0.0
         return _Curve(knots, values, slopes)
 
-    def key_frames(self, curve: _Curve, fc: int, n_inner: int) -> list[int]:
-        """Keys where the curve departs most from the Hermite through the keys so far."""
+    def key_frames(self, curve: _Curve, fc: int, n_inner: int, forced: list[int]) -> list[int]:
+        """Keys where the curve departs most from the Hermite through the keys so far
+        (after the first, last and ``forced`` frames)."""
         v, m = (a.tolist() for a in curve.at(np.arange(fc)))
-        keys = [0, fc - 1]
+        keys = sorted({0, fc - 1, *forced})
         err = [0.0] * fc
 
         def update(k0: int, k1: int) -> None:  # the error between two adjacent keys
@@ -159,8 +165,9 @@ class _Realistic:
                 err[f] = abs(approx - v[f])
             err[k0] = err[k1] = -1.0
 
-        update(0, fc - 1)
-        for _ in range(min(n_inner, max(fc - 2, 0))):
+        for k0, k1 in zip(keys, keys[1:]):
+            update(k0, k1)
+        for _ in range(min(n_inner, max(fc - 2, 0)) - len(keys) + 2):
             best = max(range(fc), key=err.__getitem__)
             if err[best] < 0:
                 break
@@ -196,9 +203,15 @@ class _Realistic:
         last = int(_pick(rng, dict(zip("0123", codes["last"]))))
         if loop:
             last = first
-        curve = self.curve(fc, level, span, loop, first == 1, last == 1)
+        run = codes["zero_run_longer"]
+        zero_start = 0 if first else 2 if fc > 12 and rng.random() < run else 1
+        zero_end = (zero_start if loop else 0 if last else 2 if fc > 12 and rng.random() < run
+                    else 1)
+        curve = self.curve(fc, level, span, loop, first == 1, last == 1, zero_start, zero_end)
+        zero_frames = set(curve.knots[:zero_start].tolist()) | (
+            set(curve.knots[len(curve.knots) - zero_end:].tolist()) if zero_end else set())
         n_inner = int(density * max(fc - 2, 0) + rng.random())
-        frames = self.key_frames(curve, fc, n_inner)
+        frames = self.key_frames(curve, fc, n_inner, sorted(zero_frames))
         fr = np.asarray(frames)
         values, slopes = curve.at(fr)
         values, slopes = values.tolist(), (slopes * FPS).tolist()
@@ -215,10 +228,9 @@ class _Realistic:
             elif rng.random() < inner[3] / max(inner[2] + inner[3], 1e-9):
                 c[j] = 3
         c[0], c[-1] = first, last
-        if n > 3 and first == 0 and rng.random() < codes["zero_run_longer"]:
-            c[1] = 0  # a run of code-0 keys, as in the game's file
-        if n > 3 and last == 0 and rng.random() < codes["zero_run_longer"]:
-            c[-2] = 0
+        for j, f in enumerate(frames):  # code-0 runs where the curve was made 0 and flat
+            if f in zero_frames:
+                c[j] = 0
         s_in, s_out = list(slopes), list(slopes)
         for j in range(n):
             if c[j] in (0, 1):

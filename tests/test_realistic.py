@@ -1,0 +1,182 @@
+"""The realistic profile: its package data is fresh, its files look like the game's (the
+figures of motn_kaitai.stats within 20 % of the real file's), use only the real file's bone
+ids per rig, close their loops, and round-trip exactly through the writer and the parser."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import motn_kaitai
+from motn_kaitai import MotnError, generate, spec, stats, to_bytes
+from motn_kaitai.cli import main
+from motn_kaitai.realistic import generate_realistic
+from motn_kaitai.spec import Motn
+
+from spec_model import model_from_spec
+
+
+@pytest.fixture(scope="module")
+def corpus() -> list[bytes]:
+    """Two realistic files of 150 entries (their bytes, measured through the loader)."""
+    return [to_bytes(generate(seed, profile="realistic", sequences=150)) for seed in (1, 2)]
+
+
+@pytest.fixture(scope="module")
+def real_model(real_path):
+    real = motn_kaitai.load(real_path)
+    motn_kaitai.decode_all(real)
+    return real
+
+
+def test_profile_file_is_fresh(real_model):
+    """motn_kaitai/data/realistic-profile.json is what tools/corpus-stats computes now."""
+    from importlib import resources
+    text = resources.files("motn_kaitai").joinpath("data", stats.PROFILE_FILE).read_text("utf-8")
+    assert text == stats.profile_json(stats.build_profile(real_model)), \
+        "stale: run tools/corpus-stats"
+
+
+def test_profile_holds_statistics_only(real_bytes):
+    """The data file is JSON numbers and keys (plain ASCII): none of the game's names, and
+    no text the game's file holds (its trailer stamp) occur in it."""
+    from importlib import resources
+    raw = resources.files("motn_kaitai").joinpath("data", stats.PROFILE_FILE).read_bytes()
+    assert raw.isascii()
+    names = {s.name for s in motn_kaitai.load(real_bytes).sequences}
+    assert not [n for n in names if len(n) > 4 and n.encode() in raw]
+    assert real_bytes[-32:].rstrip(b"\0\n") not in raw
+
+
+#: The figures that must be within 20 % of the real file's (relative), median of 2 seeds.
+CLOSE = ("frames_median", "tracks_median", "bones_median", "code1", "code2", "zero_tracks",
+         "keys_median", "density_median", "slope_ratio", "lerp_ratio", "entries_per_record",
+         "event_lists", "events_median")
+#: Small shares compared in percentage points instead.
+POINTS = {"code0": 2.0, "code3": 1.0}
+
+
+def test_realistic_figures_match_the_real_file(corpus, real_model):
+    real = stats.measure(real_model)
+    runs = [stats.measure(motn_kaitai.load(data)) for data in corpus]
+    far = {}
+    for key in CLOSE:
+        got = float(np.median([r[key] for r in runs]))
+        if abs(got - real[key]) > 0.2 * abs(real[key]):
+            far[key] = (got, real[key])
+    for key, tol in POINTS.items():
+        got = float(np.median([r[key] for r in runs]))
+        if abs(got - real[key]) > tol:
+            far[key] = (got, real[key])
+    assert not far, f"(generated, real) off by more than allowed: {far}"
+    # the coverage profile is the contrast: far off on the same figures
+    cov = stats.measure(motn_kaitai.load(to_bytes(generate(1))))
+    assert abs(cov["tracks_median"] - real["tracks_median"]) > 0.5 * real["tracks_median"]
+
+
+def _bones_per_rig(data: bytes) -> dict[int, set[int]]:
+    out: dict[int, set[int]] = {}
+    for seq in motn_kaitai.load(data).sequences:
+        if seq.kind == "keyframed":
+            out.setdefault(seq.rig, set()).update(t.bone_id for t in seq.tracks)
+    return out
+
+
+def test_only_the_real_files_bone_ids_per_rig(corpus, real_bytes):
+    real = _bones_per_rig(real_bytes)
+    rigs = set()
+    for data in corpus:
+        for rig, bones in _bones_per_rig(data).items():
+            assert rig in real and bones <= real[rig], (rig, sorted(bones - real.get(rig, set())))
+            rigs.add(rig)
+    assert {0, 13} <= rigs  # the two rigs of most of the game's records
+
+
+def test_loops_close_and_mirrors_share(corpus):
+    loops = mirrors = 0
+    for data in corpus:
+        m = motn_kaitai.load(data)
+        for seq in m.sequences:
+            if seq.name.endswith("_LP") and seq.kind == "keyframed":
+                values = seq.sample(unit="deg")
+                rot = [i for i, t in enumerate(seq.tracks) if t.channel == "rot"]
+                assert np.all(np.abs(values[rot, -1] - values[rot, 0]) <= 1.0), seq.name
+                loops += 1
+            if seq.name.endswith("_L"):
+                other = m[seq.name[:-1] + "R"]
+                assert other.record is seq.record
+                mirrors += 1
+    assert loops >= 5 and mirrors >= 1
+
+
+def test_curves_are_smooth_and_slopes_per_second(corpus):
+    """At code-2 keys the sampled curve's central difference per frame agrees with the stored
+    slope / 30 (slopes are per second at 30 fps): median relative error small; and no frame
+    moves further than twice the steepest slope or key-to-key rate of its track allows."""
+    m = motn_kaitai.load(corpus[0])
+    errors = []
+    for seq in m.sequences[:60]:
+        if seq.kind != "keyframed":
+            continue
+        values = seq.sample()
+        for t, row in zip(seq.tracks, values):
+            frames = np.asarray(t.frames)
+            if not np.any(np.diff(frames) == 0):  # no steps: no frame jumps past what the
+                rate = max(np.max(np.abs(t.slope_in)), np.max(np.abs(t.slope_out))) / 30.0
+                rate = max(rate, np.max(np.abs(np.diff(t.values)) / np.diff(frames)))
+                assert np.max(np.abs(np.diff(row))) <= 2.0 * rate + 1e-6, (seq.name, t)
+            for j in range(1, t.num_keys - 1):
+                f = int(t.frames[j])
+                slope = t.slope_in[j] / 30.0
+                if t.flags[j] == 2 and 0 < f < seq.frame_count - 1 and abs(slope) > 1e-4:
+                    errors.append(abs((row[f + 1] - row[f - 1]) / 2 - slope) / abs(slope))
+    assert len(errors) > 200
+    assert np.median(errors) < 0.2 and np.percentile(errors, 75) < 0.5
+
+
+def test_round_trip_through_writer_and_generated_parser(corpus):
+    for data in corpus:
+        assert to_bytes(motn_kaitai.load(data)) == data
+    small = to_bytes(generate(9, profile="realistic", sequences=40))
+    assert to_bytes(model_from_spec(small)) == small
+    from motn_kaitai.audit import audit
+    report = audit(small)
+    assert report.ok and report.unexplained_bytes == 0, report.format()
+
+
+def test_same_arguments_same_bytes_and_options():
+    a = to_bytes(generate_realistic(4, sequences=12))
+    assert a == to_bytes(generate(4, profile="realistic", sequences=12))
+    assert a != to_bytes(generate_realistic(5, sequences=12))
+    sized = to_bytes(generate_realistic(4, target_size=30_000))
+    assert 30_000 <= len(sized) < 30_000 + 20_000  # stops at the first record past the target
+    with pytest.raises(MotnError, match="at least 1"):
+        generate_realistic(1, sequences=0)
+    with pytest.raises(MotnError, match="profile must be one of"):
+        generate(1, profile="pretty")
+
+
+def test_coverage_profile_options_keep_every_branch():
+    from motn_kaitai.generator import COVERAGE_FIXED
+    assert len(generate(0, num_random=0).sequences) == COVERAGE_FIXED
+    assert len(generate(0, sequences=40).sequences) == 40
+    assert len(to_bytes(generate(0, target_size=30_000))) >= 30_000
+    with pytest.raises(MotnError, match="fixed sequences"):
+        generate(0, sequences=COVERAGE_FIXED - 1)
+
+
+def test_cli_generate_profiles(tmp_path, capsys):
+    out = tmp_path / "r.motn"
+    assert main(["generate", "--profile", "realistic", "--seed", "3", "--sequences", "12",
+                 "-o", str(out)]) == 0
+    assert "realistic profile" in capsys.readouterr().err
+    assert len(motn_kaitai.load(out).sequences) == 12
+    assert out.read_bytes() == to_bytes(generate(3, profile="realistic", sequences=12))
+    big = tmp_path / "big.motn"
+    assert main(["generate", "--profile", "realistic", "--seed", "3", "--target-size", "40k",
+                 "-o", str(big)]) == 0
+    assert big.stat().st_size >= 40 * 1024
+    cov = tmp_path / "c.motn"
+    assert main(["generate", "--seed", "3", "-o", str(cov)]) == 0
+    assert cov.read_bytes() == to_bytes(generate(3))
+    with pytest.raises(SystemExit):
+        main(["generate", "--seed", "3", "--target-size", "lots", "-o", str(cov)])
