@@ -64,7 +64,7 @@ def _small_model(seed: int) -> MotnFile:
 
 
 def _patch(data: bytes, name: str, fn: Callable[[bytearray, int, dict[str, int]], None]) -> bytes:
-    from . import load
+    from .loader import load
     motn = load(data)
     header_ofs_data = struct.unpack_from("<I", data, 8)[0]
     ofs = header_ofs_data + motn[name].data_ofs
@@ -216,6 +216,14 @@ def _samples_doc(motn: MotnFile) -> dict[str, Any]:
     return {"code0": "zero", "unit": "rad", "interpolation": "hermite", "sequences": out}
 
 
+def _version() -> str:
+    from importlib import metadata
+    try:
+        return metadata.version("motn-kaitai")
+    except metadata.PackageNotFoundError:
+        return "unknown"
+
+
 def _sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
@@ -224,7 +232,6 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
     """Write the conformance suite into ``directory`` (created if missing) and return its
     manifest. A directory that is not empty is refused unless ``force``; every file is
     written atomically, so an interrupted run leaves no half-written file."""
-    from . import __version__, load
     from .export import DUMP_FORMAT_VERSION, dump_dict, to_json
     from .output import write_atomic
     root = Path(directory)
@@ -234,6 +241,7 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
         raise MotnError(f"{root} is not empty; give --force to write the suite into it")
     root.mkdir(parents=True, exist_ok=True)
     entries = []
+    from .loader import load
     for f in suite_files():
         motn = load(f.data)
         with np.errstate(invalid="ignore", over="ignore"):
@@ -255,7 +263,7 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
             entry["samples"] = f"{stem}.samples.json"
         entries.append(entry)
     manifest = {"suite": "motn-kaitai conformance suite", "version": SUITE_VERSION,
-                "made_by": f"motn-kaitai {__version__} (motn corpus)",
+                "made_by": f"motn-kaitai {_version()} (motn corpus)",
                 "dump_format_version": DUMP_FORMAT_VERSION, "files": entries}
     write_atomic(root / "manifest.json", (json.dumps(manifest, indent=1) + "\n").encode("utf-8"))
     write_atomic(root / "README.md", README.encode("utf-8"))

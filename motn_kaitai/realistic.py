@@ -16,7 +16,7 @@ quantiles only):
   is about 30); flat tangents (code 1) mostly at extrema, split tangents (code 3) and
   leading/trailing code-0 keys in the real shares;
 - loops that close (``*_LP`` names: periodic curves), mirrored ``_L``/``_R`` entries and
-  aliases sharing a record, one large alias group (as the game's fallback entries),
+  aliases sharing a record (every file has at least one mirrored pair and one loop), one large alias group (as the game's fallback entries),
   extra-data blocks with pre-commands and event lists of known-size event types;
 - a few sampled and prop records with smooth contents.
 
@@ -34,9 +34,11 @@ import numpy as np
 
 from .authoring import keyframed_record, track_from_values
 from .errors import MotnError
-from .model import AXES, CHANNELS, MotnFile, Record, Sequence, Track
-from .stats import (SLOT_FIELDS, SLOT_NAMES, COMMAND_SIZES, event_arg_size, load_profile,
-                    rig_class, slot_name)
+from .layout import (ENTRY_SIZE, HEADER_SIZE, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
+                     PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS, TRAILER_LEN)
+from .model import MotnFile, Record, Sequence, Track
+from .layout import EXTRA_COMMAND_SIZES, event_arg_size
+from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 from .writer import encode_record
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -181,7 +183,7 @@ class _Realistic:
         rng = self.rng
         cls = rig_class(rig)
         stats = self.slots.get(slot_name(cls, bone, slot)) or self.slots[slot_name("other", bone, slot)]
-        channel, axis = CHANNELS[slot // 3], AXES[slot % 3]
+        channel, axis = SLOTS[slot]
         if rng.random() < stats["zero"]:
             return track_from_values(bone, channel, axis, [0, fc - 1], [0.0, 0.0], codes=[0, 0], rig=rig)
         level = _quantile(rng, stats["level"], self.sq)
@@ -288,11 +290,11 @@ class _Realistic:
                 for lv, sp_ in ((0.0, 0.1), (1.0, 0.05), (0.0, 0.6))]
         angles = [self.curve(fc, rng.uniform(-0.3, 0.3), rng.uniform(0.0, 0.4), False, False,
                              False).at(frames)[0] for _ in range(n_angles)]
-        out = bytearray(struct.pack("<3HI2H", fc, 0x8000 | rig, stride, 0x80000000, 21, 0))
+        out = bytearray(struct.pack("<3HI2H", fc, NOT_KEYFRAMED_BIT | rig, stride, 0x80000000, 21, 0))
         for i in range(fc):
             out += np.array([r[i] for r in root], dtype="<f2").tobytes()
             out += struct.pack(f"<{n_angles}h", *(_angle16(a[i]) for a in angles))
-        return Record("sampled", fc, rig_info=0x8000 | rig, raw=bytes(out))
+        return Record("sampled", fc, rig_info=NOT_KEYFRAMED_BIT | rig, raw=bytes(out))
 
     def prop(self) -> Record:
         """Header (frames, 0xffff, 0x3c00, 0, nodes, 0), 32-byte nodes, then the smooth arrays
@@ -305,7 +307,7 @@ class _Realistic:
         n = fc + 1
         frames = np.arange(n)
         nodes, arrays = bytearray(), bytearray()
-        ofs = 12 + 32 * n_nodes
+        ofs = RECORD_HEADER["prop"] + PROP_NODE_SIZE * n_nodes
         for k in range(n_nodes):
             scale_ofs = 0
             if k == 0:
@@ -325,8 +327,8 @@ class _Realistic:
             for _ in range(3):
                 node += struct.pack("<He", 0, rng.uniform(-0.5, 0.5))
             nodes += node
-        raw = struct.pack("<6H", fc, 0xFFFF, 0x3C00, 0, n_nodes, 0) + bytes(nodes) + bytes(arrays)
-        return Record("prop", fc, rig_info=0xFFFF, raw=raw)
+        raw = struct.pack("<6H", fc, PROP_RIG_WORD, 0x3C00, 0, n_nodes, 0) + bytes(nodes) + bytes(arrays)
+        return Record("prop", fc, rig_info=PROP_RIG_WORD, raw=raw)
 
     def record(self, loop: bool) -> Record:
         kinds = self.p["kinds"]
@@ -343,7 +345,7 @@ class _Realistic:
         head = struct.pack("<3I", flags, 0, 0)
         cmds = b""
         for op in map(int, _pick(rng, ep["commands"]).split()):
-            cmds += bytes([op]) + bytes(COMMAND_SIZES[op & 0x1F] - 1)
+            cmds += bytes([op]) + bytes(EXTRA_COMMAND_SIZES[op & 0x1F] - 1)
         if rng.random() >= ep["event_list"]:
             return head + cmds + bytes(4)
         n = max(0, int(round(_quantile(rng, ep["events"], self.q))))
@@ -418,7 +420,7 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
     records: list[Record] = []
     entries: list[Sequence] = []
     blocks: list[bytes] = []
-    size = 32 + 32  # header and trailer
+    size = HEADER_SIZE + TRAILER_LEN
     k = 0
     while not ((sequences is not None and len(entries) >= sequences)
                or (target_size is not None and size >= target_size)):
@@ -427,7 +429,9 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
             names = ["GEN_FALLBACK"] + [f"GEN_FALLBACK_{i}" for i in range(1, fallback)]
         else:
             names = _name_group(rng, g.p, k)
-            loop = rng.random() < g.p["names"]["loop"] * len(names)
+            if k == 1:  # every file shows a mirrored pair and a loop, however small
+                names = [f"GEN_MOTION_{k:04d}_L", f"GEN_MOTION_{k:04d}_R"]
+            loop = k == 2 or rng.random() < g.p["names"]["loop"] * len(names)
             if loop:
                 names = [n + "_LP" for n in names]
         rec = g.keyframed(False) if k == 0 else g.record(loop)
@@ -444,7 +448,7 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
                 blocks.append(extra)
                 size += len(extra)
             entries.append(Sequence(name=name, record=rec, extra=extra))
-            size += 12 + len(name) + 1
+            size += ENTRY_SIZE + NAME_POINTER_SIZE + len(name) + 1
         k += 1
     rng.shuffle(entries)  # table order differs from data order, as in the game's file
     for i, s in enumerate(entries):
@@ -453,5 +457,5 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
     for s in entries:  # file order of the blocks: first use
         if not any(s.extra is u for u in used):
             used.append(s.extra)
-    trailer = f"motn-kaitai realistic {seed}\n".encode("ascii")[:31].ljust(32, b"\0")
+    trailer = f"motn-kaitai realistic {seed}\n".encode("ascii")[:TRAILER_LEN - 1].ljust(TRAILER_LEN, b"\0")
     return MotnFile(sequences=entries, records=records, extra_blocks=used, trailer=trailer)

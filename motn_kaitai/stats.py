@@ -21,8 +21,10 @@ from typing import Any
 import numpy as np
 
 from .bones import HUMAN_RIGS
-from .decode import KeyTable, half_to_float
+from .decode import KeyTable
 from .evaluate import record_table
+from .layout import (EXTRA_COMMAND_SIZES, EXTRA_HEADER_SIZE, SLOTS, event_arg_size,
+                     half_to_float)
 from .model import MotnFile, Record
 
 __all__ = ["build_profile", "measure", "key_arrays", "rig_class", "QUANTILES", "PROFILE_VERSION",
@@ -37,7 +39,7 @@ SLOT_QUANTILES = (0.05, 0.25, 0.5, 0.75, 0.95)
 #: The fields of a per-slot entry of the profile, in order.
 SLOT_FIELDS = ("tracks", "zero", "constant", "level", "span", "density")
 #: Per-slot names in block-1 order.
-SLOT_NAMES = ("pos.x", "pos.y", "pos.z", "rot.x", "rot.y", "rot.z")
+SLOT_NAMES = tuple(f"{channel}.{axis}" for channel, axis in SLOTS)
 _MIRROR = re.compile(r"(?<![A-Z])([LR])(?=_|$|[0-9])")
 
 
@@ -265,38 +267,19 @@ def motn_size(motn: MotnFile) -> int | None:
     return len(data) if data is not None else None
 
 
-#: Command sizes by opcode & 0x1f (motn.ksy extra_command.command_sizes; 0 = unknown).
-COMMAND_SIZES = (12, 4, 8, 16, 20, 12, 8, 4, 0, 16, 8, 12, 4, 4, 16, 8, 2, 8, 4, 4, 4, 4, 4, 4,
-                 4, 4, 8, 8, 4, 0, 0, 0)
-
-
-def event_arg_size(event_type: int) -> int:
-    """Argument bytes of an event type (motn.ksy extra_event.len_args); -1 if unknown."""
-    if event_type == 0x0A:
-        return 12
-    if event_type in (0x00, 0x03, 0x1A):
-        return 8
-    if event_type in (0x01, 0x02, 0x08, 0x09, 0x0D, 0x10, 0x2D):
-        return 0
-    if event_type in (0x04, 0x05, 0x06, 0x0B, 0x0E, 0x12, 0x13, 0x14, 0x16, 0x17, 0x18, 0x1D,
-                      0x1E, 0x20):
-        return 4
-    return -1
-
-
 def parse_extra(block: bytes) -> dict[str, Any] | None:
     """An extra-data block's header flags, pre-command opcodes and events
     ``[(frame, type, param), ...]`` (None for the event list of a block that ends with the
     end word), or None where a size is unknown."""
-    if len(block) < 16:
+    if len(block) < EXTRA_HEADER_SIZE + 4:
         return None
     flags = struct.unpack_from("<I", block, 0)[0]
-    pos, commands = 12, []
+    pos, commands = EXTRA_HEADER_SIZE, []
     while pos < len(block):
         op = block[pos]
         if op in (0, 8):
             break
-        size = COMMAND_SIZES[op & 0x1F]
+        size = EXTRA_COMMAND_SIZES[op & 0x1F]
         if not size:
             return None
         commands.append(op)
