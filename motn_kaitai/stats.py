@@ -143,8 +143,9 @@ def _track_shapes(k: dict[str, np.ndarray], frame_counts: np.ndarray):
     return nonzero == 0, n, vmax - vmin, first_value, frame_counts
 
 
-def build_profile(motn: MotnFile) -> dict[str, Any]:
-    """The realistic generator's parameters measured on ``motn`` (see docs/WRITING.md)."""
+def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
+    """The realistic generator's parameters measured on ``motn`` (see docs/WRITING.md);
+    ``size`` is the measured file's length, kept for reference."""
     recs, names = _records(motn)
     kf = _keyframed(recs)
     tables = [record_table(r) for r in kf]
@@ -239,7 +240,7 @@ def build_profile(motn: MotnFile) -> dict[str, Any]:
         "quantiles": list(QUANTILES),
         "slot_quantiles": list(SLOT_QUANTILES),
         "slot_fields": list(SLOT_FIELDS),
-        "source": {"bytes": motn_size(motn), "entries": len(entries), "records": len(recs)},
+        "source": {"bytes": size, "entries": len(entries), "records": len(recs)},
         "fps": 30,
         "frame_count": _q([r.frame_count for r in kf]),
         "rigs": rig_list,
@@ -258,13 +259,6 @@ def build_profile(motn: MotnFile) -> dict[str, Any]:
                   "largest_group": _share(max(big, default=0), len(entries))},
         "extra": _extra_profile(motn, entries),
     }
-
-
-def motn_size(motn: MotnFile) -> int | None:
-    """The size of the file the model was loaded from, when known."""
-    dec = next((getattr(r, "_decoder", None) for r in motn.records), None)
-    data = getattr(dec, "data", None)
-    return len(data) if data is not None else None
 
 
 def parse_extra(block: bytes) -> dict[str, Any] | None:

@@ -28,11 +28,11 @@ def real_model(real_path):
     return real
 
 
-def test_profile_file_is_fresh(real_model):
+def test_profile_file_is_fresh(real_model, real_bytes):
     """motn_kaitai/data/realistic-profile.json is what tools/corpus-stats computes now."""
     from importlib import resources
     text = resources.files("motn_kaitai").joinpath("data", stats.PROFILE_FILE).read_text("utf-8")
-    assert text == stats.profile_json(stats.build_profile(real_model)), \
+    assert text == stats.profile_json(stats.build_profile(real_model, len(real_bytes))), \
         "stale: run tools/corpus-stats"
 
 
