@@ -17,11 +17,13 @@ import os
 import struct
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 import numpy as np
 
 from .errors import MotnError
+from .layout import MAX_U1_FRAME_COUNT, MAX_U1_INNER_KEYS, Axis, Channel
 from .model import MotnFile
 
 __all__ = ["write_suite", "suite_files", "exercises", "SUITE_VERSION", "SuiteFile"]
@@ -55,8 +57,9 @@ def _small_model(seed: int) -> MotnFile:
     from .generator import generate
     from .model import Sequence
     base = generate(seed, sequences=27)
+    axes: tuple[Axis, ...] = ("x", "y", "z")
     tracks = [track_from_values(0, "pos", a, [0, 4, 9], [0.1 * i, 0.2, 0.3], codes=[1, 1, 1])
-              for i, a in enumerate("xyz")]
+              for i, a in enumerate(axes)]
     rec = keyframed_record(10, tracks)
     base.records.append(rec)
     base.sequences.append(Sequence("DAMAGED", rec, index=len(base.sequences)))
@@ -102,9 +105,10 @@ def suite_files() -> list[SuiteFile]:
     from .writer import to_bytes
     files = []
     for seed in (0, 1, 2):
-        args = {"profile": "coverage", "num_random": 24 if seed < 2 else 4}
+        num_random = 24 if seed < 2 else 4
+        args = {"profile": "coverage", "num_random": num_random}
         files.append(SuiteFile(f"coverage-{seed}.motn",
-                               to_bytes(generate(seed, num_random=args["num_random"])),
+                               to_bytes(generate(seed, num_random=num_random)),
                                "coverage", seed, args,
                                "every branch of the format (motn_kaitai.generator)",
                                samples=seed == 0))
@@ -130,17 +134,25 @@ def exercises(motn: MotnFile) -> list[str]:
     """What a file exercises, computed from its model (for the manifest)."""
     recs = list({id(s.record): s.record for s in motn.sequences}.values())
     good = [r for r in recs if r.error is None]
-    kf = [r for r in good if r.kind == "keyframed"]
+    out = ["record kinds: " + ", ".join(sorted({r.kind for r in good}))]
+    out += _keyframed_features([r for r in good if r.kind == "keyframed"])
+    out += _table_features(motn, recs)
+    bad = [s.name for s in motn.sequences if s.record.error is not None]
+    if bad:
+        out.append(f"{len(bad)} damaged sequence(s): " + ", ".join(bad))
+    return out
+
+
+def _keyframed_features(kf: list) -> list[str]:
     out = []
-    kinds = sorted({r.kind for r in good})
-    out.append("record kinds: " + ", ".join(kinds))
     fcs = sorted({r.frame_count for r in kf})
     if fcs:
         out.append(f"frame counts {fcs[0]}..{fcs[-1]} ({len(fcs)} distinct)")
-    if any(r.frame_count > 255 for r in kf):
+    if any(r.frame_count > MAX_U1_FRAME_COUNT for r in kf):
         out.append("u2 frame numbers (frame count > 255)")
     tracks = [t for r in kf for t in r.tracks]
-    if any(r.wide_key_counts or any(t.num_keys - 2 > 255 for t in r.tracks) for r in kf):
+    if any(r.wide_key_counts or any(t.num_keys - 2 > MAX_U1_INNER_KEYS for t in r.tracks)
+           for r in kf):
         out.append("u2 key counts (bit 15 of the frame word)")
     masks = set()
     for r in kf:
@@ -160,6 +172,12 @@ def exercises(motn: MotnFile) -> list[str]:
             out.append(f"{steps} repeated frames (steps)")
     if any(len(r.tracks) == 0 for r in kf):
         out.append("a record with no tracks")
+    return out
+
+
+def _table_features(motn: MotnFile, recs: list) -> list[str]:
+    from .stats import parse_extra
+    out = []
     if motn.orphans:
         out.append(f"{len(motn.orphans)} unreferenced (orphan) record(s)")
     shared = [r for r in recs if sum(s.record is r for s in motn.sequences) > 1]
@@ -173,7 +191,6 @@ def exercises(motn: MotnFile) -> list[str]:
     loops = sum(n.endswith("_LP") for n in names)
     if loops:
         out.append(f"{loops} looped (_LP) sequences")
-    from .stats import parse_extra
     parsed = [parse_extra(b) for b in motn.extra_blocks]
     lists = [p for p in parsed if p is not None and p["events"] is not None]
     out.append(f"{len(motn.extra_blocks)} extra-data blocks, {len(lists)} with event lists, "
@@ -182,13 +199,10 @@ def exercises(motn: MotnFile) -> list[str]:
         out.append("pre-commands before the end word or event list")
     if max((len(n) for n in names), default=0) > 200:
         out.append("a name longer than 200 characters")
-    bad = [s.name for s in motn.sequences if s.record.error is not None]
-    if bad:
-        out.append(f"{len(bad)} damaged sequence(s): " + ", ".join(bad))
     return out
 
 
-def _bit(channel: str, axis: str) -> int:
+def _bit(channel: Channel, axis: Axis) -> int:
     from .model import CHANNEL_BITS
     return CHANNEL_BITS[(channel, axis)] >> 3
 

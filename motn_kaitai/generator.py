@@ -266,9 +266,9 @@ def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
     pool = [g.extra(30, v) for v in (0, 1, 1, 2, 3, 3)]
     pool.append(bytes(bytearray(pool[1])))  # equal content, a separate block
     extras = [pool[i % len(pool)] if i < len(pool) else rng.choice(pool) for i in range(len(named))]
-    sequences = [Sequence(name=name, record=rec, extra=extra, index=i)
-                 for i, ((name, rec), extra) in enumerate(zip(named, extras))]
-    left, right = (next(s for s in sequences if s.name == n) for n in ("GEN_SHARED_L", "GEN_SHARED_R"))
+    entries = [Sequence(name=name, record=rec, extra=extra, index=i)
+               for i, ((name, rec), extra) in enumerate(zip(named, extras))]
+    left, right = (next(s for s in entries if s.name == n) for n in ("GEN_SHARED_L", "GEN_SHARED_R"))
     if left.extra is right.extra:  # one record with two blocks, always
         right.extra = next(b for b in pool if b is not left.extra)
         extras[right.index] = right.extra
@@ -277,7 +277,7 @@ def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
         if not any(extra is u for u in used):
             used.append(extra)
     trailer = f"motn-kaitai generate {seed}\n".encode("ascii")[:TRAILER_LEN - 1].ljust(TRAILER_LEN, b"\0")
-    return MotnFile(sequences=sequences, records=data, extra_blocks=used, trailer=trailer)
+    return MotnFile(sequences=entries, records=data, extra_blocks=used, trailer=trailer)
 
 
 def sample_model() -> MotnFile:

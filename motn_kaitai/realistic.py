@@ -16,8 +16,9 @@ quantiles only):
   is about 30); flat tangents (code 1) mostly at extrema, split tangents (code 3) and
   leading/trailing code-0 keys in the real shares;
 - loops that close (``*_LP`` names: periodic curves), mirrored ``_L``/``_R`` entries and
-  aliases sharing a record (every file has at least one mirrored pair and one loop), one large alias group (as the game's fallback entries),
-  extra-data blocks with pre-commands and event lists of known-size event types;
+  aliases sharing a record (every file has at least one mirrored pair and one loop), one
+  large alias group (as the game's fallback entries), extra-data blocks with pre-commands
+  and event lists of known-size event types;
 - a few sampled and prop records with smooth contents.
 
 Only Python's ``random.Random`` makes choices, and curves use only IEEE-exact arithmetic
@@ -250,9 +251,10 @@ class _Realistic:
         if n > 3 and rng.random() < self.p["repeated_frames_per_key"] * n * 1.3:
             j = rng.randrange(1, n - 2)  # a step: a second key on the same frame
             frames.insert(j + 1, frames[j])
-            for arr, v in ((values, values[j] + span * rng.uniform(-0.1, 0.1)), (s_in, 0.0),
-                           (s_out, 0.0), (c, 1)):
-                arr.insert(j + 1, v)
+            values.insert(j + 1, values[j] + span * rng.uniform(-0.1, 0.1))
+            s_in.insert(j + 1, 0.0)
+            s_out.insert(j + 1, 0.0)
+            c.insert(j + 1, 1)
         # code 2 needs equal slopes after rounding; code 3 different ones: let the encoder choose
         # between 1/2/3 only where the draw said "valued with a slope"
         enc_codes = [cc if cc in (0, 1) else None for cc in c]
@@ -414,7 +416,7 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
         sequences = DEFAULT_SEQUENCES
     g = _Realistic(seed, profile or load_profile())
     rng = g.rng
-    expected = sequences if sequences is not None else target_size // _BYTES_PER_ENTRY
+    expected = sequences if sequences is not None else (target_size or 0) // _BYTES_PER_ENTRY
     fallback = int(round(g.p["names"]["largest_group"] * expected))
     ep = g.p["extra"]
     records: list[Record] = []

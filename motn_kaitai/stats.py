@@ -283,7 +283,7 @@ def parse_extra(block: bytes) -> dict[str, Any] | None:
     if block[pos] == 0:
         return {"flags": flags, "commands": commands, "events": None}
     pos += 4
-    events = []
+    events: list[tuple[int, int, int]] = []
     while pos + 4 <= len(block):
         frame, kind, param = struct.unpack_from("<HBB", block, pos)
         if frame == 0 and kind == 0 and param == 0:
@@ -458,7 +458,7 @@ def load_profile(path=None) -> dict[str, Any]:
     """The realistic profile: the bundled one, or a file written by tools/corpus-stats."""
     if path is None:
         from importlib import resources
-        text = resources.files("motn_kaitai").joinpath("data", PROFILE_FILE).read_text("utf-8")
+        text = resources.files("motn_kaitai").joinpath("data").joinpath(PROFILE_FILE).read_text("utf-8")
     else:
         from pathlib import Path
         text = Path(path).read_text("utf-8")

@@ -91,7 +91,7 @@ def test_every_file_round_trips(suite):
             assert to_bytes(model_from_spec(data)) == data, f["file"]
 
 
-def test_javascript_parser_passes_the_suite(node, suite):  # noqa: F811 (the fixture)
+def test_javascript_parser_passes_the_suite(node, suite):
     root, manifest = suite
     for f in manifest["files"]:
         js = js_dump(node, root / f["file"])

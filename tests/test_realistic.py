@@ -7,10 +7,9 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from motn_kaitai import MotnError, generate, spec, stats, to_bytes
+from motn_kaitai import MotnError, generate, stats, to_bytes
 from motn_kaitai.cli import main
 from motn_kaitai.realistic import generate_realistic
-from motn_kaitai.spec import Motn
 
 from spec_model import model_from_spec
 
