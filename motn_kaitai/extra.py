@@ -23,24 +23,22 @@ import struct
 from dataclasses import dataclass, field
 
 from .errors import MotnError
+from .layout import EXTRA_COMMAND_SIZES, EXTRA_HEADER_SIZE
+from .layout import event_arg_size as layout_event_arg_size
 
 __all__ = ["ExtraBlock", "ExtraCommand", "ExtraEvent", "decode_extra", "encode_extra",
            "COMMAND_SIZES", "event_arg_size", "EVENT_LIST_OPCODE", "END_OPCODE"]
 
 #: Command size in bytes by ``opcode & 0x1f`` (ShenmueDKPy's ``count_lut_1``); 0 = unknown.
-COMMAND_SIZES = (12, 4, 8, 16, 20, 12, 8, 4, 0, 16, 8, 12, 4, 4, 16, 8, 2, 8, 4, 4, 4, 4, 4, 4,
-                 4, 4, 8, 8, 4, 0, 0, 0)
+COMMAND_SIZES = EXTRA_COMMAND_SIZES
 END_OPCODE = 0
 EVENT_LIST_OPCODE = 8
-_ARG_SIZES = {0x0A: 12, 0x00: 8, 0x03: 8, 0x1A: 8}
-_ARG_SIZES.update({t: 0 for t in (0x01, 0x02, 0x08, 0x09, 0x0D, 0x10, 0x2D)})
-_ARG_SIZES.update({t: 4 for t in (0x04, 0x05, 0x06, 0x0B, 0x0E, 0x12, 0x13, 0x14, 0x16, 0x17,
-                                  0x18, 0x1D, 0x1E, 0x20)})
 
 
 def event_arg_size(event_type: int) -> int | None:
-    """Argument bytes of an event type (as motn.ksy's ``extra_event.len_arg``), None if unknown."""
-    return _ARG_SIZES.get(event_type)
+    """Argument bytes of an event type (as motn.ksy's ``extra_event``), None if unknown."""
+    n = layout_event_arg_size(event_type)
+    return None if n < 0 else n
 
 
 def command_size(opcode: int) -> int:
@@ -127,11 +125,11 @@ def decode_extra(data: bytes, *, base: int = 0) -> ExtraBlock:
     """Decode one block (its bytes up to the next block); ``base`` is its absolute
     offset, for errors. Raises MotnError naming the offset and field."""
     data = bytes(data)
-    if len(data) < 12:
-        raise MotnError(f"an extra-data block needs a 12-byte header, got {len(data)} bytes",
-                        offset=base, field="extra_block.flags")
+    if len(data) < EXTRA_HEADER_SIZE:
+        raise MotnError(f"an extra-data block needs a {EXTRA_HEADER_SIZE}-byte header, got "
+                        f"{len(data)} bytes", offset=base, field="extra_block.flags")
     flags, u04, u08 = struct.unpack_from("<3I", data)
-    pos = 12
+    pos = EXTRA_HEADER_SIZE
     commands: list[ExtraCommand] = []
     events: list[ExtraEvent] | None = None
     tail = None

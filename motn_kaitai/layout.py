@@ -274,3 +274,24 @@ def record_extents(data: bytes, starts: Sequence[int]
     for i in np.flatnonzero(ri == PROP_RIG_WORD).tolist():  # few: sized by their node records
         ends[i] = prop_end(data, int(s[i]))
     return fi.tolist(), ri.tolist(), [None if e is None or e < 0 else e for e in ends]
+
+
+# --- extra-data blocks -------------------------------------------------------------------------------
+
+#: Size of an extra-data block's header (``extra_block``: flags, unknown_04, unknown_08).
+EXTRA_HEADER_SIZE: Final = 12
+#: Command size in bytes by ``opcode & 0x1f`` (``extra_command.command_sizes``; 0 = unknown);
+#: opcodes 0 (end) and 8 (event list follows) are one word each.
+EXTRA_COMMAND_SIZES: Final = (12, 4, 8, 16, 20, 12, 8, 4, 0, 16, 8, 12, 4, 4, 16, 8, 2, 8, 4, 4,
+                              4, 4, 4, 4, 4, 4, 8, 8, 4, 0, 0, 0)
+#: Argument bytes of each event type of known size (``extra_event.len_args``).
+EXTRA_EVENT_ARG_SIZES: Final[dict[int, int]] = {
+    0x0A: 12, **{t: 8 for t in (0x00, 0x03, 0x1A)},
+    **{t: 0 for t in (0x01, 0x02, 0x08, 0x09, 0x0D, 0x10, 0x2D)},
+    **{t: 4 for t in (0x04, 0x05, 0x06, 0x0B, 0x0E, 0x12, 0x13, 0x14, 0x16, 0x17, 0x18, 0x1D, 0x1E,
+                      0x20)}}
+
+
+def event_arg_size(event_type: int) -> int:
+    """Argument bytes of an extra-data event type; -1 where the size is not known."""
+    return EXTRA_EVENT_ARG_SIZES.get(event_type, -1)
