@@ -471,9 +471,9 @@ def test_api_misuse_raises_type_and_value_errors(small):
         assert not isinstance(info.value, MotnError), info.value
 
 
-def _docstrings() -> list[tuple[str, str]]:
+def _docstrings(only: Path | None = None) -> list[tuple[str, str]]:
     out = []
-    for path in sorted((ROOT / "motn_kaitai").glob("*.py")):
+    for path in [only] if only else sorted((ROOT / "motn_kaitai").glob("*.py")):
         tree = ast.parse(path.read_text())
         for node in ast.walk(tree):
             if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
@@ -508,6 +508,48 @@ def test_docstrings_name_functions_that_exist():
         if obj is None:
             missing.append(f"{where}: {ref}")
     assert missing == []
+
+
+def test_docstring_cross_references_resolve():
+    """Every :func:/:meth:/:class:/:data:/:attr:/:mod: name in a docstring is found: in its
+    module, in the package, or as a member of a class of its module."""
+    role = re.compile(r":(?:func|meth|class|data|attr|mod):`~?([^`]+)`")
+    package = importlib.import_module("motn_kaitai")
+    missing, seen = [], 0
+    for path in sorted((ROOT / "motn_kaitai").glob("*.py")):
+        if path.stem == "__main__":
+            continue
+        module = importlib.import_module("motn_kaitai" if path.stem == "__init__"
+                                         else f"motn_kaitai.{path.stem}")
+        for where, doc in _docstrings(path):
+            for ref in role.findall(doc):
+                seen += 1
+                if not (_resolves(module, ref) or _resolves(package, ref) or any(
+                        isinstance(v, type) and hasattr(v, ref.split(".")[-1])
+                        for v in vars(module).values())
+                        or (ref.startswith("motn_kaitai.") and _imports_as(ref))):
+                    missing.append(f"{where}: {ref}")
+    assert seen > 20 and missing == []
+
+
+def _resolves(base, dotted: str) -> bool:
+    obj = base
+    for attr in dotted.split("."):
+        obj = getattr(obj, attr, None)
+        if obj is None:
+            return False
+    return True
+
+
+def _imports_as(dotted: str) -> bool:
+    parts = dotted.split(".")
+    for i in range(len(parts), 0, -1):
+        try:
+            module = importlib.import_module(".".join(parts[:i]))
+        except ImportError:
+            continue
+        return _resolves(module, ".".join(parts[i:])) if parts[i:] else True
+    return False
 
 
 # ----------------------------------------------------------------- 18. track lookup and labels
