@@ -313,7 +313,8 @@ def _ranges(starts: np.ndarray, counts: np.ndarray) -> np.ndarray:
 
 def decode_many(data: bytes, offsets: list[int], *,
                 with_values: bool = False) -> list[KeyTable | MotnError]:
-    """:func:`decode_keyframed` for many records at once: one pass of whole-file numpy.
+    """:func:`decode_keyframed` for many records at once: one pass of whole-file numpy
+    (:func:`motn_kaitai.filekeys.decode_file`); the tables are views into its arrays.
 
     With ``with_values``, every key's value and slopes (API units) are computed
     in the same pass and kept on the tables for ``values()`` / ``slopes()``.
@@ -323,132 +324,40 @@ def decode_many(data: bytes, offsets: list[int], *,
     (u2 key counts or frame numbers) and records that break a rule are handed
     to :func:`decode_keyframed` one by one, so errors are the same.
     """
-    n = len(data)
-    u8 = np.frombuffer(data, np.uint8)
-    O = np.asarray(offsets, dtype=np.int64)
-    R = len(O)
-    if R == 0:
-        return []
-    ok = (O >= 0) & (O + 12 <= n)
-    Oc = np.where(ok, O, 0)
-    hb = u8[Oc[:, None] + np.arange(12)].astype(np.int64)
-    h = hb[:, 0::2] | (hb[:, 1::2] << 8)
-    fi, b2, b3, b4, b5 = h[:, 0], h[:, 2], h[:, 3], h[:, 4], h[:, 5]
-    fc = fi & 0x7FFF
-    ok &= ((fi & 0x8000) == 0) & (fc <= 255) & (b2 >= 14) & (b3 >= b2) & (b4 >= b3) & (b5 >= b4) \
-        & (Oc + b5 <= n) & (b2 % 2 == 0) & (Oc % 2 == 0)
-    u16 = np.frombuffer(data, "<u2", n // 2)  # records are 2-aligned: read words as u16
-    # Work per record is bounded by its header (block offsets; block 4 gives at most 4 keys
-    # and 12 words per byte). Records of a damaged file may overlap, so bound the batch too.
-    work = np.where(ok, b5 + 24 * (b5 - b4), 0)
-    budget = max(8 * n, BATCH_MIN_WORK)
-    if R > 1 and int(work.sum()) > budget:
-        out_chunks: list[KeyTable | MotnError] = []
-        chunk: list[int] = []
-        acc = 0
-        for o, w in zip(O.tolist(), work.tolist()):
-            if chunk and acc + w > budget:
-                out_chunks += decode_many(data, chunk, with_values=with_values)
-                chunk, acc = [], 0
-            chunk.append(o)
-            acc += w
-        return out_chunks + decode_many(data, chunk, with_values=with_values)
-
-    # Block 1: nonzero words, then the terminator as the last word; no reserved bits.
-    w1n = np.where(ok, (b2 - 12) // 2, 0)
-    w1 = u16[_ranges((Oc + 12) // 2, w1n)].astype(np.int64)
-    rec1 = np.repeat(np.arange(R), w1n)
-    last1 = np.zeros(len(w1), dtype=bool)
-    last1[np.cumsum(w1n)[w1n > 0] - 1] = True
-    bad1 = ((w1 == 0) != last1) | ((w1 & 7) != 0)
-    ok &= np.bincount(rec1[bad1], minlength=R) == 0
-    keep = ~last1 & ok[rec1]
-    bw, brec = w1[keep], rec1[keep]
-    widx, slot = np.nonzero((bw[:, None] >> _CHANNEL_SHIFTS.astype(np.int64)) & 1)
-    trec = brec[widx]
-    tbone = bw[widx] >> 9
-    nt = np.bincount(trec, minlength=R)
-    ok &= b3 == b2 + nt  # u1 counts, u1 frames: no alignment byte before block 3
-
-    # Block 2 counts, then blocks 3 and 4 must end where declared.
-    tk = ok[trec]
-    trec, tbone, slot = trec[tk], tbone[tk], slot[tk]
-    nt = np.where(ok, nt, 0)
-    counts = u8[_ranges(Oc + b2, nt)].astype(np.int64)
-    n_inner = np.bincount(trec, weights=counts, minlength=R).astype(np.int64)
-    nbytes = (counts + 5) // 4
-    len4 = np.bincount(trec, weights=nbytes, minlength=R).astype(np.int64)
-    end4 = b4 + len4
-    pad = end4 % 2
-    ok &= (b4 == b3 + n_inner) & (b5 == end4 + pad)
-    ok &= ~((pad == 1) & (u8[np.minimum(Oc + end4, n - 1)] != 0))
-    tk = ok[trec]
-    trec, tbone, slot, counts, nbytes = trec[tk], tbone[tk], slot[tk], counts[tk], nbytes[tk]
-    n_inner = np.where(ok, n_inner, 0)
-    len4 = np.where(ok, len4, 0)
-    nt = np.where(ok, nt, 0)
-
-    # Block 3 frames (<= fc - 1) and block 4 codes (unused bit pairs 0).
-    inner = u8[_ranges(Oc + b3, n_inner)].astype(np.int64)
-    inner_rec = np.repeat(np.arange(R), n_inner)
-    n_keys = counts + 2
-    total_keys = int(n_keys.sum())
-    b4bytes = u8[_ranges(Oc + b4, len4)]
-    all_codes = ((b4bytes[:, None] >> _CODE_SHIFTS) & 3).ravel()
-    byte_start = np.cumsum(nbytes) - nbytes
-    key_start = np.cumsum(n_keys) - n_keys
-    key_local = np.arange(total_keys, dtype=np.int64) - np.repeat(key_start, n_keys)
-    flags = all_codes[np.repeat(4 * byte_start, n_keys) + key_local]
-    krec = np.repeat(trec, n_keys)
-    n_words = np.bincount(krec, weights=flags, minlength=R).astype(np.int64)
-    code_sum = np.bincount(np.repeat(np.arange(R), len4), weights=CODE_SUM[b4bytes],
-                           minlength=R).astype(np.int64)
-    bad_frames = np.bincount(inner_rec[inner > (fc - 1)[inner_rec]], minlength=R) > 0
-    good = ok & ~bad_frames & (code_sum == n_words) & (Oc + b5 + 2 * n_words <= n)
-    nw = np.where(good, n_words, 0)
-    nwk = np.where(good[krec], flags, 0)
-    words = u16[_ranges((Oc + b5) // 2, nw)].astype(np.uint16)
-
-    # Frames: 0, the inner ones, fc - 1.
-    frames = np.repeat(fc[trec] - 1, n_keys)
-    frames[key_start] = 0
-    inner_mask = (key_local > 0) & (key_local < np.repeat(n_keys, n_keys) - 1)
-    frames[inner_mask] = inner
-    word_ofs = np.zeros(total_keys + 1, dtype=np.int64)
-    np.cumsum(nwk, out=word_ofs[1:])
-
-    if with_values:
-        rot = np.repeat(slot >= 3, n_keys)
-        vals = to_api_units(half_to_float(key_value_words(flags, word_ofs, words)), rot)
-        s_in_w, s_out_w = key_slope_words(flags, word_ofs, words)
-        s_in = to_api_units(half_to_float(s_in_w), rot)
-        s_out = to_api_units(half_to_float(s_out_w), rot)
-
-    # Split per record.
-    t_bounds = np.zeros(R + 1, dtype=np.int64)
-    np.cumsum(nt, out=t_bounds[1:])
-    key_bounds = np.zeros(len(trec) + 1, dtype=np.int64)
-    np.cumsum(n_keys, out=key_bounds[1:])
+    from .filekeys import decode_file  # filekeys builds on this module
     out: list[KeyTable | MotnError] = []
-    tb = t_bounds.tolist()
-    kb_all = key_bounds
-    good_l = good.tolist()
-    for r in range(R):
-        if not good_l[r]:
-            try:
-                out.append(decode_keyframed(data, int(O[r])))
-            except MotnError as exc:
-                out.append(exc)
-            continue
-        t0, t1 = tb[r], tb[r + 1]
-        ko = kb_all[t0:t1 + 1]
-        k0, k1 = int(ko[0]), int(ko[-1])
-        wo = word_ofs[k0:k1 + 1]
-        w0 = int(wo[0])
-        table = KeyTable(int(fc[r]), tbone[t0:t1], slot[t0:t1], ko - k0, frames[k0:k1],
-                         flags[k0:k1], wo - w0, words[w0:int(wo[-1])],
-                         int(O[r] + b5[r]) + 2 * (int(wo[-1]) - w0), int(O[r]))
-        if with_values:
-            table._values = (vals[k0:k1], s_in[k0:k1], s_out[k0:k1])
-        out.append(table)
+    for chunk in batches(data, offsets):
+        keys = decode_file(data, chunk)
+        out += [keys.table(i, with_values) for i in range(len(chunk))]
     return out
+
+
+def batches(data: bytes, offsets: list[int]) -> list[list[int]]:
+    """``offsets`` cut into consecutive batches whose headers promise at most
+    max(8 x file size, BATCH_MIN_WORK) elements of work each.
+
+    Work per record is bounded by its header (block offsets; block 4 gives at most 4 keys
+    and 12 words per byte). Records of a damaged file may overlap, so bound the batch too.
+    """
+    n = len(data)
+    O = np.asarray(offsets, dtype=np.int64).reshape(-1)
+    if len(O) <= 1:
+        return [list(offsets)] if len(O) else []
+    ok = (O >= 0) & (O + 12 <= n)
+    u8 = np.frombuffer(data, np.uint8)
+    hb = u8[np.where(ok, O, 0)[:, None] + np.arange(8, 12)].astype(np.int64)
+    b4, b5 = hb[:, 0] | (hb[:, 1] << 8), hb[:, 2] | (hb[:, 3] << 8)
+    work = np.where(ok & (b5 >= b4), b5 + 24 * (b5 - b4), 0)
+    budget = max(8 * n, BATCH_MIN_WORK)
+    if int(work.sum()) <= budget:
+        return [O.tolist()]
+    out: list[list[int]] = []
+    chunk: list[int] = []
+    acc = 0
+    for o, w in zip(O.tolist(), work.tolist()):
+        if chunk and acc + w > budget:
+            out.append(chunk)
+            chunk, acc = [], 0
+        chunk.append(o)
+        acc += w
+    return out + [chunk]

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from motn_kaitai import MotnError, decode, loader, spec
+from motn_kaitai import MotnError, decode, filekeys, loader, spec
 
 from motn_struct import keyframed_record, motn_file
 
@@ -384,15 +384,15 @@ def test_decode_many_bounds_its_batch_on_overlapping_records(monkeypatch):
     data = motn_file([(f"S{i}", 0) for i in range(3)], [good])
     ofs = spec.parse(data).entries[0].ofs_record
     calls = []
-    real_many = decode.decode_many
+    real_decode_file = filekeys.decode_file
 
-    def counting(*args, **kwargs):
-        calls.append(len(args[1]))
-        return real_many(*args, **kwargs)
+    def counting(data, offsets):
+        calls.append(len(offsets))
+        return real_decode_file(data, offsets)
 
     monkeypatch.setattr(decode, "BATCH_MIN_WORK", 1)
-    monkeypatch.setattr(decode, "decode_many", counting)
-    many = counting(data, [ofs] * 200)
+    monkeypatch.setattr(filekeys, "decode_file", counting)
+    many = decode.decode_many(data, [ofs] * 200)
     assert len(many) == 200 and all(isinstance(t, decode.KeyTable) for t in many)
     assert all(np.array_equal(t.words, many[0].words) for t in many)
-    assert len(calls) > 2 and max(calls[1:]) < 200  # split into smaller batches
+    assert len(calls) > 2 and max(calls) < 200 and sum(calls) == 200  # smaller batches

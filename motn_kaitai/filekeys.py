@@ -1,0 +1,316 @@
+"""Every keyframed record of a file decoded in one vectorized pass, into file-wide key arrays.
+
+:func:`decode_file` reads the five blocks of all the records it is given with
+a fixed number of whole-array numpy operations (none per record, none per
+track), checking the rules :func:`motn_kaitai.decode.decode_keyframed` checks.
+The result, :class:`FileKeys`, holds one array per quantity for the whole
+batch (tracks of record ``r`` are ``track_bounds[r]:track_bounds[r+1]``, keys
+of track ``t`` are ``key_bounds[t]:key_bounds[t+1]``, words of key ``k`` are
+``word_bounds[k]:word_bounds[k+1]``); :meth:`FileKeys.table` gives one
+record's :class:`~motn_kaitai.decode.KeyTable` as views into them.
+
+Records outside the common case (u2 key counts or frame numbers, odd offsets)
+and records that break a rule are decoded one by one by ``decode_keyframed``,
+so their tables and errors are exactly its. Work is bounded by the records'
+headers; :func:`motn_kaitai.decode.decode_many` splits batches whose headers
+promise more than a multiple of the file size (overlapping records).
+"""
+from __future__ import annotations
+
+from functools import lru_cache
+
+import numpy as np
+
+from . import decode
+from .errors import MotnError
+
+#: Bit masks of the six channel bits of a block-1 word, in track order
+#: (pos x 0x100, pos y 0x80, pos z 0x40, rot x 0x20, rot y 0x10, rot z 0x08).
+_CHANNEL_MASKS = np.array([0x100, 0x80, 0x40, 0x20, 0x10, 0x08], dtype=np.int64)
+#: Row r: which bit pairs of a track's last block-4 byte are keys when it holds r of them.
+#: (Four bools as the bytes of one uint32.)
+_LAST_BYTE_KEYS = (np.arange(4)[None, :] < np.arange(5)[:, None]).view("<u4").reshape(-1)
+_CODE_SUM_U8 = decode.CODE_SUM.astype(np.uint8)
+#: Offset into :func:`_unit_table` of a rotation key's word (positions use 0).
+_ROTATION_HALF = 1 << 16
+
+
+@lru_cache(maxsize=1)
+def _unit_table() -> np.ndarray:
+    """Every binary16 word's value in API units: entries 0..65535 as metres, the next
+    65536 as revolutions turned into radians (so one gather decodes and scales a key,
+    with exactly the arithmetic of ``to_api_units(half_to_float(w), rot)``)."""
+    halves = decode.half_to_float(np.arange(1 << 16, dtype=np.uint16))
+    with np.errstate(invalid="ignore"):  # the NaN words
+        return np.concatenate([decode.to_api_units(halves, False),
+                               decode.to_api_units(halves, True)])
+
+
+@lru_cache(maxsize=1)
+def _code_table() -> np.ndarray:
+    """Per block-4 byte value, its four 2-bit codes (first key in the top bits) as the
+    bytes of one uint32, so one gather unpacks a whole byte."""
+    b = np.arange(256)
+    codes = np.stack([(b >> 6) & 3, (b >> 4) & 3, (b >> 2) & 3, b & 3], axis=1).astype(np.uint8)
+    return codes.reshape(-1).view("<u4")
+
+
+def _ranges(starts: np.ndarray, counts: np.ndarray, total: int) -> np.ndarray:
+    """Concatenated ``arange(s, s + c)`` for every (s, c); ``total`` = counts.sum().
+    (A running sum of steps: 1 inside a range, a jump at the start of the next.)"""
+    idx = np.ones(total, dtype=np.int64)
+    if total == 0:
+        return idx
+    used = counts > 0
+    s, c = starts[used], counts[used]
+    idx[0] = s[0]
+    idx[np.cumsum(c[:-1])] = s[1:] - (s[:-1] + c[:-1]) + 1
+    return np.cumsum(idx, out=idx)
+
+
+def _bounds(counts: np.ndarray) -> np.ndarray:
+    """``len(counts) + 1`` cumulative offsets starting at 0."""
+    out = np.zeros(len(counts) + 1, dtype=np.int64)
+    np.cumsum(counts, out=out[1:])
+    return out
+
+
+class FileKeys:
+    """The keys of a batch of keyframed records, as file-wide arrays.
+
+    Attributes (per record ``r``, per track ``t``, per key ``k``):
+        starts:       absolute offset of each record.
+        frame_counts: per record, its frame count.
+        ends:         per record, the absolute offset just after block 5.
+        track_bounds: ``R + 1`` offsets into the per-track arrays.
+        bone, slot:   per track, the bone id and 0..5 (pos x..z, rot x..z).
+        key_bounds:   ``T + 1`` offsets into the per-key arrays.
+        frames:       per key, its frame number (int64).
+        flags:        per key, its 2-bit code = its number of words (uint8).
+        word_at:      per key, where its words start in ``file_words`` (int64).
+        file_words:   the file as little-endian u16 words, plus one 0 word at the
+                      end (``zero_word``) that keys without a word point to; block-5
+                      words are read in place, never copied.
+        slow:         record index -> KeyTable or MotnError for records
+                      decoded one by one (their rows in the arrays are empty).
+    """
+
+    def __init__(self, starts, frame_counts, ends, track_bounds, bone, slot, key_bounds,
+                 frames, flags, word_at, file_words,
+                 slow: dict[int, decode.KeyTable | MotnError]) -> None:
+        self.starts, self.frame_counts, self.ends = starts, frame_counts, ends
+        self.track_bounds, self.bone, self.slot = track_bounds, bone, slot
+        self.key_bounds, self.frames, self.flags = key_bounds, frames, flags
+        self.word_at, self.file_words = word_at, file_words
+        self.slow = slow
+        self._values: np.ndarray | None = None
+        self._slopes: tuple[np.ndarray, np.ndarray] | None = None
+        self._rotation_offset: np.ndarray | None = None
+
+    def __len__(self) -> int:
+        return len(self.starts)
+
+    @property
+    def zero_word(self) -> int:
+        """Index of the 0 word after the file in ``file_words``."""
+        return len(self.file_words) - 1
+
+    def _units(self, at: np.ndarray) -> np.ndarray:
+        """API-unit values of the words at ``at`` (per key), rotation keys in radians."""
+        if self._rotation_offset is None:
+            self._rotation_offset = np.repeat(np.where(self.slot >= 3, _ROTATION_HALF, 0),
+                                              np.diff(self.key_bounds))
+        return _unit_table().take(self.file_words.take(at) + self._rotation_offset)
+
+    def values(self) -> np.ndarray:
+        """Per key, its value in API units (0 for code-0 keys), computed once for the batch."""
+        if self._values is None:
+            last = self.word_at + self.flags - 1
+            self._values = self._units(np.where(self.flags > 0, last, self.zero_word))
+        return self._values
+
+    def slopes(self) -> tuple[np.ndarray, np.ndarray]:
+        """Per key, (slope_in, slope_out) in API units (0 for codes 0 and 1), computed once."""
+        if self._slopes is None:
+            first = np.where(self.flags >= 2, self.word_at, self.zero_word)
+            self._slopes = (self._units(first), self._units(first + (self.flags == 3)))
+        return self._slopes
+
+    def table(self, r: int, with_values: bool = False) -> decode.KeyTable | MotnError:
+        """Record ``r``'s KeyTable (views into the batch arrays), or its MotnError; with
+        ``with_values``, the table keeps its slices of :meth:`values` and :meth:`slopes`."""
+        slow = self.slow.get(r)
+        if slow is not None:
+            return slow
+        t0, t1 = int(self.track_bounds[r]), int(self.track_bounds[r + 1])
+        ko = self.key_bounds[t0:t1 + 1]
+        k0, k1 = int(ko[0]), int(ko[-1])
+        w0 = int(self.word_at[k0])
+        w1 = int(self.ends[r]) // 2  # u16 index after block 5 (records here are 2-aligned)
+        word_offsets = np.empty(k1 - k0 + 1, dtype=np.int64)
+        np.subtract(self.word_at[k0:k1], w0, out=word_offsets[:-1])
+        word_offsets[-1] = w1 - w0
+        table = decode.KeyTable(int(self.frame_counts[r]), self.bone[t0:t1], self.slot[t0:t1],
+                                ko - k0, self.frames[k0:k1], self.flags[k0:k1], word_offsets,
+                                self.file_words[w0:w1], int(self.ends[r]), int(self.starts[r]))
+        if with_values:
+            s_in, s_out = self.slopes()
+            table._values = (self.values()[k0:k1], s_in[k0:k1], s_out[k0:k1])
+        return table
+
+
+def decode_file(data: bytes, offsets) -> FileKeys:
+    """Decode the keyframed records at absolute ``offsets`` of ``data`` in one pass.
+
+    Records the vectorized pass cannot take (or that break a rule) are decoded
+    by :func:`motn_kaitai.decode.decode_keyframed`, and land in ``slow``.
+    """
+    O = np.asarray(offsets, dtype=np.int64).reshape(-1)
+    # The file as u16 words (records are 2-aligned) and a 0 word after it.
+    file_words = np.frombuffer(bytes(data[:len(data) // 2 * 2]) + b"\0\0", "<u2")
+    todo = np.arange(len(O))
+    slow_idx: list[int] = []
+    # Each try either decodes every remaining record or drops the ones that failed one
+    # stage of checks; there are few stages, so this loops a few times at most.
+    while True:
+        result = _fast(data, file_words, O[todo])
+        if not isinstance(result, np.ndarray):
+            break
+        slow_idx += todo[~result].tolist()
+        todo = todo[result]
+    slow: dict[int, decode.KeyTable | MotnError] = {}
+    for i in slow_idx:
+        try:
+            slow[i] = decode.decode_keyframed(data, int(O[i]))
+        except MotnError as exc:
+            slow[i] = exc
+    if not slow_idx:
+        return result
+    # Spread the fast records' rows over all records (slow ones get empty rows).
+    R = len(O)
+    nt = np.zeros(R, dtype=np.int64)
+    nt[todo] = np.diff(result.track_bounds)
+    fc = np.zeros(R, dtype=np.int64)
+    fc[todo] = result.frame_counts
+    ends = O.copy()
+    ends[todo] = result.ends
+    return FileKeys(O, fc, ends, _bounds(nt), result.bone, result.slot, result.key_bounds,
+                    result.frames, result.flags, result.word_at, file_words, slow)
+
+
+def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
+    """The vectorized pass over records that are all in the common case; or, as soon as a
+    stage of checks fails for some record, the mask of the records that passed it."""
+    n = len(data)
+    R = len(O)
+    if R == 0:
+        e = np.zeros(0, np.int64)
+        return FileKeys(e, e, e, np.zeros(1, np.int64), e, e, np.zeros(1, np.int64), e,
+                        np.zeros(0, np.uint8), e, u16, {})
+    u8 = np.frombuffer(data, np.uint8)
+
+    # Header: six u16; u1 key counts and frame numbers; offsets ordered and inside the file.
+    ok = (O >= 0) & (O + 12 <= n) & (O % 2 == 0)
+    if not ok.all():
+        return ok
+    h = u16[(O // 2)[:, None] + np.arange(6)].astype(np.int64)
+    fi, b2, b3, b4, b5 = h[:, 0], h[:, 2], h[:, 3], h[:, 4], h[:, 5]
+    fc = fi & 0x7FFF
+    ok = (fi < 0x8000) & (fc <= 255) & (b2 >= 14) & (b3 >= b2) & (b4 >= b3) & (b5 >= b4) \
+        & (O + b5 <= n) & (b2 % 2 == 0)
+    if not ok.all():
+        return ok
+
+    # Block 1: nonzero words without reserved bits, then the 0 terminator as the last word.
+    w1n = (b2 - 12) // 2
+    n_w1 = int(w1n.sum())
+    w1 = u16[_ranges((O + 12) // 2, w1n, n_w1)].astype(np.int64)
+    last1 = np.zeros(n_w1, dtype=bool)
+    last1[np.cumsum(w1n) - 1] = True
+    bad1 = ((w1 == 0) != last1) | ((w1 & 7) != 0)
+    if bad1.any():
+        rec1 = np.repeat(np.arange(R), w1n)
+        return np.bincount(rec1[bad1], minlength=R) == 0
+    bone_words = w1[~last1]
+    bit_at = np.flatnonzero(bone_words[:, None] & _CHANNEL_MASKS)
+    widx, slot = np.divmod(bit_at, 6)
+    bone = bone_words[widx] >> 9
+    nt = np.bincount(np.repeat(np.arange(R), w1n - 1)[widx], minlength=R)
+    ok = b3 == b2 + nt  # u1 counts and u1 frames: no alignment byte before block 3
+    if not ok.all():
+        return ok
+
+    # Block 2 counts; blocks 3 and 4 end where declared; the alignment byte is 0.
+    T = int(nt.sum())
+    track_bounds = _bounds(nt)
+    counts = u8[_ranges(O + b2, nt, T)].astype(np.int64)
+    count_bounds = _bounds(counts)
+    n_inner = count_bounds[track_bounds[1:]] - count_bounds[track_bounds[:-1]]
+    n_keys = counts + 2
+    nbytes = (n_keys + 3) // 4
+    byte_bounds = _bounds(nbytes)
+    len4 = byte_bounds[track_bounds[1:]] - byte_bounds[track_bounds[:-1]]
+    end4 = b4 + len4
+    pad = end4 % 2
+    ok = (b4 == b3 + n_inner) & (b5 == end4 + pad)
+    ok &= (pad == 0) | (u8[np.minimum(O + end4, n - 1)] == 0)
+    if not ok.all():
+        return ok
+
+    # Block 3 frames, <= frame_count - 1.
+    n_inner_all = int(count_bounds[-1])
+    inner = u8[_ranges(O + b3, n_inner, n_inner_all)]
+    if n_inner_all:
+        has_inner = n_inner > 0
+        top = np.zeros(R, dtype=np.int64)
+        top[has_inner] = np.maximum.reduceat(inner, count_bounds[track_bounds[:-1]][has_inner])
+        ok = top <= fc - 1
+        if not ok.all():
+            return ok
+
+    # Block 4 codes: one per key; the bit pairs after a track's last key are 0.
+    n_bytes_all = int(byte_bounds[-1])
+    block4 = u8[_ranges(O + b4, len4, n_bytes_all)]
+    all_codes = _code_table().take(block4).view(np.uint8)
+    # Every bit pair of a track's bytes is a key, except after the last key in its last byte.
+    # (Four bools per byte, handled as one uint32.)
+    is_key = np.full(n_bytes_all, _LAST_BYTE_KEYS[4], dtype=np.uint32)
+    is_key[byte_bounds[1:] - 1] = _LAST_BYTE_KEYS.take(n_keys - 4 * nbytes + 4)
+    flags = np.compress(is_key.view(bool), all_codes)
+    key_bounds = _bounds(n_keys)
+    K = int(key_bounds[-1])
+    code_sums = _bounds(_CODE_SUM_U8.take(block4))
+    rec_bytes = byte_bounds[track_bounds]
+    nw = code_sums[rec_bytes[1:]] - code_sums[rec_bytes[:-1]]  # words per record, if...
+    base = (O + b5) // 2  # u16 index of block 5
+    ok = O + b5 + 2 * nw <= n
+    if not ok.all():
+        return ok
+    # Where each key's words start: a running sum of the codes that jumps to the next
+    # record's block 5 at its first key.
+    step = np.empty(K, dtype=np.int64)
+    step[0] = 0
+    step[1:] = flags[:-1]
+    has = nt > 0
+    first = key_bounds[track_bounds[:-1][has]]
+    last = key_bounds[track_bounds[1:][has]] - 1
+    ends_h = base[has] + nw[has]
+    if len(first):
+        step[first[0]] = base[has][0]
+        step[first[1:]] = base[has][1:] - ends_h[:-1] + flags[last[:-1]]
+    word_at = np.cumsum(step, out=step)
+    # ...the codes of the keys account for every code of block 4 (unused bit pairs are 0).
+    ok[has] = word_at[last] + flags[last] == ends_h
+    if not ok.all():
+        return ok
+
+    # Frames: 0, the inner ones, frame_count - 1.
+    frames = np.empty(K, dtype=np.int64)
+    is_inner = np.ones(K, dtype=bool)
+    is_inner[key_bounds[:-1]] = False
+    is_inner[key_bounds[1:] - 1] = False
+    frames[is_inner] = inner
+    frames[key_bounds[:-1]] = 0
+    frames[key_bounds[1:] - 1] = np.repeat(fc - 1, nt)
+    return FileKeys(O, fc, O + b5 + 2 * nw, track_bounds, bone, slot, key_bounds, frames, flags,
+                    word_at, u16, {})
