@@ -287,6 +287,7 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 def cmd_dump(args: argparse.Namespace) -> int:
     from . import export
+    from .loader import decode_all
     out = _out_arg(args)
     file, keys = _split_file(list(args.items))
     inp = load_input(file)
@@ -296,11 +297,13 @@ def cmd_dump(args: argparse.Namespace) -> int:
     if args.format == "csv":
         if args.dashgl:
             raise CliError("dump: --dashgl is a JSON layout; it cannot be combined with --format csv")
-        text = export.to_csv(bar, errors)
+        decode_all(inp.motn, records=[s.record for s in seqs])  # one pass for all their keys
+        text: str | bytes = export.to_csv(bar, errors)
     else:
         doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar)
         errors = export.damaged(doc)
-        text = export.to_json(doc, indent=args.indent)
+        text = export.encode_json(doc, indent=args.indent)
+        del doc  # (its objects are freed before the output is written)
     emit(text, out)
     for msg in errors:
         _warn(msg)

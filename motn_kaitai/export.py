@@ -9,15 +9,22 @@ the JSON layout of the original DashGL tool. See docs/DUMP-JSON.md.
 from __future__ import annotations
 
 import csv
+import gc
 import io
 import json
 import math
-from typing import Any, Iterable
+from contextlib import contextmanager
+from functools import lru_cache
+from typing import Any, Iterable, Iterator
 
 import numpy as np
+import orjson
 
+from .bones import bone_name
 from .errors import MotnError
-from .model import MotnFile, Sequence, Track
+from .evaluate import record_table
+from .loader import _SLOTS as SLOTS, decode_all
+from .model import MotnFile, Record, Sequence, Track
 
 __all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
            "DUMP_FORMAT_VERSION"]
@@ -72,21 +79,24 @@ def _floats(a: np.ndarray) -> list[float | None]:
     return [_num(x) for x in values]
 
 
-def _keyframes(track: Track) -> list[dict[str, Any]]:
-    # plain lists first: a per-element numpy access is ten times slower
-    frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
-    words, ofs = np.asarray(track.words).tolist(), np.asarray(track.word_offsets).tolist()
-    values = _floats(track.values)
-    slope_in, slope_out = track.slopes_in()  # both at once (same as .slope_in, .slope_out)
-    s_in, s_out = _floats(slope_in), _floats(slope_out)
-    return [{"frame": frames[j], "flags": flags[j], "words": words[ofs[j]:ofs[j + 1]],
-             "value": values[j], "slope_in": s_in[j], "slope_out": s_out[j]}
-            for j in range(len(frames))]
-
-
-def _track_dict(track: Track) -> dict[str, Any]:
-    return {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
-            "channel": track.channel, "axis": track.axis, "keyframes": _keyframes(track)}
+def track_dicts(record: Record) -> list[dict[str, Any]]:
+    """The ``tracks`` list of a keyframed record's sequence objects, built from its key
+    table in one pass (plain lists first: per-element numpy access is ten times slower)."""
+    if record.kind != "keyframed":
+        return []
+    table = record_table(record)
+    frames, flags = table.frames.tolist(), table.flags.tolist()
+    words, ofs = table.words.tolist(), table.word_offsets.tolist()
+    key_words = [words[a:b] for a, b in zip(ofs, ofs[1:])]
+    slope_in, slope_out = table.slopes()
+    keys = [{"frame": f, "flags": c, "words": w, "value": v, "slope_in": i, "slope_out": o}
+            for f, c, w, v, i, o in zip(frames, flags, key_words, _floats(table.values()),
+                                        _floats(slope_in), _floats(slope_out))]
+    ko = table.key_offsets.tolist()
+    rig = record.rig
+    return [{"bone_id": bone, "bone_name": bone_name(bone, rig), "channel": SLOTS[slot][0],
+             "axis": SLOTS[slot][1], "keyframes": keys[a:b]}
+            for bone, slot, a, b in zip(table.bone.tolist(), table.slot.tolist(), ko, ko[1:])]
 
 
 def _dashgl_track(track: Track) -> dict[str, Any]:
@@ -116,12 +126,13 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[s
     (by record id) lets entries that share a record share the work."""
     out = sequence_header(seq)
     try:
-        tracks = seq.tracks  # raises for a damaged record or a damaged entry
+        if seq.error is not None:  # a damaged entry; record_table raises for a damaged record
+            raise seq.error
         key = id(seq.record)  # entries that share a record share its dicts
         if cache is not None and key in cache:
             out["tracks"] = cache[key]
         else:
-            out["tracks"] = [_track_dict(t) for t in tracks]
+            out["tracks"] = track_dicts(seq.record)
             if cache is not None:
                 cache[key] = out["tracks"]
         view = seq.sampled if seq.kind == "sampled" else seq.prop if seq.kind == "prop" else None
@@ -154,8 +165,10 @@ def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
     seqs = list(sequences) if sequences is not None else select(motn_file, names)
     if dashgl:
         return {seq.name: dashgl_sequence(seq) for seq in seqs}
+    decode_all(motn_file, with_values=True, records=[s.record for s in seqs])  # one pass
     cache: dict[int, list] = {}
-    return {"sequences": [sequence_dict(seq, cache) for seq in seqs]}
+    with bulk_objects():
+        return {"sequences": [sequence_dict(seq, cache) for seq in seqs]}
 
 
 def damaged(doc: dict[str, Any]) -> list[str]:
@@ -189,14 +202,89 @@ def _pretty(obj: Any, indent: int, level: int, out: list[str]) -> None:
     out.append("\n" + pad + ("}" if isinstance(obj, dict) else "]"))
 
 
+def encode_json(doc: dict[str, Any], indent: int | None = None) -> bytes:
+    """:func:`to_json` as UTF-8 bytes: compact output is encoded by orjson (ten times
+    faster than the standard library on a whole-file dump; the same document)."""
+    if indent is None:
+        return orjson.dumps(doc, option=orjson.OPT_APPEND_NEWLINE)
+    out: list[str] = []
+    _pretty(doc, indent, 0, out)
+    return ("".join(out) + "\n").encode("utf-8")
+
+
 def to_json(doc: dict[str, Any], indent: int | None = None) -> str:
     """Serialise a ``dump_dict`` result: compact, or with ``indent`` spaces per
     level and each keyframe (any object of plain values) kept on one line."""
-    if indent is None:
-        return json.dumps(doc, separators=(",", ":"), allow_nan=False) + "\n"
-    out: list[str] = []
-    _pretty(doc, indent, 0, out)
-    return "".join(out) + "\n"
+    return encode_json(doc, indent).decode("utf-8")
+
+
+@contextmanager
+def bulk_objects() -> Iterator[None]:
+    """Pause the cyclic garbage collector while building many small acyclic objects
+    (dicts, lists, rows): its passes would otherwise take most of a whole-file dump."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+@lru_cache(maxsize=1)
+def _hex_words() -> list[str]:
+    """Every u16 as 4-digit lower-case hex (the CSV ``words`` column)."""
+    return [f"{w:04x}" for w in range(1 << 16)]
+
+
+def float_texts(values: np.ndarray) -> list[str]:
+    """``[repr(float(x)) for x in values]``, fast. orjson prints the same shortest
+    round-trip digits as repr, a hundred times faster; it spells exponents and tiny
+    or non-finite numbers differently, so those few go through repr.
+    (tests/test_cli.py checks this against repr for every value a key can have.)"""
+    values = np.asarray(values, dtype=np.float64)
+    texts = orjson.dumps(values, option=orjson.OPT_SERIALIZE_NUMPY)[1:-1].decode().split(",")
+    if not len(values):
+        return []
+    with np.errstate(invalid="ignore"):
+        size = np.abs(values)
+        odd = np.flatnonzero(~(size < 1e16) | ((size < 1e-4) & (size != 0)))
+    for i in odd.tolist():
+        texts[i] = repr(float(values[i]))
+    return texts
+
+
+def _csv_lines(record: Record) -> list[str]:
+    """The CSV lines of a keyframed record's keys, without the two sequence columns."""
+    table = record_table(record)
+    hex_words = _hex_words()
+    words = [hex_words[w] for w in table.words.tolist()]
+    ofs = table.word_offsets.tolist()
+    key_words = [" ".join(words[a:b]) for a, b in zip(ofs, ofs[1:])]
+    frames, flags = table.frames.tolist(), table.flags.tolist()
+    values = float_texts(table.values())
+    slope_in, slope_out = (float_texts(s) for s in table.slopes())
+    ko = table.key_offsets.tolist()
+    rig = record.rig
+    lines = []
+    for bone, slot, a, b in zip(table.bone.tolist(), table.slot.tolist(), ko, ko[1:]):
+        head = _csv_track_head(bone, slot, rig)
+        lines += [f"{head}{j},{frames[k]},{flags[k]},{key_words[k]},{values[k]},{slope_in[k]},"
+                  f"{slope_out[k]}\n" for j, k in enumerate(range(a, b))]
+    return lines
+
+
+@lru_cache(maxsize=4096)
+def _csv_track_head(bone: int, slot: int, rig: int) -> str:
+    """The bone_id, bone_name, channel and axis columns of a track's rows, and a comma."""
+    return _csv_row((bone, bone_name(bone, rig)) + SLOTS[slot] + ("",))
+
+
+def _csv_row(fields: tuple) -> str:
+    """One CSV row as the csv module writes it, without the line end."""
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="").writerow(fields)
+    return buf.getvalue()
 
 
 def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> str:
@@ -206,21 +294,20 @@ def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> st
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
-    for seq in sequences:
-        try:
-            tracks = seq.tracks
-            rows = []
-            for t in tracks:
-                values, s_in, s_out = t.values, t.slope_in, t.slope_out
-                for j in range(t.num_keys):
-                    rows.append((seq.index, seq.name, t.bone_id, t.bone_name, t.channel, t.axis,
-                                 j, int(t.frames[j]), int(t.flags[j]),
-                                 " ".join(f"{int(w):04x}" for w in t.key_words(j)),
-                                 repr(float(values[j])), repr(float(s_in[j])),
-                                 repr(float(s_out[j]))))
-        except MotnError as exc:
-            if errors is not None:
-                errors.append(str(exc.with_context(sequence=seq.name)))
-            continue
-        writer.writerows(rows)
+    lines_of: dict[int, list[str]] = {}  # by record: entries that share a record share lines
+    with bulk_objects():
+        for seq in sequences:
+            try:
+                if seq.error is not None:
+                    raise seq.error
+                lines = lines_of.get(id(seq.record))
+                if lines is None:
+                    lines = lines_of[id(seq.record)] = (
+                        _csv_lines(seq.record) if seq.kind == "keyframed" else [])
+            except MotnError as exc:
+                if errors is not None:
+                    errors.append(str(exc.with_context(sequence=seq.name)))
+                continue
+            prefix = _csv_row((seq.index, seq.name, ""))  # "index,name,", quoted if need be
+            buf.write("".join([prefix + line for line in lines]))
     return buf.getvalue()

@@ -145,8 +145,8 @@ class FileKeys:
         t0, t1 = int(self.track_bounds[r]), int(self.track_bounds[r + 1])
         ko = self.key_bounds[t0:t1 + 1]
         k0, k1 = int(ko[0]), int(ko[-1])
-        w0 = int(self.word_at[k0])
         w1 = int(self.ends[r]) // 2  # u16 index after block 5 (records here are 2-aligned)
+        w0 = int(self.word_at[k0]) if k1 > k0 else w1
         word_offsets = np.empty(k1 - k0 + 1, dtype=np.int64)
         np.subtract(self.word_at[k0:k1], w0, out=word_offsets[:-1])
         word_offsets[-1] = w1 - w0

@@ -401,11 +401,13 @@ def _check_end(table_end: int, start: int, end: int) -> None:
                         offset=start, field="keyframed_body.keys")
 
 
-def decode_all(motn_file: MotnFile, *, with_values: bool = False) -> None:
-    """Decode every not yet decoded keyframed record of a loaded file in one vectorized
-    pass (:func:`motn_kaitai.decode.decode_many`). Track objects are still made on
-    first access; damaged records get their error, raised when touched."""
-    todo = [r for r in motn_file.records
+def decode_all(motn_file: MotnFile, *, with_values: bool = False,
+               records: list[Record] | None = None) -> None:
+    """Decode every not yet decoded keyframed record of a loaded file (or just ``records``
+    of it) in one vectorized pass (:func:`motn_kaitai.decode.decode_many`). Track objects
+    are still made on first access; damaged records get their error, raised when touched."""
+    chosen = motn_file.records if records is None else list({id(r): r for r in records}.values())
+    todo = [r for r in chosen
             if r.kind == "keyframed" and r.key_table is None and r.error is None
             and isinstance(r._decoder, _Decoder) and r._decoder.parser == "numpy"]
     by_data: dict[int, list[Record]] = {}

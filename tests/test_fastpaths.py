@@ -1,0 +1,68 @@
+"""The fast paths give exactly what the plain ones give: the whole-file decode against
+decode_keyframed record by record, and the dump encoders against the standard library."""
+from __future__ import annotations
+
+import struct
+
+import numpy as np
+import pytest
+
+import motn_kaitai
+from motn_kaitai import MotnError, decode, export, filekeys, generator, writer
+
+
+def _keyframed_offsets(data: bytes) -> list[int]:
+    f = motn_kaitai.load(data)
+    ofs_data = struct.unpack_from("<I", data, 8)[0]
+    return [ofs_data + r.data_ofs for r in f.records if r.kind == "keyframed"]
+
+
+def _same_table(a: decode.KeyTable, b: decode.KeyTable) -> None:
+    for name in ("bone", "slot", "key_offsets", "frames", "flags", "word_offsets", "words"):
+        assert np.array_equal(getattr(a, name), getattr(b, name)), name
+    assert (a.end, a.start, a.frame_count) == (b.end, b.start, b.frame_count)
+    assert np.array_equal(a.values(), b.values())
+    assert all(np.array_equal(x, y) for x, y in zip(a.slopes(), b.slopes()))
+
+
+@pytest.mark.parametrize("seed", [0, 7])
+def test_decode_file_equals_decode_keyframed_on_generated_files(seed):
+    """Every branch the generator covers (u2 frames, wide counts, no tracks, all masks)."""
+    data = writer.to_bytes(generator.generate(seed))
+    offsets = _keyframed_offsets(data)
+    keys = filekeys.decode_file(data, offsets)
+    assert len(keys.slow) < len(offsets)  # most records take the vectorized pass
+    for i, o in enumerate(offsets):
+        _same_table(keys.table(i, with_values=True), decode.decode_keyframed(data, o))
+
+
+def test_decode_file_hands_damaged_records_to_the_slow_path():
+    data = bytearray(writer.to_bytes(generator.generate(3)))
+    offsets = _keyframed_offsets(bytes(data))
+    damaged = offsets[len(offsets) // 2]
+    struct.pack_into("<H", data, damaged + 6, 2)  # ofs_block3 below ofs_block2
+    data = bytes(data)
+    keys = filekeys.decode_file(data, offsets)
+    for i, o in enumerate(offsets):
+        got = keys.table(i)
+        try:
+            want = decode.decode_keyframed(data, o)
+        except MotnError as exc:
+            assert isinstance(got, MotnError) and (got.field, got.offset) == (exc.field, exc.offset)
+            continue
+        _same_table(got, want)
+    assert isinstance(keys.table(offsets.index(damaged)), MotnError)
+
+
+def test_decode_file_of_nothing():
+    keys = filekeys.decode_file(b"\0" * 16, [])
+    assert len(keys) == 0 and keys.slow == {}
+
+
+def test_float_texts_are_repr_for_every_value_a_key_can_have():
+    every = filekeys._unit_table()  # every binary16 word, in metres and in radians
+    odd = np.array([0.0, -0.0, 1e-5, -1e-5, 1e-4, 9.99e-5, 1e16, -1e16, 1.5e-7, 5e-324,
+                    np.nan, np.inf, -np.inf, 123456.789, 1e22])
+    values = np.concatenate([every, odd])
+    assert export.float_texts(values) == [repr(float(x)) for x in values]
+    assert export.float_texts(np.zeros(0)) == []
