@@ -23,7 +23,8 @@ import orjson
 from .bones import bone_name
 from .errors import MotnError
 from .evaluate import record_table
-from .loader import _SLOTS as SLOTS, decode_all
+from .layout import SLOTS, half_to_float
+from .loader import decode_all
 from .model import MotnFile, Record, Sequence, Track
 
 __all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
@@ -69,7 +70,7 @@ def _num(x: Any) -> float | None:
 
 def _halves(words: np.ndarray) -> np.ndarray:
     """Raw block-5 words read as IEEE binary16 floats (no unit conversion)."""
-    return np.asarray(words, dtype="<u2").view("<f2").astype(np.float64)
+    return half_to_float(words)
 
 
 def _floats(a: np.ndarray) -> list[float | None]:

@@ -12,8 +12,8 @@ record's :class:`~motn_kaitai.decode.KeyTable` as views into them.
 Records outside the common case (u2 key counts or frame numbers, odd offsets)
 and records that break a rule are decoded one by one by ``decode_keyframed``,
 so their tables and errors are exactly its. Work is bounded by the records'
-headers; :func:`motn_kaitai.decode.decode_many` splits batches whose headers
-promise more than a multiple of the file size (overlapping records).
+headers; :func:`decode_many` splits batches whose headers promise more than a
+multiple of the file size (overlapping records).
 """
 from __future__ import annotations
 
@@ -23,7 +23,11 @@ import numpy as np
 
 from . import decode
 from .errors import MotnError
+from .layout import RECORD_HEADER
 
+#: decode_many splits its batch when the records' headers promise more work (elements)
+#: than max(8 x file size, this).
+BATCH_MIN_WORK = 1 << 22
 #: Bit masks of the six channel bits of a block-1 word, in track order
 #: (pos x 0x100, pos y 0x80, pos z 0x40, rot x 0x20, rot y 0x10, rot z 0x08).
 _CHANNEL_MASKS = np.array([0x100, 0x80, 0x40, 0x20, 0x10, 0x08], dtype=np.int64)
@@ -155,8 +159,59 @@ class FileKeys:
                                 self.file_words[w0:w1], int(self.ends[r]), int(self.starts[r]))
         if with_values:
             s_in, s_out = self.slopes()
-            table._values = (self.values()[k0:k1], s_in[k0:k1], s_out[k0:k1])
+            table.cached_values = (self.values()[k0:k1], s_in[k0:k1], s_out[k0:k1])
         return table
+
+
+def decode_many(data: bytes, offsets: list[int], *,
+                with_values: bool = False) -> list[decode.KeyTable | MotnError]:
+    """``decode_keyframed`` for many records at once: one pass of whole-file numpy
+    (:func:`decode_file`); the tables are views into its arrays.
+
+    With ``with_values``, every key's value and slopes (API units) are computed
+    in the same pass and kept on the tables for ``values()`` / ``slopes()``.
+
+    Returns, per offset, its KeyTable or the MotnError that
+    ``decode_keyframed`` raises for it. Records outside the common case
+    (u2 key counts or frame numbers) and records that break a rule are handed
+    to ``decode_keyframed`` one by one, so errors are the same.
+    """
+    out: list[decode.KeyTable | MotnError] = []
+    for chunk in batches(data, offsets):
+        keys = decode_file(data, chunk)
+        out += [keys.table(i, with_values) for i in range(len(chunk))]
+    return out
+
+
+def batches(data: bytes, offsets: list[int]) -> list[list[int]]:
+    """``offsets`` cut into consecutive batches whose headers promise at most
+    max(8 x file size, BATCH_MIN_WORK) elements of work each.
+
+    Work per record is bounded by its header (block offsets; block 4 gives at most 4 keys
+    and 12 words per byte). Records of a damaged file may overlap, so bound the batch too.
+    """
+    n = len(data)
+    O = np.asarray(offsets, dtype=np.int64).reshape(-1)
+    if len(O) <= 1:
+        return [list(offsets)] if len(O) else []
+    ok = (O >= 0) & (O + RECORD_HEADER["keyframed"] <= n)
+    u8 = np.frombuffer(data, np.uint8)
+    hb = u8[np.where(ok, O, 0)[:, None] + np.arange(8, 12)].astype(np.int64)  # ofs_block4, 5
+    b4, b5 = hb[:, 0] | (hb[:, 1] << 8), hb[:, 2] | (hb[:, 3] << 8)
+    work = np.where(ok & (b5 >= b4), b5 + 24 * (b5 - b4), 0)
+    budget = max(8 * n, BATCH_MIN_WORK)
+    if int(work.sum()) <= budget:
+        return [O.tolist()]
+    out: list[list[int]] = []
+    chunk: list[int] = []
+    acc = 0
+    for o, w in zip(O.tolist(), work.tolist()):
+        if chunk and acc + w > budget:
+            out.append(chunk)
+            chunk, acc = [], 0
+        chunk.append(o)
+        acc += w
+    return out + [chunk]
 
 
 def decode_file(data: bytes, offsets) -> FileKeys:

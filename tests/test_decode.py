@@ -84,7 +84,7 @@ def test_real_records_tile_the_data_section(real, real_bytes):
     starts = [ofs_data + r.data_ofs for r in real.records] + [len(real_bytes) - 32]
     for rec, nxt in zip(real.records, starts[1:]):
         if rec.kind == "keyframed":
-            assert rec._span == (ofs_data + rec.data_ofs, nxt)
+            assert rec.span == (ofs_data + rec.data_ofs, nxt)
     assert all(r.raw is None for r in real.records if r.kind == "keyframed")
 
 
@@ -296,7 +296,7 @@ def test_decode_many_equals_decode_keyframed(real_bytes):
     f = motn_kaitai.load(real_bytes)
     ofs_data = struct.unpack_from("<I", real_bytes, 8)[0]
     offsets = [ofs_data + r.data_ofs for r in f.records if r.kind == "keyframed"]
-    many = decode.decode_many(real_bytes, offsets, with_values=True)
+    many = filekeys.decode_many(real_bytes, offsets, with_values=True)
     for o, a in zip(offsets, many):
         b = decode.decode_keyframed(real_bytes, o)
         for name in ("bone", "slot", "key_offsets", "frames", "flags", "word_offsets", "words"):
@@ -314,7 +314,7 @@ def test_decode_many_reports_the_same_errors(what, mutate):
     data = motn_file([("A", 0), ("BAD", 1), ("C", 2)], [good, bytes(rec), good])
     root = spec.parse(data)
     offsets = [e.ofs_record for e in root.entries]
-    a, bad, c = decode.decode_many(data, offsets)
+    a, bad, c = filekeys.decode_many(data, offsets)
     assert isinstance(a, decode.KeyTable) and isinstance(c, decode.KeyTable)
     assert isinstance(bad, MotnError)
     with pytest.raises(MotnError) as info:
@@ -328,7 +328,7 @@ def test_decode_all_then_sample_and_tracks(real_bytes):
     batch = motn_kaitai.load(real_bytes)
     loader.decode_all(batch)
     assert all(r.is_decoded for r in batch.records if r.kind == "keyframed")
-    assert not any(r._tracks is not None for r in batch.records)
+    assert not any(r.has_tracks for r in batch.records)
     for name in ("A_WALK_L_02", "AKI_DASU_MEMO_F"):
         assert np.array_equal(batch[name].sample(), lazy[name].sample())
         assert [t.words.tolist() for t in batch[name].tracks] == \
@@ -372,7 +372,7 @@ def test_wide_key_counts_match_the_generated_parser(frame_count):
         assert t.words.tolist() == [w for key in k.keys for w in key.words]
     assert seq.tracks[0].frames.tolist() == [0] + inner + [frame_count - 1]
     # decode_many takes such records on the one-by-one path, with the same result.
-    table, _ = decode.decode_many(data, [e.ofs_record for e in root.entries])
+    table, _ = filekeys.decode_many(data, [e.ofs_record for e in root.entries])
     assert np.array_equal(table.words, seq.record.key_table.words)
     assert np.array_equal(table.frames, seq.record.key_table.frames)
     assert len(f["NEXT"].tracks) == 6
@@ -390,9 +390,9 @@ def test_decode_many_bounds_its_batch_on_overlapping_records(monkeypatch):
         calls.append(len(offsets))
         return real_decode_file(data, offsets)
 
-    monkeypatch.setattr(decode, "BATCH_MIN_WORK", 1)
+    monkeypatch.setattr(filekeys, "BATCH_MIN_WORK", 1)
     monkeypatch.setattr(filekeys, "decode_file", counting)
-    many = decode.decode_many(data, [ofs] * 200)
+    many = filekeys.decode_many(data, [ofs] * 200)
     assert len(many) == 200 and all(isinstance(t, decode.KeyTable) for t in many)
     assert all(np.array_equal(t.words, many[0].words) for t in many)
     assert len(calls) > 2 and max(calls) < 200 and sum(calls) == 200  # smaller batches
