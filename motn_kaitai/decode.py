@@ -63,6 +63,10 @@ class KeyTable:
     #: with_values=True)`` computed them in its pass; else None (computed on demand).
     cached_values: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None,
                                                                              repr=False)
+    #: (batch, k0, k1) when these keys are rows k0:k1 of a whole-file decode
+    #: (:class:`motn_kaitai.filekeys.FileKeys`), whose values and slopes are computed
+    #: for all its keys at once; else None.
+    batch: tuple | None = field(default=None, repr=False)
 
     @property
     def n_tracks(self) -> int:
@@ -79,20 +83,32 @@ class KeyTable:
 
     def values(self) -> np.ndarray:
         """Per key, the value in API units (metres, radians); code-0 keys give 0.
-        (As computed by ``filekeys.decode_many(..., with_values=True)`` if it made this table.)"""
-        cached = self.cached_values
-        if cached is not None:
-            return cached[0]
-        return to_api_units(half_to_float(self.value_words()), self.is_rotation_key)
+        Computed once (or by ``filekeys.decode_many(..., with_values=True)`` in its pass);
+        read-only, as the tracks' ``values`` are slices of it."""
+        if self.cached_values is None:
+            self._compute_values()
+        return self.cached_values[0]
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray]:
-        """Per key, (slope_in, slope_out) per second in API units; 0 for codes 0 and 1."""
-        cached = self.cached_values
-        if cached is not None:
-            return cached[1], cached[2]
-        s_in, s_out = key_slope_words(self.flags, self.word_offsets, self.words)
+        """Per key, (slope_in, slope_out) per second in API units; 0 for codes 0 and 1.
+        Computed once, read-only (see :meth:`values`)."""
+        if self.cached_values is None:
+            self._compute_values()
+        return self.cached_values[1], self.cached_values[2]
+
+    def _compute_values(self) -> None:
+        if self.batch is not None:
+            keys, k0, k1 = self.batch
+            s_in, s_out = keys.slopes()
+            self.cached_values = (keys.values()[k0:k1], s_in[k0:k1], s_out[k0:k1])
+            return
         rot = self.is_rotation_key
-        return (to_api_units(half_to_float(s_in), rot), to_api_units(half_to_float(s_out), rot))
+        s_in, s_out = key_slope_words(self.flags, self.word_offsets, self.words)
+        arrays = tuple(to_api_units(half_to_float(w), rot)
+                       for w in (self.value_words(), s_in, s_out))
+        for a in arrays:
+            a.flags.writeable = False
+        self.cached_values = arrays  # type: ignore[assignment]
 
 
 def key_value_words(flags: np.ndarray, word_offsets: np.ndarray, words: np.ndarray) -> np.ndarray:

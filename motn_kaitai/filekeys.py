@@ -72,6 +72,11 @@ def _ranges(starts: np.ndarray, counts: np.ndarray, total: int) -> np.ndarray:
     return np.cumsum(idx, out=idx)
 
 
+def _read_only(a: np.ndarray) -> np.ndarray:
+    a.flags.writeable = False
+    return a
+
+
 def _bounds(counts: np.ndarray) -> np.ndarray:
     """``len(counts) + 1`` cumulative offsets starting at 0."""
     out = np.zeros(len(counts) + 1, dtype=np.int64)
@@ -92,9 +97,9 @@ class FileKeys:
         frames:       per key, its frame number (int64).
         flags:        per key, its 2-bit code = its number of words (uint8).
         word_at:      per key, where its words start in ``file_words`` (int64).
-        file_words:   the file as little-endian u16 words, plus one 0 word at the
-                      end (``zero_word``) that keys without a word point to; block-5
-                      words are read in place, never copied.
+        file_words:   the file as little-endian u16 words (one copy of it), plus one
+                      0 word at the end (``zero_word``) that keys without a word point
+                      to; block-5 words are sliced from it, never gathered.
         slow:         record index -> KeyTable or MotnError for records
                       decoded one by one (their rows in the arrays are empty).
     """
@@ -127,22 +132,25 @@ class FileKeys:
         return _unit_table().take(self.file_words.take(at) + self._rotation_offset)
 
     def values(self) -> np.ndarray:
-        """Per key, its value in API units (0 for code-0 keys), computed once for the batch."""
+        """Per key, its value in API units (0 for code-0 keys), computed once for the batch
+        (read-only: tables and tracks hand out slices of it)."""
         if self._values is None:
             last = self.word_at + self.flags - 1
-            self._values = self._units(np.where(self.flags > 0, last, self.zero_word))
+            self._values = _read_only(self._units(np.where(self.flags > 0, last, self.zero_word)))
         return self._values
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray]:
         """Per key, (slope_in, slope_out) in API units (0 for codes 0 and 1), computed once."""
         if self._slopes is None:
             first = np.where(self.flags >= 2, self.word_at, self.zero_word)
-            self._slopes = (self._units(first), self._units(first + (self.flags == 3)))
+            self._slopes = (_read_only(self._units(first)),
+                            _read_only(self._units(first + (self.flags == 3))))
         return self._slopes
 
     def table(self, r: int, with_values: bool = False) -> decode.KeyTable | MotnError:
         """Record ``r``'s KeyTable (views into the batch arrays), or its MotnError; with
-        ``with_values``, the table keeps its slices of :meth:`values` and :meth:`slopes`."""
+        ``with_values``, the batch's values and slopes are computed now (else when first
+        asked for); the table's are slices of them."""
         slow = self.slow.get(r)
         if slow is not None:
             return slow
@@ -157,9 +165,9 @@ class FileKeys:
         table = decode.KeyTable(int(self.frame_counts[r]), self.bone[t0:t1], self.slot[t0:t1],
                                 ko - k0, self.frames[k0:k1], self.flags[k0:k1], word_offsets,
                                 self.file_words[w0:w1], int(self.ends[r]), int(self.starts[r]))
+        table.batch = (self, k0, k1)
         if with_values:
-            s_in, s_out = self.slopes()
-            table.cached_values = (self.values()[k0:k1], s_in[k0:k1], s_out[k0:k1])
+            table.values()
         return table
 
 
@@ -222,7 +230,8 @@ def decode_file(data: bytes, offsets) -> FileKeys:
     """
     O = np.asarray(offsets, dtype=np.int64).reshape(-1)
     # The file as u16 words (records are 2-aligned) and a 0 word after it.
-    file_words = np.frombuffer(bytes(data[:len(data) // 2 * 2]) + b"\0\0", "<u2")
+    # (A writable copy: tracks hand out slices of it, as they would of any decoded array.)
+    file_words = np.frombuffer(bytearray(data[:len(data) // 2 * 2]) + b"\0\0", "<u2")
     todo = np.arange(len(O))
     slow_idx: list[int] = []
     # Each try either decodes every remaining record or drops the ones that failed one

@@ -209,6 +209,7 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
     records: list[Record] = []
     pos = ofs_data
     end = ofs_data
+    keys = FileKeySet(data) if parser == "numpy" else None  # decodes them together
 
     frame_words, rig_words, extents = record_extents(data, inside) if inside else ([], [], [])
     if any(e is not None and e > nxt for e, nxt in zip(extents, inside[1:])):
@@ -246,7 +247,7 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
             # The common case, inline: a keyframed record right where the last one ended.
             rec = Record("keyframed", frame_info & FRAME_COUNT_MASK, rig_info=rig_info,
                          wide_key_counts=bool(frame_info & WIDE_COUNTS_BIT),
-                         data_ofs=start - ofs_data, source=FileSpan(data, start, e, parser))
+                         data_ofs=start - ofs_data, source=FileSpan(data, start, e, parser, keys))
             records.append(rec)
             by_ofs[start] = rec
             pos = end = e
@@ -256,7 +257,7 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
             o_kind = record_kind(o_rig)
             o_end = record_extent(data, pos) if pos + 4 <= start else None
             if o_end is not None and pos < o_end <= start:
-                records.append(_make_record(data, pos, o_end, o_kind, ofs_data, parser))
+                records.append(_make_record(data, pos, o_end, o_kind, ofs_data, parser, keys=keys))
             else:
                 o_end = start
                 records.append(_damaged(data, pos, o_end, ofs_data, MotnError(
@@ -268,7 +269,7 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         if e is not None and e > limit:
             # Blocks run into the next record: damaged, reported when touched (the decode
             # error first if there is one), and written back as the bytes up to the next record.
-            rec = (_make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info)
+            rec = (_make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info, keys=keys)
                    if kind == "keyframed"
                    else _damaged(data, start, limit, ofs_data, MotnError(
                        "the record runs past the next record", offset=start, field="record")))
@@ -279,10 +280,10 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
             if kind == "keyframed":
                 rec = _damaged(data, start, limit, ofs_data, _header_error(data, start))
             else:
-                rec = _make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info)
+                rec = _make_record(data, start, limit, kind, ofs_data, parser, frame_info, rig_info, keys=keys)
             e = limit
         else:
-            rec = _make_record(data, start, e, kind, ofs_data, parser, frame_info, rig_info)
+            rec = _make_record(data, start, e, kind, ofs_data, parser, frame_info, rig_info, keys=keys)
         records.append(rec)
         by_ofs[start] = rec
         pos = end = e
@@ -316,7 +317,8 @@ def _damaged(data: bytes, start: int, end: int, ofs_data: int, error: MotnError)
 
 
 def _make_record(data: bytes, start: int, end: int, kind: str, ofs_data: int, parser: str,
-                 frame_info: int | None = None, rig_info: int | None = None) -> Record:
+                 frame_info: int | None = None, rig_info: int | None = None, *,
+                 keys: FileKeySet | None = None) -> Record:
     if frame_info is None or rig_info is None:
         frame_info, rig_info = struct.unpack_from("<2H", data, start)
     if kind != "keyframed":
@@ -324,31 +326,87 @@ def _make_record(data: bytes, start: int, end: int, kind: str, ofs_data: int, pa
                       raw=data[start:end], data_ofs=start - ofs_data)
     return Record(kind, frame_info & FRAME_COUNT_MASK, rig_info=rig_info,
                   wide_key_counts=bool(frame_info & WIDE_COUNTS_BIT), data_ofs=start - ofs_data,
-                  source=FileSpan(data, start, end, parser))
+                  source=FileSpan(data, start, end, parser, keys))
+
+
+class FileKeySet:
+    """The keyframed records of one loaded file, decoded together.
+
+    The first few records asked for are decoded one by one (a user who looks at
+    one sequence pays for one record); the next request decodes every record of
+    the file not yet decoded in one vectorized pass (:mod:`motn_kaitai.filekeys`),
+    and later requests only take their table from it (made when asked for).
+    """
+
+    #: Records decoded one by one before the rest are decoded together.
+    ONE_BY_ONE = 4
+
+    __slots__ = ("data", "spans", "singles", "found")
+
+    def __init__(self, data: bytes) -> None:
+        self.data = data
+        self.spans: list[FileSpan] = []
+        self.singles = 0
+        self.found: dict[int, tuple[filekeys.FileKeys, int]] | None = None
+
+    def decode_rest(self) -> None:
+        """Decode every record of the file in one pass (the work bounded per batch)."""
+        if self.found is not None:
+            return
+        found: dict[int, tuple[filekeys.FileKeys, int]] = {}
+        starts = sorted({span.start for span in self.spans})
+        for chunk in filekeys.batches(self.data, starts):
+            keys = filekeys.decode_file(self.data, chunk)
+            found.update(zip(chunk, zip([keys] * len(chunk), range(len(chunk)))))
+        self.found = found
+
+    def table(self, start: int) -> decode.KeyTable:
+        if self.found is None:
+            if self.singles < self.ONE_BY_ONE:
+                self.singles += 1
+                return decode.decode_keyframed(self.data, start)
+            self.decode_rest()
+        assert self.found is not None
+        keys, i = self.found[start]
+        result = keys.table(i)
+        if isinstance(result, MotnError):
+            raise result
+        return result
 
 
 class FileSpan:
     """The :class:`~motn_kaitai.model.KeySource` of a loaded keyframed record: its span of
-    the file's bytes, decoded on first use by the numpy fast path or the generated parser.
+    the file's bytes, decoded on first use by the numpy fast path (with the file's other
+    records, see :class:`FileKeySet`) or the generated parser.
 
     ``end`` is where the next record starts: a record whose blocks run past it is damaged.
     """
 
-    __slots__ = ("data", "start", "end", "parser")
+    __slots__ = ("data", "start", "end", "parser", "keys")
 
-    def __init__(self, data: bytes, start: int, end: int, parser: str) -> None:
+    def __init__(self, data: bytes, start: int, end: int, parser: str,
+                 keys: FileKeySet | None = None) -> None:
         self.data, self.start, self.end, self.parser = data, start, end, parser
+        self.keys = keys
+        if keys is not None:
+            keys.spans.append(self)
 
     @property
     def span(self) -> tuple[int, int]:
         return self.start, self.end
+
+    @property
+    def decoded(self) -> bool:
+        """Whether the keys are decoded already (by the file's one-pass decode)."""
+        return self.keys is not None and self.keys.found is not None
 
     def raw(self) -> bytes:
         return self.data[self.start:self.end]
 
     def key_table(self) -> decode.KeyTable:
         if self.parser == "numpy":
-            table = decode.decode_keyframed(self.data, self.start)
+            table = (self.keys.table(self.start) if self.keys is not None
+                     else decode.decode_keyframed(self.data, self.start))
             _check_end(table.end, self.start, self.end)
             return table
         root = spec.parse(self.data)
@@ -372,28 +430,19 @@ def _check_end(table_end: int, start: int, end: int) -> None:
 
 def decode_all(motn_file: MotnFile, *, with_values: bool = False,
                records: list[Record] | None = None) -> None:
-    """Decode every not yet decoded keyframed record of a loaded file (or just ``records``
-    of it) in one vectorized pass (:func:`motn_kaitai.filekeys.decode_many`). Track objects
-    are still made on first access; damaged records get their error, raised when touched."""
-    chosen = motn_file.records if records is None else list({id(r): r for r in records}.values())
-    by_data: dict[int, list[tuple[Record, FileSpan]]] = {}
-    for r in chosen:
-        src = r.source
-        if r.kind == "keyframed" and not r.is_decoded and r.error is None \
-                and isinstance(src, FileSpan) and src.parser == "numpy":
-            by_data.setdefault(id(src.data), []).append((r, src))
-    for group in by_data.values():
-        data = group[0][1].data
-        results = filekeys.decode_many(data, [src.start for _, src in group], with_values=with_values)
-        for (r, src), res in zip(group, results):
-            if isinstance(res, decode.KeyTable):
-                try:
-                    _check_end(res.end, src.start, src.end)
-                    r.provide_key_table(res)
-                    continue
-                except MotnError as exc:
-                    res = exc
-            r.mark_damaged(res)
+    """Decode the keyframed records of a loaded file in one vectorized pass
+    (:mod:`motn_kaitai.filekeys`); each record's table and Track objects are made when
+    first asked for, and a damaged record raises its error when touched. With
+    ``with_values``, every key's value and slopes are computed in the same pass.
+    ``records`` is accepted for symmetry; the pass always covers the whole file."""
+    chosen = motn_file.records if records is None else records
+    sets = {id(r.source.keys): r.source.keys for r in chosen
+            if isinstance(r.source, FileSpan) and r.source.keys is not None}
+    for keys in sets.values():
+        keys.decode_rest()
+        if with_values:
+            for batch in {id(k): k for k, _ in keys.found.values()}.values():
+                batch.values(), batch.slopes()
 
 
 def tracks_from_kaitai(rec, rig: int) -> list[Track]:

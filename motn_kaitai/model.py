@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass, field
-from typing import Iterator, Protocol
+from typing import Callable, Iterator, Protocol
 
 import numpy as np
 
@@ -24,7 +24,7 @@ from .errors import MotnError
 from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, RIG_ID_MASK,
                      ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
 
-__all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
+__all__ = ["Track", "TrackView", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
            "BUILD_STAMP", "KINDS", "CHANNELS", "AXES", "CHANNEL_BITS", "ROTATION_UNITS",
            "rotation_scale"]
 
@@ -34,7 +34,6 @@ __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_
 BUILD_STAMP = b"Thu Jan  1 00:00:00 1970\n".ljust(TRAILER_LEN, b"\0")
 
 
-@dataclass(eq=False)
 class Track:
     """One animated channel of one bone: its keys as stored in the file.
 
@@ -50,16 +49,20 @@ class Track:
                       order; key j owns ``words[word_offsets[j]:word_offsets[j+1]]``.
         word_offsets: int array of ``len(frames) + 1`` offsets into ``words``.
         rig:          the record's rig id (bone names depend on it).
+
+    The tracks of a loaded record are :class:`TrackView` objects: light views on
+    the record's key table whose arrays are read-only slices of it, made when read.
+    Assigning an attribute of a view turns it into a plain track with its own arrays.
     """
 
-    bone_id: int
-    channel: str
-    axis: str
-    frames: np.ndarray
-    flags: np.ndarray
-    words: np.ndarray
-    word_offsets: np.ndarray
-    rig: int = 0
+    __slots__ = ("bone_id", "channel", "axis", "frames", "flags", "words", "word_offsets", "rig",
+                 "_rows", "_i")
+
+    def __init__(self, bone_id: int, channel: str, axis: str, frames: np.ndarray,
+                 flags: np.ndarray, words: np.ndarray, word_offsets: np.ndarray,
+                 rig: int = 0) -> None:
+        self.bone_id, self.channel, self.axis, self.rig = bone_id, channel, axis, rig
+        self.frames, self.flags, self.words, self.word_offsets = frames, flags, words, word_offsets
 
     @property
     def num_keys(self) -> int:
@@ -145,26 +148,156 @@ class Track:
                    flags=code_arr, words=words, word_offsets=offsets, rig=rig)
 
 
+class _Rows:
+    """What the views on one key table share: the table, its arrays, and its per-track
+    offsets and ids as plain lists (a list item is much cheaper to read than a numpy
+    element); values and slopes once first read."""
+
+    __slots__ = ("table", "keys", "words", "bones", "slots", "rig", "frames", "flags",
+                 "all_words", "values", "slope_in", "slope_out")
+
+    def __init__(self, table: KeyTable, rig: int) -> None:
+        self.table, self.rig = table, rig
+        self.keys = table.key_offsets.tolist()
+        self.words = table.word_offsets[table.key_offsets].tolist()
+        self.bones, self.slots = table.bone.tolist(), table.slot.tolist()
+        self.frames, self.flags, self.all_words = table.frames, table.flags, table.words
+        self.values: np.ndarray | None = None
+        self.slope_in: np.ndarray | None = None
+        self.slope_out: np.ndarray | None = None
+
+    def read_values(self) -> np.ndarray:
+        self.values = self.table.values()
+        return self.values
+
+    def read_slopes(self) -> tuple[np.ndarray, np.ndarray]:
+        self.slope_in, self.slope_out = self.table.slopes()
+        return self.slope_in, self.slope_out
+
+
+def _view_attribute(name: str, doc: str, read: Callable[["TrackView"], object]) -> property:
+    """A TrackView attribute: read from the table; assigning it makes the track plain."""
+    slot = getattr(Track, name)
+
+    def set_(self: "TrackView", value: object) -> None:
+        self._own()
+        slot.__set__(self, value)
+
+    return property(read, set_, doc=doc)
+
+
+def _frames(self: "TrackView") -> np.ndarray:
+    r, i = self._rows, self._i
+    return r.frames[r.keys[i]:r.keys[i + 1]]
+
+
+def _flags(self: "TrackView") -> np.ndarray:
+    r, i = self._rows, self._i
+    return r.flags[r.keys[i]:r.keys[i + 1]]
+
+
+def _words(self: "TrackView") -> np.ndarray:
+    r, i = self._rows, self._i
+    return r.all_words[r.words[i]:r.words[i + 1]]
+
+
+class TrackView(Track):
+    """A :class:`Track` that is a view on track ``i`` of a record's key table: nothing is
+    copied or computed until an attribute is read, and then only a slice is made (values
+    and slopes are sliced from the table's, computed once for the whole table, or the
+    whole file after ``decode_all``). The arrays are read-only where they are the file's
+    or shared; assign a new array to edit (the track then holds its own arrays)."""
+
+    __slots__ = ()
+
+    bone_id = _view_attribute("bone_id", "bone (node) id, 0-127",
+                              lambda self: self._rows.bones[self._i])
+    channel = _view_attribute("channel", '"pos" or "rot"',
+                              lambda self: SLOTS[self._rows.slots[self._i]][0])
+    axis = _view_attribute("axis", '"x", "y" or "z"',
+                           lambda self: SLOTS[self._rows.slots[self._i]][1])
+    rig = _view_attribute("rig", "the record's rig id", lambda self: self._rows.rig)
+    frames = _view_attribute("frames", "per key, its frame number", _frames)
+    flags = _view_attribute("flags", "per key, its 2-bit code", _flags)
+    words = _view_attribute("words", "the raw block-5 words of all keys", _words)
+    word_offsets = _view_attribute("word_offsets", "len(frames) + 1 offsets into words",
+                                   lambda self: self._local_word_offsets())
+
+    def _local_word_offsets(self) -> np.ndarray:
+        rows, i = self._rows, self._i
+        offsets = rows.table.word_offsets[rows.keys[i]:rows.keys[i + 1] + 1] - rows.words[i]
+        offsets.flags.writeable = False
+        return offsets
+
+    @property
+    def num_keys(self) -> int:
+        """Number of keys, the implicit first and last included."""
+        return self._rows.keys[self._i + 1] - self._rows.keys[self._i]
+
+    @property
+    def values(self) -> np.ndarray:
+        """Per key, the value (the key's last word) in metres or radians.
+        Code-0 keys store none and give 0 (see docs/SEMANTICS.md)."""
+        r, i = self._rows, self._i
+        v = r.values if r.values is not None else r.read_values()
+        return v[r.keys[i]:r.keys[i + 1]]
+
+    @property
+    def slope_in(self) -> np.ndarray:
+        """Per key, the incoming slope per second (metres/s or radians/s); 0 for codes 0 and 1."""
+        r, i = self._rows, self._i
+        s = r.slope_in if r.slope_in is not None else r.read_slopes()[0]
+        return s[r.keys[i]:r.keys[i + 1]]
+
+    @property
+    def slope_out(self) -> np.ndarray:
+        """Per key, the outgoing slope per second (metres/s or radians/s); 0 for codes 0 and 1."""
+        r, i = self._rows, self._i
+        s = r.slope_out if r.slope_out is not None else r.read_slopes()[1]
+        return s[r.keys[i]:r.keys[i + 1]]
+
+    def values_in(self, unit: str = "rad") -> np.ndarray:
+        """Per-key values with rotations in ``unit`` (see :meth:`Track.values_in`)."""
+        return self.values if unit == "rad" else super().values_in(unit)
+
+    def slopes_in(self, unit: str = "rad") -> tuple[np.ndarray, np.ndarray]:
+        """Per-key (slope_in, slope_out) per second (see :meth:`Track.slopes_in`)."""
+        return (self.slope_in, self.slope_out) if unit == "rad" else super().slopes_in(unit)
+
+    def _own(self) -> None:
+        """Become a plain Track holding (copies of) the arrays it viewed."""
+        fields = {name: getattr(self, name) for name in ("bone_id", "channel", "axis", "rig")}
+        for name in ("frames", "flags", "words", "word_offsets"):
+            fields[name] = np.array(getattr(self, name))
+        self.__class__ = Track
+        for name, value in fields.items():
+            setattr(self, name, value)
+
+
 def tracks_from_table(table: KeyTable, rig: int) -> list[Track]:
     """Track objects over a record's :class:`~motn_kaitai.decode.KeyTable`: track i is a
-    view on rows ``key_offsets[i]:key_offsets[i+1]`` of the table's key arrays (no copies)."""
-    ko = table.key_offsets
-    n_keys = np.diff(ko)
-    # Per-track word offsets starting at 0: n_keys + 1 entries per track, back to back.
-    firsts = ko[:-1]
-    idx = np.arange(int(ko[-1]) + len(n_keys)) - np.repeat(firsts + np.arange(len(n_keys)), n_keys + 1) \
-        + np.repeat(firsts, n_keys + 1)
-    local = table.word_offsets[idx] - np.repeat(table.word_offsets[firsts], n_keys + 1)
-    wo = table.word_offsets.tolist()
-    kol = ko.tolist()
-    frames, flags, words = table.frames, table.flags, table.words
-    out = []
-    for i, (bone, slot) in enumerate(zip(table.bone.tolist(), table.slot.tolist())):
-        a, b = kol[i], kol[i + 1]
-        channel, axis = SLOTS[slot]
-        out.append(Track(bone, channel, axis, frames[a:b], flags[a:b], words[wo[a]:wo[b]],
-                         local[a + i:b + i + 1], rig))
+    :class:`TrackView` of rows ``key_offsets[i]:key_offsets[i+1]`` of the table's key
+    arrays, made without copying or slicing anything."""
+    rows = _Rows(table, rig)
+    out = [TrackView.__new__(TrackView) for _ in rows.bones]
+    for i, view in enumerate(out):
+        view._rows, view._i = rows, i
     return out
+
+
+def _same_tracks(a: list[Track], b: list[Track]) -> bool:
+    """Whether two track lists hold the same keys, field by field."""
+    if not isinstance(a, list) or len(a) != len(b):
+        return False
+    for x, y in zip(a, b):
+        if not isinstance(x, Track) or (x.bone_id, x.channel, x.axis, x.rig) != \
+                (y.bone_id, y.channel, y.axis, y.rig):
+            return False
+        for name in ("frames", "flags", "words", "word_offsets"):
+            u, v = np.asarray(getattr(x, name)), np.asarray(getattr(y, name))
+            if u.shape != v.shape or not np.array_equal(u, v):
+                return False
+    return True
 
 
 class KeySource(Protocol):
@@ -182,33 +315,23 @@ class KeySource(Protocol):
         """The bytes of the span (a damaged record is written back from them)."""
 
 
-#: What a record's key table was gathered from: per track (track, frames, flags, words).
-_Snapshot = list[tuple[Track, np.ndarray, np.ndarray, np.ndarray]]
+#: What a record's key table was gathered from: per track (track, frames, flags, words),
+#: or, for tracks made as views on the table, the tuple of those tracks.
+_Snapshot = list[tuple[Track, np.ndarray, np.ndarray, np.ndarray]] | tuple[Track, ...]
 
 
 def _snapshot(tracks: list[Track]) -> _Snapshot:
     return [(t, t.frames, t.flags, t.words) for t in tracks]
 
 
-def _unchanged(tracks: list[Track], snapshot: _Snapshot) -> bool:
+def _unchanged(tracks: list[Track], snapshot: _Snapshot, table: KeyTable) -> bool:
+    if isinstance(snapshot, tuple):  # views: unchanged while they are still views of the table
+        return len(snapshot) == len(tracks) and all(
+            t is s and type(t) is TrackView and t._rows.table is table
+            for t, s in zip(tracks, snapshot))
     return len(snapshot) == len(tracks) and all(
         t is s[0] and t.frames is s[1] and t.flags is s[2] and t.words is s[3]
         for t, s in zip(tracks, snapshot))
-
-
-def _same_tracks(a: list[Track], b: list[Track]) -> bool:
-    """Whether two track lists hold the same keys, field by field."""
-    if not isinstance(a, list) or len(a) != len(b):
-        return False
-    for x, y in zip(a, b):
-        if not isinstance(x, Track) or (x.bone_id, x.channel, x.axis, x.rig) != \
-                (y.bone_id, y.channel, y.axis, y.rig):
-            return False
-        for name in ("frames", "flags", "words", "word_offsets"):
-            u, v = np.asarray(getattr(x, name)), np.asarray(getattr(y, name))
-            if u.shape != v.shape or not np.array_equal(u, v):
-                return False
-    return True
 
 
 class Record:
@@ -309,8 +432,10 @@ class Record:
 
     @property
     def is_decoded(self) -> bool:
-        """Whether the tracks have been decoded (or were given), or the key table read."""
-        return self._tracks is not None or self._table is not None
+        """Whether the tracks have been decoded (or were given), or the key table read
+        (or decoded with the rest of the file, see :func:`motn_kaitai.loader.decode_all`)."""
+        return self._tracks is not None or self._table is not None or \
+            bool(getattr(self.source, "decoded", False))
 
     def provide_key_table(self, table: KeyTable) -> None:
         """Give the record its decoded key table (:func:`motn_kaitai.loader.decode_all`
@@ -337,7 +462,7 @@ class Record:
             return self._table
         tracks = self.tracks  # other kinds: none
         if self._table is not None and self._table_made_of is not None \
-                and _unchanged(tracks, self._table_made_of):
+                and _unchanged(tracks, self._table_made_of, self._table):
             return self._table
         table = table_from_tracks(tracks, self.frame_count)
         span = self.span
@@ -365,7 +490,7 @@ class Record:
             else:
                 table = self.key_table
                 self._tracks = tracks_from_table(table, self.rig)
-                self._table_made_of = _snapshot(self._tracks)
+                self._table_made_of = tuple(self._tracks)
         return self._tracks
 
     @property
