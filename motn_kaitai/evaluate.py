@@ -111,7 +111,7 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str
     if not idx:
         return out
     cat = np.concatenate
-    frames = cat([tables[i].frames for i in idx]).astype(np.int64)
+    frames = cat([tables[i].frames for i in idx]).astype(np.int64, copy=False)
     n_keys_all = cat([np.diff(tables[i].key_offsets) for i in idx])
     keys_per_table = np.array([len(tables[i].frames) for i in idx])
     fc_of_key = np.repeat(np.array([fcs[i] for i in idx]), keys_per_table)
@@ -135,23 +135,27 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str
         for i, x in zip(good, rest):
             out[i] = x
         return out
-    scale = rotation_scale(unit)
-    flags = cat([tables[i].flags for i in idx])
-    words = cat([tables[i].words for i in idx])
-    word_offsets = np.zeros(n + 1, dtype=np.int64)
-    np.cumsum(flags, out=word_offsets[1:])
-    rot_track = cat([tables[i].slot >= FIRST_ROTATION_SLOT for i in idx])
-    key_scale = np.repeat(np.where(rot_track, scale, 1.0), n_keys_all)
-    values = half_to_float(key_value_words(flags, word_offsets, words)) * key_scale
+    one = cat if len(idx) > 1 else (lambda arrays: arrays[0])
+    if unit == "rad":  # the tables' own values and slopes (computed once, same arithmetic)
+        values = one([tables[i].values() for i in idx])
+        s_in, s_out = (one([tables[i].slopes()[side] for i in idx]) for side in (0, 1))
+    else:
+        flags = cat([tables[i].flags for i in idx])
+        words = cat([tables[i].words for i in idx])
+        word_offsets = np.zeros(n + 1, dtype=np.int64)
+        np.cumsum(flags, out=word_offsets[1:])
+        rot_track = cat([tables[i].slot >= FIRST_ROTATION_SLOT for i in idx])
+        key_scale = np.repeat(np.where(rot_track, rotation_scale(unit), 1.0), n_keys_all)
+        values = half_to_float(key_value_words(flags, word_offsets, words)) * key_scale
+        s_in_w, s_out_w = key_slope_words(flags, word_offsets, words)
+        s_in = half_to_float(s_in_w) * key_scale
+        s_out = half_to_float(s_out_w) * key_scale
     seg = ~is_last & (d > 0)
     v1 = values[nxt]
     dv = np.where(seg, v1 - values, 0.0)
     if method == "linear":
         c1, c2, c3 = dv, np.zeros(n), np.zeros(n)
     else:
-        s_in_w, s_out_w = key_slope_words(flags, word_offsets, words)
-        s_in = half_to_float(s_in_w) * key_scale
-        s_out = half_to_float(s_out_w) * key_scale
         m0 = np.where(seg, s_out * d / FPS, 0.0)
         m1 = np.where(seg, s_in[nxt] * d / FPS, 0.0)
         c1 = m0
