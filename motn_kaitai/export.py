@@ -13,6 +13,7 @@ import gc
 import io
 import json
 import math
+import re
 from contextlib import contextmanager
 from functools import lru_cache
 from typing import Any, Iterable, Iterator
@@ -21,20 +22,26 @@ import numpy as np
 import orjson
 
 from .bones import bone_name
+from .decode import KeyTable, key_slope_words
 from .errors import MotnError
 from .evaluate import record_table
 from .layout import SLOTS, half_to_float
-from .loader import decode_all
-from .model import MotnFile, Record, Sequence, Track
+from .model import MotnFile, Record, Sequence, Track, rotation_scale
 
-__all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
-           "DUMP_FORMAT_VERSION"]
+__all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
+           "CSV_COLUMNS", "DUMP_FORMAT_VERSION"]
 
 #: Bumped only if the JSON layout changes incompatibly (it is documented as stable).
 DUMP_FORMAT_VERSION = 1
 
 CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", "axis",
-               "key", "frame", "flags", "words", "value", "slope_in", "slope_out")
+               "key", "frame", "flags", "words", "value", "slope_in", "slope_out", "unit")
+
+
+def value_unit(channel: str, unit: str = "rad") -> str:
+    """The unit of a channel's values: ``"m"`` for positions, ``unit`` for rotations
+    (slopes are that unit per second)."""
+    return unit if channel == "rot" else "m"
 
 
 def select(motn_file: MotnFile, names: Iterable[str | int] | None = None) -> list[Sequence]:
@@ -51,15 +58,32 @@ def select(motn_file: MotnFile, names: Iterable[str | int] | None = None) -> lis
 
 def lookup(motn_file: MotnFile, key: str | int) -> Sequence:
     """One sequence by name, or by table index (an int or a string of digits
-    that is not itself a name)."""
-    if isinstance(key, int) or (isinstance(key, str) and key.isdigit()
-                                and key not in motn_file.names):
-        i = int(key)
-        if not 0 <= i < len(motn_file.sequences):
-            raise KeyError(f"no sequence #{i}; the file has {len(motn_file.sequences)} "
-                           f"(0..{len(motn_file.sequences) - 1})")
+    that is not itself a name; negative indexes count from the end, as in Python)."""
+    if isinstance(key, bool) or not isinstance(key, (int, str)):
+        raise TypeError(f"a sequence is named by a name or an index, not {type(key).__name__}")
+    if isinstance(key, int) or (re.fullmatch(r"-?[0-9]+", key) and key not in motn_file.names):
+        i, n = int(key), len(motn_file.sequences)
+        if not -n <= i < n:
+            raise KeyError(f"no sequence #{i}; the file has {n}"
+                           + (f" (0..{n - 1}, or -{n}..-1 from the end)" if n else ""))
         return motn_file.sequences[i]
     return motn_file[key]
+
+
+#: The record kinds each export layout can hold. A sequence of another kind is
+#: left out of that layout, and :func:`unrepresentable` says so.
+LAYOUT_KINDS = {"json": ("keyframed", "sampled", "prop"), "csv": ("keyframed",),
+                "dashgl": ("keyframed",)}
+
+
+def unrepresentable(sequences: Iterable[Sequence], layout: str) -> list[str]:
+    """One message per sequence that ``layout`` ("json", "csv" or "dashgl") cannot
+    hold, so that a caller never drops one silently."""
+    if layout not in LAYOUT_KINDS:
+        raise ValueError(f"layout must be one of {', '.join(LAYOUT_KINDS)}, not {layout!r}")
+    kinds = LAYOUT_KINDS[layout]
+    return [f"sequence {s.name!r}: a {s.kind} record has no {layout} form; it is left out "
+            f"(the JSON dump holds it)" for s in sequences if s.kind not in kinds]
 
 
 def _num(x: Any) -> float | None:
@@ -80,7 +104,17 @@ def _floats(a: np.ndarray) -> list[float | None]:
     return [_num(x) for x in values]
 
 
-def track_dicts(record: Record) -> list[dict[str, Any]]:
+def unit_values(table: KeyTable, unit: str = "rad") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per key of a table, (value, slope_in, slope_out) with rotations in ``unit``, exactly
+    as :meth:`Track.values_in` and :meth:`Track.slopes_in` give them track by track."""
+    if unit == "rad":
+        return (table.values(), *table.slopes())
+    scale = np.where(table.is_rotation_key, rotation_scale(unit), 1.0)
+    s_in, s_out = key_slope_words(table.flags, table.word_offsets, table.words)
+    return tuple(half_to_float(w) * scale for w in (table.value_words(), s_in, s_out))
+
+
+def track_dicts(record: Record, unit: str = "rad") -> list[dict[str, Any]]:
     """The ``tracks`` list of a keyframed record's sequence objects, built from its key
     table in one pass (plain lists first: per-element numpy access is ten times slower)."""
     if record.kind != "keyframed":
@@ -89,9 +123,9 @@ def track_dicts(record: Record) -> list[dict[str, Any]]:
     frames, flags = table.frames.tolist(), table.flags.tolist()
     words, ofs = table.words.tolist(), table.word_offsets.tolist()
     key_words = [words[a:b] for a, b in zip(ofs, ofs[1:])]
-    slope_in, slope_out = table.slopes()
+    values, slope_in, slope_out = unit_values(table, unit)
     keys = [{"frame": f, "flags": c, "words": w, "value": v, "slope_in": i, "slope_out": o}
-            for f, c, w, v, i, o in zip(frames, flags, key_words, _floats(table.values()),
+            for f, c, w, v, i, o in zip(frames, flags, key_words, _floats(values),
                                         _floats(slope_in), _floats(slope_out))]
     ko = table.key_offsets.tolist()
     rig = record.rig
@@ -100,12 +134,14 @@ def track_dicts(record: Record) -> list[dict[str, Any]]:
             for bone, slot, a, b in zip(table.bone.tolist(), table.slot.tolist(), ko, ko[1:])]
 
 
-def _dashgl_track(track: Track) -> dict[str, Any]:
+
+
+def _dashgl_track(track: Track, unit: str = "rad") -> dict[str, Any]:
     # DashGL's layout: "easing" holds the stored slope halfwords as plain half
     # floats (one for code 2, in and out for code 3, none otherwise) and a
     # key without data has value 0. Values are in the library's units.
     frames = []
-    values = track.values
+    values = track.values_in(unit)
     for j in range(track.num_keys):
         stored = _halves(track.key_words(j))
         frames.append({"frame": int(track.frames[j]),
@@ -121,7 +157,8 @@ def sequence_header(seq: Sequence) -> dict[str, Any]:
             "frame_count": seq.frame_count, "data_ofs": seq.data_ofs}
 
 
-def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[str, Any]:
+def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None, unit: str = "rad"
+                  ) -> dict[str, Any]:
     """One entry of ``dump_dict(...)["sequences"]``; a damaged sequence gets
     ``"error"`` (the MotnError message) instead of ``"tracks"``. ``cache``
     (by record id) lets entries that share a record share the work."""
@@ -133,7 +170,7 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[s
         if cache is not None and key in cache:
             out["tracks"] = cache[key]
         else:
-            out["tracks"] = track_dicts(seq.record)
+            out["tracks"] = track_dicts(seq.record, unit)
             if cache is not None:
                 cache[key] = out["tracks"]
         view = seq.sampled if seq.kind == "sampled" else seq.prop if seq.kind == "prop" else None
@@ -144,32 +181,33 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[s
     return out
 
 
-def dashgl_sequence(seq: Sequence) -> list[dict[str, Any]] | dict[str, str]:
+def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | dict[str, str]:
     """One sequence in DashGL's layout: a list of ``{boneId, type, axis, frames}``,
     or ``{"error": ...}`` when it is damaged."""
     try:
-        return [_dashgl_track(t) for t in seq.tracks]
+        return [_dashgl_track(t, unit) for t in seq.tracks]
     except MotnError as exc:
         return {"error": str(exc.with_context(sequence=seq.name))}
 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
-              dashgl: bool = False, sequences: Iterable[Sequence] | None = None
-              ) -> dict[str, Any]:
+              dashgl: bool = False, sequences: Iterable[Sequence] | None = None,
+              unit: str = "rad") -> dict[str, Any]:
     """The JSON document of ``motn dump`` as a dict (see docs/DUMP-JSON.md).
 
     ``names`` picks sequences by name or index (all when None). With
     ``dashgl=True`` the result maps each sequence name to its DashGL-layout
     track list instead. ``sequences`` may pass the Sequence objects directly
-    (e.g. wrapped in a progress bar); it overrides ``names``.
+    (e.g. wrapped in a progress bar); it overrides ``names``. ``unit`` is the
+    rotation unit of values and slopes ("rad", "deg" or "rev"; positions are metres).
     """
+    rotation_scale(unit)  # a bad unit is an error before any work
     seqs = list(sequences) if sequences is not None else select(motn_file, names)
     if dashgl:
-        return {seq.name: dashgl_sequence(seq) for seq in seqs}
-    decode_all(motn_file, with_values=True, records=[s.record for s in seqs])  # one pass
+        return {seq.name: dashgl_sequence(seq, unit) for seq in seqs}
     cache: dict[int, list] = {}
     with bulk_objects():
-        return {"sequences": [sequence_dict(seq, cache) for seq in seqs]}
+        return {"sequences": [sequence_dict(seq, cache, unit) for seq in seqs]}
 
 
 def damaged(doc: dict[str, Any]) -> list[str]:
@@ -255,7 +293,7 @@ def float_texts(values: np.ndarray) -> list[str]:
     return texts
 
 
-def _csv_lines(record: Record) -> list[str]:
+def _csv_lines(record: Record, unit: str = "rad") -> list[str]:
     """The CSV lines of a keyframed record's keys, without the two sequence columns."""
     table = record_table(record)
     hex_words = _hex_words()
@@ -263,15 +301,15 @@ def _csv_lines(record: Record) -> list[str]:
     ofs = table.word_offsets.tolist()
     key_words = [" ".join(words[a:b]) for a, b in zip(ofs, ofs[1:])]
     frames, flags = table.frames.tolist(), table.flags.tolist()
-    values = float_texts(table.values())
-    slope_in, slope_out = (float_texts(s) for s in table.slopes())
+    values, slope_in, slope_out = (float_texts(v) for v in unit_values(table, unit))
     ko = table.key_offsets.tolist()
     rig = record.rig
     lines = []
     for bone, slot, a, b in zip(table.bone.tolist(), table.slot.tolist(), ko, ko[1:]):
         head = _csv_track_head(bone, slot, rig)
+        tail = f",{value_unit(SLOTS[slot][0], unit)}\n"
         lines += [f"{head}{j},{frames[k]},{flags[k]},{key_words[k]},{values[k]},{slope_in[k]},"
-                  f"{slope_out[k]}\n" for j, k in enumerate(range(a, b))]
+                  f"{slope_out[k]}{tail}" for j, k in enumerate(range(a, b))]
     return lines
 
 
@@ -288,10 +326,14 @@ def _csv_row(fields: tuple) -> str:
     return buf.getvalue()
 
 
-def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> str:
+def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None,
+           unit: str = "rad") -> str:
     """One CSV row per key (columns ``CSV_COLUMNS``); ``words`` is the key's raw
-    words as space-separated 4-digit hex. Damaged sequences are left out and
-    their messages appended to ``errors``."""
+    words as space-separated 4-digit hex; ``unit`` is the row's value unit
+    (``m``, or the rotation ``unit``; slopes are per second). Damaged sequences
+    are left out and their messages appended to ``errors``; a sequence of a kind
+    CSV cannot hold has no rows (:func:`unrepresentable` names them)."""
+    rotation_scale(unit)
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
@@ -299,12 +341,13 @@ def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None) -> st
     with bulk_objects():
         for seq in sequences:
             try:
-                if seq.error is not None:
-                    raise seq.error
+                for error in (seq.error, seq.record.error):
+                    if error is not None:
+                        raise error
                 lines = lines_of.get(id(seq.record))
                 if lines is None:
                     lines = lines_of[id(seq.record)] = (
-                        _csv_lines(seq.record) if seq.kind == "keyframed" else [])
+                        _csv_lines(seq.record, unit) if seq.kind == "keyframed" else [])
             except MotnError as exc:
                 if errors is not None:
                     errors.append(str(exc.with_context(sequence=seq.name)))
