@@ -398,7 +398,8 @@ def cmd_dump(args: argparse.Namespace) -> int:
     if layout == "csv":
         text: str | bytes = export.to_csv(bar, errors, unit=args.unit)
     else:
-        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit)
+        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit,
+                               encoded=args.indent is None)
         errors = export.damaged(doc)
         text = export.encode_json(doc, indent=args.indent)
         del doc  # (its objects are freed before the output is written)

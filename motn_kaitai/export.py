@@ -157,11 +157,12 @@ def sequence_header(seq: Sequence) -> dict[str, Any]:
             "frame_count": seq.frame_count, "data_ofs": seq.data_ofs}
 
 
-def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None, unit: str = "rad"
-                  ) -> dict[str, Any]:
+def sequence_dict(seq: Sequence, cache: dict[int, Any] | None = None, unit: str = "rad",
+                  encoded: bool = False) -> dict[str, Any]:
     """One entry of ``dump_dict(...)["sequences"]``; a damaged sequence gets
     ``"error"`` (the MotnError message) instead of ``"tracks"``. ``cache``
-    (by record id) lets entries that share a record share the work."""
+    (by record id) lets entries that share a record share the work. With
+    ``encoded``, ``"tracks"`` is the list already encoded (see :func:`dump_dict`)."""
     out = sequence_header(seq)
     try:
         if seq.error is not None:  # a damaged entry; record_table raises for a damaged record
@@ -170,7 +171,8 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None, unit: str
         if cache is not None and key in cache:
             out["tracks"] = cache[key]
         else:
-            out["tracks"] = track_dicts(seq.record, unit)
+            tracks = track_dicts(seq.record, unit)
+            out["tracks"] = orjson.Fragment(orjson.dumps(tracks)) if encoded else tracks
             if cache is not None:
                 cache[key] = out["tracks"]
         view = seq.sampled if seq.kind == "sampled" else seq.prop if seq.kind == "prop" else None
@@ -192,7 +194,7 @@ def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
               dashgl: bool = False, sequences: Iterable[Sequence] | None = None,
-              unit: str = "rad") -> dict[str, Any]:
+              unit: str = "rad", encoded: bool = False) -> dict[str, Any]:
     """The JSON document of ``motn dump`` as a dict (see docs/DUMP-JSON.md).
 
     ``names`` picks sequences by name or index (all when None). With
@@ -200,14 +202,19 @@ def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
     track list instead. ``sequences`` may pass the Sequence objects directly
     (e.g. wrapped in a progress bar); it overrides ``names``. ``unit`` is the
     rotation unit of values and slopes ("rad", "deg" or "rev"; positions are metres).
+
+    With ``encoded``, each record's ``"tracks"`` list is held already encoded
+    (an ``orjson.Fragment``, made as soon as the record is done): the document
+    then takes a fraction of the memory, and only compact :func:`encode_json`
+    can write it. ``motn dump`` uses this for compact JSON.
     """
     rotation_scale(unit)  # a bad unit is an error before any work
     seqs = list(sequences) if sequences is not None else select(motn_file, names)
     if dashgl:
         return {seq.name: dashgl_sequence(seq, unit) for seq in seqs}
-    cache: dict[int, list] = {}
+    cache: dict[int, Any] = {}
     with bulk_objects():
-        return {"sequences": [sequence_dict(seq, cache, unit) for seq in seqs]}
+        return {"sequences": [sequence_dict(seq, cache, unit, encoded) for seq in seqs]}
 
 
 def damaged(doc: dict[str, Any]) -> list[str]:

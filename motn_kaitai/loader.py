@@ -17,6 +17,7 @@ from __future__ import annotations
 import bisect
 import os
 import struct
+from functools import lru_cache
 from pathlib import Path
 from typing import BinaryIO, Union
 
@@ -245,9 +246,8 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         if pos == start and not rig_info & NOT_KEYFRAMED_BIT and e is not None \
                 and e <= (nxt or size):
             # The common case, inline: a keyframed record right where the last one ended.
-            rec = Record("keyframed", frame_info & FRAME_COUNT_MASK, rig_info=rig_info,
-                         wide_key_counts=bool(frame_info & WIDE_COUNTS_BIT),
-                         data_ofs=start - ofs_data, source=FileSpan(data, start, e, parser, keys))
+            rec = _loaded_keyframed(data, start, e, frame_info, rig_info, ofs_data,
+                                    FileSpan(data, start, e, parser, keys))
             records.append(rec)
             by_ofs[start] = rec
             pos = end = e
@@ -288,6 +288,27 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         by_ofs[start] = rec
         pos = end = e
     return records, by_ofs, data[end:]
+
+
+def _loaded_keyframed(data: bytes, start: int, end: int, frame_info: int, rig_info: int,
+                      ofs_data: int, source: FileSpan) -> Record:
+    """``Record("keyframed", ...)`` for a record found at ``start``, with its origin: the
+    attributes a new Record starts with, copied, then this record's (a third of the
+    time of ``__init__`` and ``_set_origin``, on the path every loaded record takes)."""
+    rec = Record.__new__(Record)
+    attrs = rec.__dict__
+    attrs.update(_new_keyframed_attributes())
+    fc, wide = frame_info & FRAME_COUNT_MASK, bool(frame_info & WIDE_COUNTS_BIT)
+    attrs.update(frame_count=fc, rig_info=rig_info, wide_key_counts=wide,
+                 data_ofs=start - ofs_data, source=source,
+                 _origin=(data, start, end, ("keyframed", fc, rig_info, wide)))
+    return rec
+
+
+@lru_cache(maxsize=1)
+def _new_keyframed_attributes() -> dict:
+    """The attributes of ``Record("keyframed", 0)``, whatever Record's __init__ sets."""
+    return dict(Record("keyframed", 0).__dict__)
 
 
 def _remember_originals(data: bytes, ofs_data: int, records) -> None:

@@ -66,3 +66,44 @@ def test_float_texts_are_repr_for_every_value_a_key_can_have():
     values = np.concatenate([every, odd])
     assert export.float_texts(values) == [repr(float(x)) for x in values]
     assert export.float_texts(np.zeros(0)) == []
+
+
+def _damaged_model_bytes() -> bytes:
+    data = bytearray(writer.to_bytes(generator.generate(5)))
+    offsets = _keyframed_offsets(bytes(data))
+    struct.pack_into("<H", data, offsets[3] + 6, 2)  # one record damaged
+    return bytes(data)
+
+
+@pytest.mark.parametrize("unit", ["rad", "deg"])
+def test_encoded_dump_is_the_plain_document(unit):
+    """The compact dump (tracks encoded record by record) says what the plain dict says,
+    as the standard library encodes it."""
+    import json
+    plain = export.dump_dict(motn_kaitai.load(_damaged_model_bytes()), unit=unit)
+    encoded = export.dump_dict(motn_kaitai.load(_damaged_model_bytes()), unit=unit, encoded=True)
+    assert export.damaged(plain) and export.damaged(encoded) == export.damaged(plain)
+    assert json.loads(export.encode_json(encoded)) == json.loads(json.dumps(plain))
+
+
+@pytest.mark.parametrize("unit", ["rad", "rev"])
+def test_csv_rows_are_the_tracks_keys(unit):
+    """Every CSV row against the Track API, key by key (repr of every float)."""
+    f = motn_kaitai.load(_damaged_model_bytes())
+    errors: list[str] = []
+    lines = export.to_csv(f.sequences, errors, unit=unit).splitlines()
+    assert lines[0] == ",".join(export.CSV_COLUMNS) and len(errors) == 1
+    want = []
+    for seq in f.sequences:
+        if seq.kind != "keyframed" or seq.record.error is not None or seq.error is not None:
+            continue
+        for t in seq.tracks:
+            values, (s_in, s_out) = t.values_in(unit), t.slopes_in(unit)
+            for j in range(t.num_keys):
+                words = " ".join(f"{int(w):04x}" for w in t.key_words(j))
+                want.append(",".join(str(x) for x in (
+                    seq.index, seq.name, t.bone_id, t.bone_name or "", t.channel, t.axis, j,
+                    int(t.frames[j]), int(t.flags[j]), words, repr(float(values[j])),
+                    repr(float(s_in[j])), repr(float(s_out[j])),
+                    export.value_unit(t.channel, unit))))
+    assert lines[1:] == want
