@@ -113,10 +113,11 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str
     if not idx:
         return out
     cat = np.concatenate
-    frames = cat([tables[i].frames for i in idx]).astype(np.int64, copy=False)
-    n_keys_all = cat([np.diff(tables[i].key_offsets) for i in idx])
-    keys_per_table = np.array([len(tables[i].frames) for i in idx])
-    fc_of_key = np.repeat(np.array([fcs[i] for i in idx]), keys_per_table)
+    one = cat if len(idx) > 1 else (lambda arrays: arrays[0])  # a single table: no copies
+    frames = one([tables[i].frames for i in idx]).astype(np.int64, copy=False)
+    n_keys_all = one([np.diff(tables[i].key_offsets) for i in idx])
+    keys_per_table = [len(tables[i].frames) for i in idx]
+    fc_of_key = fcs[idx[0]] if len(idx) == 1 else np.repeat([fcs[i] for i in idx], keys_per_table)
     n = len(frames)
     ends = np.cumsum(n_keys_all) - 1
     is_last = np.zeros(n, dtype=bool)
@@ -137,7 +138,6 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str
         for i, x in zip(good, rest):
             out[i] = x
         return out
-    one = cat if len(idx) > 1 else (lambda arrays: arrays[0])
     if unit == "rad":  # the tables' own values and slopes (computed once, same arithmetic)
         values = one([tables[i].values() for i in idx])
         s_in, s_out = (one([tables[i].slopes()[side] for i in idx]) for side in (0, 1))

@@ -352,8 +352,7 @@ def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
         return ok
     # Where each key's words start: a running sum of the codes that jumps to the next
     # record's block 5 at its first key.
-    step = np.empty(K, dtype=np.int64)
-    step[0] = 0
+    step = np.zeros(K, dtype=np.int64)
     step[1:] = flags[:-1]
     has = nt > 0
     first = key_bounds[track_bounds[:-1][has]]

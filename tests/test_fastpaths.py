@@ -9,6 +9,7 @@ import pytest
 
 import motn_kaitai
 from motn_kaitai import MotnError, decode, export, filekeys, generator, writer
+from motn_struct import keyframed_record, motn_file
 
 
 def _keyframed_offsets(data: bytes) -> list[int]:
@@ -57,6 +58,16 @@ def test_decode_file_hands_damaged_records_to_the_slow_path():
 def test_decode_file_of_nothing():
     keys = filekeys.decode_file(b"\0" * 16, [])
     assert len(keys) == 0 and keys.slow == {}
+
+
+def test_decode_file_of_records_without_tracks():
+    data = motn_file([("A", 0), ("B", 1)], [keyframed_record(1, [], []),
+                                           keyframed_record(3, [], [])])
+    offsets = _keyframed_offsets(data)
+    keys = filekeys.decode_file(data, offsets)
+    assert not keys.slow
+    for i, o in enumerate(offsets):
+        _same_table(keys.table(i, with_values=True), decode.decode_keyframed(data, o))
 
 
 def test_float_texts_are_repr_for_every_value_a_key_can_have():
