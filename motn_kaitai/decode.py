@@ -22,9 +22,9 @@ import numpy as np
 
 from .errors import MotnError
 from .layout import (BLOCK1_OFS, CHANNEL_SHIFTS, CODE_SHIFTS, CODE_SUM, FIRST_ROTATION_SLOT,
-                     FRAME_COUNT_MASK, MAX_U1_FRAME_COUNT, MIN_OFS_BLOCK2, NOT_KEYFRAMED_BIT,
+                     FRAME_COUNT_MASK, MIN_OFS_BLOCK2, NOT_KEYFRAMED_BIT,
                      RECORD_HEADER, RESERVED_CHANNEL_BITS, SLOT_INDEX, BONE_SHIFT, WIDE_COUNTS_BIT,
-                     code_bytes, count_width, frame_width, half_to_float, ranges, record_extent,
+                     code_bytes, count_width, frame_width, half_to_float, record_extent,
                      to_api_units)
 
 __all__ = ["KeyTable", "decode_keyframed", "table_from_tracks", "keyframed_extent",
@@ -85,30 +85,29 @@ class KeyTable:
         """Per key, the value in API units (metres, radians); code-0 keys give 0.
         Computed once (or by ``filekeys.decode_many(..., with_values=True)`` in its pass);
         read-only, as the tracks' ``values`` are slices of it."""
-        if self.cached_values is None:
-            self._compute_values()
-        return self.cached_values[0]
+        cached = self.cached_values if self.cached_values is not None else self._compute_values()
+        return cached[0]
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray]:
         """Per key, (slope_in, slope_out) per second in API units; 0 for codes 0 and 1.
         Computed once, read-only (see :meth:`values`)."""
-        if self.cached_values is None:
-            self._compute_values()
-        return self.cached_values[1], self.cached_values[2]
+        cached = self.cached_values if self.cached_values is not None else self._compute_values()
+        return cached[1], cached[2]
 
-    def _compute_values(self) -> None:
+    def _compute_values(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         if self.batch is not None:
             keys, k0, k1 = self.batch
             s_in, s_out = keys.slopes()
             self.cached_values = (keys.values()[k0:k1], s_in[k0:k1], s_out[k0:k1])
-            return
+            return self.cached_values
         rot = self.is_rotation_key
         s_in, s_out = key_slope_words(self.flags, self.word_offsets, self.words)
-        arrays = tuple(to_api_units(half_to_float(w), rot)
-                       for w in (self.value_words(), s_in, s_out))
-        for a in arrays:
+        values, s_in, s_out = (to_api_units(half_to_float(w), rot)
+                               for w in (self.value_words(), s_in, s_out))
+        for a in (values, s_in, s_out):
             a.flags.writeable = False
-        self.cached_values = arrays  # type: ignore[assignment]
+        self.cached_values = (values, s_in, s_out)
+        return self.cached_values
 
 
 def key_value_words(flags: np.ndarray, word_offsets: np.ndarray, words: np.ndarray) -> np.ndarray:

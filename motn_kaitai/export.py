@@ -14,9 +14,10 @@ import io
 import json
 import math
 import re
+from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from functools import lru_cache
-from typing import Any, Iterable, Iterator
+from typing import Any
 
 import numpy as np
 import orjson
@@ -111,7 +112,8 @@ def unit_values(table: KeyTable, unit: str = "rad") -> tuple[np.ndarray, np.ndar
         return (table.values(), *table.slopes())
     scale = np.where(table.is_rotation_key, rotation_scale(unit), 1.0)
     s_in, s_out = key_slope_words(table.flags, table.word_offsets, table.words)
-    return tuple(half_to_float(w) * scale for w in (table.value_words(), s_in, s_out))
+    return (half_to_float(table.value_words()) * scale, half_to_float(s_in) * scale,
+            half_to_float(s_out) * scale)
 
 
 def track_dicts(record: Record, unit: str = "rad") -> list[dict[str, Any]]:
@@ -233,9 +235,8 @@ def _is_leaf(obj: Any) -> bool:
 
 
 def _pretty(obj: Any, indent: int, level: int, out: list[str]) -> None:
-    compact = {"separators": (", ", ": "), "allow_nan": False}
     if not isinstance(obj, (dict, list)) or not obj or _is_leaf(obj):
-        out.append(json.dumps(obj, **compact))
+        out.append(json.dumps(obj, separators=(", ", ": "), allow_nan=False))
         return
     pad, inner = " " * (indent * level), " " * (indent * (level + 1))
     items = list(obj.items()) if isinstance(obj, dict) else list(enumerate(obj))

@@ -199,21 +199,21 @@ def batches(data: bytes, offsets: list[int]) -> list[list[int]]:
     and 12 words per byte). Records of a damaged file may overlap, so bound the batch too.
     """
     n = len(data)
-    O = np.asarray(offsets, dtype=np.int64).reshape(-1)
-    if len(O) <= 1:
-        return [list(offsets)] if len(O) else []
-    ok = (O >= 0) & (O + RECORD_HEADER["keyframed"] <= n)
+    ofs = np.asarray(offsets, dtype=np.int64).reshape(-1)
+    if len(ofs) <= 1:
+        return [list(offsets)] if len(ofs) else []
+    ok = (ofs >= 0) & (ofs + RECORD_HEADER["keyframed"] <= n)
     u8 = np.frombuffer(data, np.uint8)
-    hb = u8[np.where(ok, O, 0)[:, None] + np.arange(8, 12)].astype(np.int64)  # ofs_block4, 5
+    hb = u8[np.where(ok, ofs, 0)[:, None] + np.arange(8, 12)].astype(np.int64)  # ofs_block4, 5
     b4, b5 = hb[:, 0] | (hb[:, 1] << 8), hb[:, 2] | (hb[:, 3] << 8)
     work = np.where(ok & (b5 >= b4), b5 + 24 * (b5 - b4), 0)
     budget = max(8 * n, BATCH_MIN_WORK)
     if int(work.sum()) <= budget:
-        return [O.tolist()]
+        return [ofs.tolist()]
     out: list[list[int]] = []
     chunk: list[int] = []
     acc = 0
-    for o, w in zip(O.tolist(), work.tolist()):
+    for o, w in zip(ofs.tolist(), work.tolist()):
         if chunk and acc + w > budget:
             out.append(chunk)
             chunk, acc = [], 0
@@ -228,16 +228,16 @@ def decode_file(data: bytes, offsets) -> FileKeys:
     Records the vectorized pass cannot take (or that break a rule) are decoded
     by :func:`motn_kaitai.decode.decode_keyframed`, and land in ``slow``.
     """
-    O = np.asarray(offsets, dtype=np.int64).reshape(-1)
+    ofs = np.asarray(offsets, dtype=np.int64).reshape(-1)
     # The file as u16 words (records are 2-aligned) and a 0 word after it.
     # (A writable copy: tracks hand out slices of it, as they would of any decoded array.)
     file_words = np.frombuffer(bytearray(data[:len(data) // 2 * 2]) + b"\0\0", "<u2")
-    todo = np.arange(len(O))
+    todo = np.arange(len(ofs))
     slow_idx: list[int] = []
     # Each try either decodes every remaining record or drops the ones that failed one
     # stage of checks; there are few stages, so this loops a few times at most.
     while True:
-        result = _fast(data, file_words, O[todo])
+        result = _fast(data, file_words, ofs[todo])
         if not isinstance(result, np.ndarray):
             break
         slow_idx += todo[~result].tolist()
@@ -245,28 +245,28 @@ def decode_file(data: bytes, offsets) -> FileKeys:
     slow: dict[int, decode.KeyTable | MotnError] = {}
     for i in slow_idx:
         try:
-            slow[i] = decode.decode_keyframed(data, int(O[i]))
+            slow[i] = decode.decode_keyframed(data, int(ofs[i]))
         except MotnError as exc:
             slow[i] = exc
     if not slow_idx:
         return result
     # Spread the fast records' rows over all records (slow ones get empty rows).
-    R = len(O)
+    R = len(ofs)
     nt = np.zeros(R, dtype=np.int64)
     nt[todo] = np.diff(result.track_bounds)
     fc = np.zeros(R, dtype=np.int64)
     fc[todo] = result.frame_counts
-    ends = O.copy()
+    ends = ofs.copy()
     ends[todo] = result.ends
-    return FileKeys(O, fc, ends, _bounds(nt), result.bone, result.slot, result.key_bounds,
+    return FileKeys(ofs, fc, ends, _bounds(nt), result.bone, result.slot, result.key_bounds,
                     result.frames, result.flags, result.word_at, file_words, slow)
 
 
-def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
+def _fast(data: bytes, u16: np.ndarray, ofs: np.ndarray) -> FileKeys | np.ndarray:
     """The vectorized pass over records that are all in the common case; or, as soon as a
     stage of checks fails for some record, the mask of the records that passed it."""
     n = len(data)
-    R = len(O)
+    R = len(ofs)
     if R == 0:
         e = np.zeros(0, np.int64)
         return FileKeys(e, e, e, np.zeros(1, np.int64), e, e, np.zeros(1, np.int64), e,
@@ -274,21 +274,21 @@ def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
     u8 = np.frombuffer(data, np.uint8)
 
     # Header: six u16; u1 key counts and frame numbers; offsets ordered and inside the file.
-    ok = (O >= 0) & (O + 12 <= n) & (O % 2 == 0)
+    ok = (ofs >= 0) & (ofs + 12 <= n) & (ofs % 2 == 0)
     if not ok.all():
         return ok
-    h = u16[(O // 2)[:, None] + np.arange(6)].astype(np.int64)
+    h = u16[(ofs // 2)[:, None] + np.arange(6)].astype(np.int64)
     fi, b2, b3, b4, b5 = h[:, 0], h[:, 2], h[:, 3], h[:, 4], h[:, 5]
     fc = fi & 0x7FFF
     ok = (fi < 0x8000) & (fc <= 255) & (b2 >= 14) & (b3 >= b2) & (b4 >= b3) & (b5 >= b4) \
-        & (O + b5 <= n) & (b2 % 2 == 0)
+        & (ofs + b5 <= n) & (b2 % 2 == 0)
     if not ok.all():
         return ok
 
     # Block 1: nonzero words without reserved bits, then the 0 terminator as the last word.
     w1n = (b2 - 12) // 2
     n_w1 = int(w1n.sum())
-    w1 = u16[_ranges((O + 12) // 2, w1n, n_w1)].astype(np.int64)
+    w1 = u16[_ranges((ofs + 12) // 2, w1n, n_w1)].astype(np.int64)
     last1 = np.zeros(n_w1, dtype=bool)
     last1[np.cumsum(w1n) - 1] = True
     bad1 = ((w1 == 0) != last1) | ((w1 & 7) != 0)
@@ -307,7 +307,7 @@ def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
     # Block 2 counts; blocks 3 and 4 end where declared; the alignment byte is 0.
     T = int(nt.sum())
     track_bounds = _bounds(nt)
-    counts = u8[_ranges(O + b2, nt, T)].astype(np.int64)
+    counts = u8[_ranges(ofs + b2, nt, T)].astype(np.int64)
     count_bounds = _bounds(counts)
     n_inner = count_bounds[track_bounds[1:]] - count_bounds[track_bounds[:-1]]
     n_keys = counts + 2
@@ -317,13 +317,13 @@ def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
     end4 = b4 + len4
     pad = end4 % 2
     ok = (b4 == b3 + n_inner) & (b5 == end4 + pad)
-    ok &= (pad == 0) | (u8[np.minimum(O + end4, n - 1)] == 0)
+    ok &= (pad == 0) | (u8[np.minimum(ofs + end4, n - 1)] == 0)
     if not ok.all():
         return ok
 
     # Block 3 frames, <= frame_count - 1.
     n_inner_all = int(count_bounds[-1])
-    inner = u8[_ranges(O + b3, n_inner, n_inner_all)]
+    inner = u8[_ranges(ofs + b3, n_inner, n_inner_all)]
     if n_inner_all:
         has_inner = n_inner > 0
         top = np.zeros(R, dtype=np.int64)
@@ -334,7 +334,7 @@ def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
 
     # Block 4 codes: one per key; the bit pairs after a track's last key are 0.
     n_bytes_all = int(byte_bounds[-1])
-    block4 = u8[_ranges(O + b4, len4, n_bytes_all)]
+    block4 = u8[_ranges(ofs + b4, len4, n_bytes_all)]
     all_codes = _code_table().take(block4).view(np.uint8)
     # Every bit pair of a track's bytes is a key, except after the last key in its last byte.
     # (Four bools per byte, handled as one uint32.)
@@ -346,8 +346,8 @@ def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
     code_sums = _bounds(_CODE_SUM_U8.take(block4))
     rec_bytes = byte_bounds[track_bounds]
     nw = code_sums[rec_bytes[1:]] - code_sums[rec_bytes[:-1]]  # words per record, if...
-    base = (O + b5) // 2  # u16 index of block 5
-    ok = O + b5 + 2 * nw <= n
+    base = (ofs + b5) // 2  # u16 index of block 5
+    ok = ofs + b5 + 2 * nw <= n
     if not ok.all():
         return ok
     # Where each key's words start: a running sum of the codes that jumps to the next
@@ -375,5 +375,5 @@ def _fast(data: bytes, u16: np.ndarray, O: np.ndarray) -> FileKeys | np.ndarray:
     frames[is_inner] = inner
     frames[key_bounds[:-1]] = 0
     frames[key_bounds[1:] - 1] = np.repeat(fc - 1, nt)
-    return FileKeys(O, fc, O + b5 + 2 * nw, track_bounds, bone, slot, key_bounds, frames, flags,
+    return FileKeys(ofs, fc, ofs + b5 + 2 * nw, track_bounds, bone, slot, key_bounds, frames, flags,
                     word_at, u16, {})

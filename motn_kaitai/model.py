@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import difflib
 from dataclasses import dataclass, field
-from typing import Callable, Iterator, Protocol
+from collections.abc import Callable, Iterator
+from typing import Protocol
 
 import numpy as np
 
@@ -21,7 +22,7 @@ from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, RIG_ID_MASK,
+from .layout import (AXES, Axis, Channel, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
                      ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
 
 __all__ = ["Track", "TrackView", "Record", "Sequence", "MotnFile", "KeySource",
@@ -55,14 +56,26 @@ class Track:
         rig:          the record's rig id (bone names depend on it).
 
     The tracks of a loaded record are :class:`TrackView` objects: light views on
-    the record's key table whose arrays are read-only slices of it, made when read.
-    Assigning an attribute of a view turns it into a plain track with its own arrays.
+    the record's key table whose arrays are slices of it, made when read (values
+    and slopes read-only, computed once per table). Assigning an attribute of a
+    view turns it into a plain track with its own arrays.
     """
 
     __slots__ = ("bone_id", "channel", "axis", "frames", "flags", "words", "word_offsets", "rig",
                  "_rows", "_i")
 
-    def __init__(self, bone_id: int, channel: str, axis: str, frames: np.ndarray,
+    bone_id: int
+    channel: Channel
+    axis: Axis
+    frames: np.ndarray
+    flags: np.ndarray
+    words: np.ndarray
+    word_offsets: np.ndarray
+    rig: int
+    _rows: _Rows  # a TrackView's table rows and index (unset on a plain Track)
+    _i: int
+
+    def __init__(self, bone_id: int, channel: Channel, axis: Axis, frames: np.ndarray,
                  flags: np.ndarray, words: np.ndarray, word_offsets: np.ndarray,
                  rig: int = 0) -> None:
         self.bone_id, self.channel, self.axis, self.rig = bone_id, channel, axis, rig
@@ -140,8 +153,8 @@ class Track:
                 f"keys={self.num_keys})")
 
     @classmethod
-    def from_values(cls, bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
-                    slope_out=None, codes=None, rig: int = 0) -> "Track":
+    def from_values(cls, bone_id: int, channel: Channel, axis: Axis, frames, values, slope_in=None,
+                    slope_out=None, codes=None, rig: int = 0) -> Track:
         """A track from frames and values in real units (metres, radians, per second),
         encoded to binary16 with round-to-nearest-even; see
         :func:`motn_kaitai.encode.track_arrays` for the arguments. ``rig`` is the
@@ -179,28 +192,28 @@ class _Rows:
         return self.slope_in, self.slope_out
 
 
-def _view_attribute(name: str, doc: str, read: Callable[["TrackView"], object]) -> property:
+def _view_attribute(name: str, doc: str, read: Callable[[TrackView], object]) -> property:
     """A TrackView attribute: read from the table; assigning it makes the track plain."""
     slot = getattr(Track, name)
 
-    def set_(self: "TrackView", value: object) -> None:
+    def set_(self: TrackView, value: object) -> None:
         self._own()
         slot.__set__(self, value)
 
     return property(read, set_, doc=doc)
 
 
-def _frames(self: "TrackView") -> np.ndarray:
+def _frames(self: TrackView) -> np.ndarray:
     r, i = self._rows, self._i
     return r.frames[r.keys[i]:r.keys[i + 1]]
 
 
-def _flags(self: "TrackView") -> np.ndarray:
+def _flags(self: TrackView) -> np.ndarray:
     r, i = self._rows, self._i
     return r.flags[r.keys[i]:r.keys[i + 1]]
 
 
-def _words(self: "TrackView") -> np.ndarray:
+def _words(self: TrackView) -> np.ndarray:
     r, i = self._rows, self._i
     return r.all_words[r.words[i]:r.words[i + 1]]
 
@@ -209,8 +222,8 @@ class TrackView(Track):
     """A :class:`Track` that is a view on track ``i`` of a record's key table: nothing is
     copied or computed until an attribute is read, and then only a slice is made (values
     and slopes are sliced from the table's, computed once for the whole table, or the
-    whole file after ``decode_all``). The arrays are read-only where they are the file's
-    or shared; assign a new array to edit (the track then holds its own arrays)."""
+    whole file after ``decode_all``; read-only, as they are shared). Assign a new array to
+    edit (the track then holds its own arrays, and values follow them)."""
 
     __slots__ = ()
 
@@ -273,7 +286,7 @@ class TrackView(Track):
         fields = {name: getattr(self, name) for name in ("bone_id", "channel", "axis", "rig")}
         for name in ("frames", "flags", "words", "word_offsets"):
             fields[name] = np.array(getattr(self, name))
-        self.__class__ = Track
+        self.__class__ = Track  # type: ignore[assignment]  # the same slots: a plain Track now
         for name, value in fields.items():
             setattr(self, name, value)
 
@@ -283,7 +296,7 @@ def tracks_from_table(table: KeyTable, rig: int) -> list[Track]:
     :class:`TrackView` of rows ``key_offsets[i]:key_offsets[i+1]`` of the table's key
     arrays, made without copying or slicing anything."""
     rows = _Rows(table, rig)
-    out = [TrackView.__new__(TrackView) for _ in rows.bones]
+    out: list[Track] = [TrackView.__new__(TrackView) for _ in rows.bones]
     for i, view in enumerate(out):
         view._rows, view._i = rows, i
     return out
@@ -625,7 +638,7 @@ class Sequence:
                 return t
         raise KeyError(f"{self.name} has no {channel}.{axis} track for bone {bone_id}")
 
-    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> "SampleTable":
+    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> SampleTable:
         """:meth:`sample` with its labels: a :class:`SampleTable` whose ``values`` row i
         is ``tracks[i]`` labelled ``labels[i]`` (``"9:RightFoot.rot.x"``)."""
         values = self.sample(code0=code0, unit=unit)
@@ -800,9 +813,7 @@ class MotnFile:
         out = []
         for seq in self.sequences:
             try:
-                seq.tracks
-                seq.sampled
-                seq.prop
+                _ = seq.tracks, seq.sampled, seq.prop  # decoded for their errors
             except MotnError as exc:
                 out.append((seq, exc))
         return out
