@@ -203,7 +203,7 @@ class SampledRecord:
 
     def channels(self) -> list[Channel]:
         """One channel per column, in frame order (root px, py, pz, rx, ry, rz, then the
-        masked bones); each channel's ``words`` is a view of :attr:`words`."""
+        masked bones); each channel's ``words`` is a view of this record's ``words``."""
         return [Channel(c.bone_id, c.channel, c.axis, self.words[:, j], c.encoding, hinge=c.hinge)
                 for j, c in enumerate(self.columns)]
 
