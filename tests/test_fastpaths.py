@@ -106,15 +106,16 @@ def test_csv_rows_are_the_tracks_keys(unit):
     assert lines[0] == ",".join(export.CSV_COLUMNS) and len(errors) == 1
     want = []
     for seq in f.sequences:
-        if seq.kind != "keyframed" or seq.record.error is not None or seq.error is not None:
+        if seq.record.error is not None or seq.error is not None:
             continue
-        for t in seq.tracks:
+        for t in seq.tracks:  # every kind: sampled and prop tracks have one key per frame
             values, (s_in, s_out) = t.values_in(unit), t.slopes_in(unit)
+            node = getattr(t, "node_index", None)  # prop rows: a node, not a bone
             for j in range(t.num_keys):
                 words = " ".join(f"{int(w):04x}" for w in t.key_words(j))
                 want.append(",".join(str(x) for x in (
-                    seq.index, seq.name, t.bone_id, t.bone_name or "", t.channel, t.axis, j,
-                    int(t.frames[j]), int(t.flags[j]), words, repr(float(values[j])),
-                    repr(float(s_in[j])), repr(float(s_out[j])),
-                    export.value_unit(t.channel, unit))))
+                    seq.index, seq.name, "" if node is not None else t.bone_id, t.bone_name or "",
+                    t.channel, t.axis, j, int(t.frames[j]), int(t.flags[j]), words,
+                    repr(float(values[j])), repr(float(s_in[j])), repr(float(s_out[j])),
+                    export.value_unit(t.channel, unit), "" if node is None else node)))
     assert lines[1:] == want
