@@ -5,10 +5,12 @@ meta:
   file-extension: bin
   xref:
     wiki: https://wulinshu.raymonf.me/index.php/MOTN
+  tags:
+    - animation
+    - game
   license: CC0-1.0
   ks-version: '0.11'
   endian: le
-  bit-endian: le
 doc: |
   MOTN is the skeletal animation container of Shenmue. The game keeps all of
   its character motions in one file, `motion.bin` (1,826,800 bytes in the
@@ -68,10 +70,10 @@ doc: |
   Every figure in these docs was checked against the retail file; the
   project's docs/FORMAT.md lists the command behind each one.
 doc-ref:
-  - https://github.com/DashGL/Tool-ShenmueMotn README.md
-  - https://github.com/Shenmue-Mods/ShenmueDK src/shendk/files/animation/motn.cpp
-  - https://github.com/Shenmue-Mods/ShenmueDKPy files/animation/motn.py
-  - https://github.com/Shenmue-Mods/Knowledgebase
+  - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md DashGL Tool-ShenmueMotn, README (the block layout)
+  - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp ShenmueDK, motn.cpp (reader)
+  - https://github.com/Shenmue-Mods/ShenmueDKPy/blob/ad8943a5eb613d7632e314443afa5022d0e2d213/files/animation/motn.py ShenmueDKPy, motn.py (reader)
+  - https://github.com/Shenmue-Mods/Knowledgebase/blob/ad31eeb8c09aee4c7187679ea6706c909ba8f2e8/Whats_Shenmue/MOTION_BIN_File_Structure.md Shenmue-Mods Knowledgebase, MOTION.BIN file structure
   - https://www.shenmuedojo.com/forum/index.php?threads/shenmue-animation-debug-thread.3054/
 seq:
   - id: header
@@ -177,18 +179,20 @@ types:
     doc: |
       One sequence table entry: a named motion. Entries may share a record
       (several entries with the same `ofs_record_rel`).
+    doc-ref: https://github.com/Shenmue-Mods/Knowledgebase/blob/ad31eeb8c09aee4c7187679ea6706c909ba8f2e8/Whats_Shenmue/MOTION_BIN_File_Structure.md Shenmue-Mods Knowledgebase, MOTION.BIN file structure
+    -webide-representation: '{name}'
     params:
       - id: index
         type: u4
         doc: Position of this entry in the table.
     seq:
       - id: ofs_record_rel
-        type: u4
         -orig-id: dataOff
+        type: u4
         doc: Offset of the record, relative to the data section (`header.ofs_data`).
       - id: ofs_extra
-        type: u4
         -orig-id: extraOff
+        type: u4
         doc: |
           Absolute offset of this entry's extra-data block (commands and
           events), inside the region between the sequence table and the name
@@ -217,14 +221,17 @@ types:
     doc: |
       One motion record. The first two words are common to all kinds; the
       rest depends on `kind`.
+    doc-ref:
+      - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md DashGL Tool-ShenmueMotn, README (the block layout)
+      - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp ShenmueDK, motn.cpp (reader)
     params:
       - id: ofs_record
         type: u4
         doc: Absolute offset of this record; block offsets are relative to it.
     seq:
       - id: frame_info
-        type: u2
         -orig-id: fc
+        type: u2
         doc: |
           Bits 0-14: the number of frames. Bit 15: block 2 holds u2 key
           counts instead of u1 (a rule from ShenmueDK and DashGL; the retail
@@ -261,6 +268,9 @@ types:
       Blocks 1-5 of a keyframed record. Each block must end where the next
       one is declared to start (after its alignment byte, if any); a record
       where they do not is rejected at the `*_end` check that fails.
+    doc-ref:
+      - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md DashGL Tool-ShenmueMotn, README (the block layout)
+      - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp ShenmueDK, motn.cpp (reader)
     seq:
       - id: ofs_block2
         type: u2
@@ -441,6 +451,7 @@ types:
     doc: |
       One track: a bone's channel and axis, with its keys gathered from
       blocks 2-5. Reads no bytes itself.
+    -webide-representation: 'bone {bone_id:dec} {channel} {axis}'
     params:
       - id: i_channel
         type: u1
@@ -535,6 +546,10 @@ types:
         doc: The keys in frame order.
   key:
     doc: One key of one track.
+    doc-ref:
+      - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md DashGL Tool-ShenmueMotn, README (the block layout)
+      - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp ShenmueDK, motn.cpp (reader)
+    -webide-representation: 'frame {frame:dec} code {code:dec}'
     params:
       - id: i_track
         type: u4
@@ -587,10 +602,10 @@ types:
       known.
     seq:
       - id: len_frame
+        -orig-id: stride
         type: u2
         valid:
           min: 6
-        -orig-id: stride
         doc: |
           Bytes per frame (32 or 98 in the retail file). A frame starts with
           the root position (3 binary16 words), so it has at least 6 bytes.
@@ -607,8 +622,8 @@ types:
         type: u2
         doc: The word at record offset 0x0C; 0 in every sampled record of the retail file.
       - id: frames
-        type: sampled_frame
         size: len_frame
+        type: sampled_frame
         repeat: expr
         repeat-expr: _parent.num_frames
         doc: One frame of `len_frame` bytes per frame, from record offset 0x0E.
@@ -800,8 +815,8 @@ types:
       "Fri Nov 12 16:10:23 1999" and a newline, padded with NULs.
     seq:
       - id: text
-        type: strz
         size: 32
+        type: strz
         encoding: ASCII
         doc: The stamp text up to its first NUL.
   name_strings:

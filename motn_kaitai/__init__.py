@@ -1,9 +1,14 @@
 """motn_kaitai: Shenmue MOTN motion files, built on the parser generated from motn.ksy.
 
-    import motn_kaitai
-    f = motn_kaitai.load("motion.bin")
-    seq = f["A_WALK_L_02"]
-    seq.tracks[0].values
+The game's file loads as ``motn_kaitai.load("motion.bin")``; the bundled sample the same way:
+
+>>> import motn_kaitai
+>>> f = motn_kaitai.load(motn_kaitai.sample_path())
+>>> seq = f["GEN_CODES"]
+>>> seq.kind, seq.frame_count, seq.tracks[0]
+('keyframed', 40, Track(bone_id=0, channel='pos', axis='x', keys=16))
+>>> seq.sample().shape  # every track at every frame
+(5, 40)
 """
 from .errors import MotnError
 from .loader import decode_all, load

@@ -1,9 +1,9 @@
 """Byte coverage of a MOTN file: which structure of motn.ksy explains each byte.
 
-    from motn_kaitai.audit import audit
-    report = audit(open("motion.bin", "rb").read())
-    print(report.format())
-    report.ok          # False if any byte is unexplained or claimed inconsistently
+>>> from motn_kaitai import sample_path
+>>> report = audit(sample_path().read_bytes())  # report.format() prints it
+>>> report.ok  # False if any byte is unexplained or claimed inconsistently
+True
 
 The audit walks the two tiled regions, the extra-data blocks and the data
 section, as chains: each structure is parsed where the previous one ended,

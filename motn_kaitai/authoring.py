@@ -1,11 +1,12 @@
 """Build model objects from values in real units, for writing new files.
 
-    from motn_kaitai import MotnFile, Sequence, write
-    from motn_kaitai.authoring import track_from_values, keyframed_record
-
-    ry = track_from_values(0, "rot", "y", frames=[0, 15, 29], values=[0.0, 1.2, 3.14159])
-    rec = keyframed_record(30, [ry])
-    write(MotnFile([Sequence("MY_TURN", rec)]), "my.motn")
+>>> from motn_kaitai import MotnFile, Sequence, load, to_bytes
+>>> from motn_kaitai.authoring import track_from_values, keyframed_record
+>>> ry = track_from_values(0, "rot", "y", frames=[0, 15, 29], values=[0.0, 1.2, 3.14159])
+>>> rec = keyframed_record(30, [ry])
+>>> data = to_bytes(MotnFile([Sequence("MY_TURN", rec)]))  # or write(model, "my.motn")
+>>> load(data)["MY_TURN"].tracks[0].values.round(3)
+array([0.   , 1.2  , 3.142])
 
 Units are the library's: positions in metres, rotations in radians, slopes
 per second (30 frames per second). Rotations are stored in revolutions

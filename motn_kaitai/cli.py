@@ -21,6 +21,7 @@ from pathlib import Path
 from collections.abc import Callable, Sequence as Seq
 
 from .errors import MotnError
+from .layout import RotationUnit
 from .model import UNIT_NAMES, MotnFile
 from .output import OutputError, check_writable, emit
 from .progress import progress
@@ -305,14 +306,14 @@ def _info_file(inp: Input, as_json: bool) -> int:
     return EXIT_DAMAGED if bad else EXIT_OK
 
 
-def _value_range(track, unit: str) -> tuple[float, float, str]:
+def _value_range(track, unit: RotationUnit) -> tuple[float, float, str]:
     """(lowest, highest, unit) of a track's key values."""
     from .export import value_unit
     vals = track.values_in(unit)
     return float(vals.min()), float(vals.max()), value_unit(track.channel, unit)
 
 
-def _info_sequence(inp: Input, key: str, unit: str, as_json: bool) -> int:
+def _info_sequence(inp: Input, key: str, unit: RotationUnit, as_json: bool) -> int:
     seq = _find(inp, key)
     shared = [s.name for s in inp.motn.sequences if s.record is seq.record and s is not seq]
     ofs = f"data+0x{seq.data_ofs:x}" if seq.data_ofs is not None else "-"

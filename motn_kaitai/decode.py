@@ -21,6 +21,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .errors import MotnError
+from .spec import CHECK_MESSAGES
 from .layout import (BLOCK1_OFS, CHANNEL_SHIFTS, CODE_SHIFTS, CODE_SUM, FIRST_ROTATION_SLOT,
                      FRAME_COUNT_MASK, MAX_U1_FRAME_COUNT, MIN_OFS_BLOCK2, NOT_KEYFRAMED_BIT,
                      RECORD_HEADER, RESERVED_CHANNEL_BITS, SLOT_INDEX, BONE_SHIFT, WIDE_COUNTS_BIT,
@@ -136,6 +137,11 @@ def _skip_alignment_byte(data: bytes, n: int, pos: int, field: str) -> int:
         raise _fail(f"validation failed: alignment byte is {data[pos]}, not 0", pos, field)
     return pos + 1
 
+def _check_failed(field: str, pos: int) -> MotnError:
+    """The error of a ``check_*`` rule of motn.ksy, worded as the generated parser's is."""
+    return _fail(CHECK_MESSAGES[field], pos, field)
+
+
 def _need(data_len: int, pos: int, size: int, field: str) -> None:
     if pos + size > data_len:
         raise _fail(f"data ends early: {size} bytes needed at 0x{pos:x}, file has {data_len}",
@@ -209,8 +215,7 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
     if u2_frames and (pos - ofs) % 2:
         pos = _skip_alignment_byte(data, n, pos, "keyframed_body.pad_block3")
     if pos != ofs + b3:
-        raise _fail("block 2 does not end exactly at `ofs_block3`", pos,
-                    "keyframed_body.check_block2_end")
+        raise _check_failed("keyframed_body.check_block2_end", pos)
 
     # Block 3: intermediate frame numbers, <= fc - 1.
     n_inner = int(inner_counts.sum())
@@ -224,8 +229,7 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
                     pos + width3 * i, "track_frames.inner")
     pos += width3 * n_inner
     if pos != ofs + b4:
-        raise _fail("block 3 does not end exactly at `ofs_block4`", pos,
-                    "keyframed_body.check_block3_end")
+        raise _check_failed("keyframed_body.check_block3_end", pos)
 
     # Block 4: 2-bit codes, ceil(n_keys / 4) bytes per track.
     n_keys = inner_counts + 2
@@ -246,14 +250,12 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
         used = np.zeros(len(all_codes), dtype=bool)
         used[np.repeat(4 * byte_offsets[:-1], n_keys) + key_local] = True
         first = int(np.flatnonzero(~used & (all_codes != 0))[0])
-        raise _fail("a bit pair after the last key is set", pos + first // 4,
-                    "track_codes.check_unused_bits")
+        raise _check_failed("track_codes.check_unused_bits", pos + first // 4)
     pos += len4
     if (pos - ofs) % 2:
         pos = _skip_alignment_byte(data, n, pos, "keyframed_body.pad_block5")
     if pos != ofs + b5:
-        raise _fail("block 4 (and its alignment byte) does not end exactly at `ofs_block5`", pos,
-                    "keyframed_body.check_block4_end")
+        raise _check_failed("keyframed_body.check_block4_end", pos)
 
     # Block 5: as many u16 words per key as its code.
     _need(n, pos, 2 * n_words, "key.words")

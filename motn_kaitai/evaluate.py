@@ -16,17 +16,17 @@ of numpy operations (one ``searchsorted`` over every (track, frame) pair).
 """
 from __future__ import annotations
 
-from typing import Protocol, cast
+from typing import Literal, Protocol, cast, get_args
 from collections.abc import Sequence as Seq
 
 import numpy as np
 
 from .decode import KeyTable, key_slope_words, key_value_words
 from .errors import MotnError
-from .layout import FIRST_ROTATION_SLOT, FPS, half_to_float, rotation_scale
+from .layout import FIRST_ROTATION_SLOT, FPS, RotationUnit, half_to_float, rotation_scale
 
 __all__ = ["sample_record", "sample_many", "sample_table", "sample_tables", "record_table",
-           "CODE0_RULES", "METHODS", "MAX_SAMPLE_VALUES", "FPS"]
+           "CODE0_RULES", "METHODS", "MAX_SAMPLE_VALUES", "FPS", "Code0Rule", "Method"]
 
 #: What a code-0 key (no words stored) means when evaluating:
 #: ``"zero"``: a key of value 0 with flat tangents (the best-supported reading,
@@ -34,8 +34,11 @@ __all__ = ["sample_record", "sample_many", "sample_table", "sample_tables", "rec
 #: ``"skip"``: not a key at all: the curve runs between the neighbouring valued
 #: keys and holds the nearest one before the first / after the last (a track
 #: with no valued key is 0). Use it to test the "channel not driven" reading.
-CODE0_RULES = ("zero", "skip")
-METHODS = ("hermite", "linear")
+Code0Rule = Literal["zero", "skip"]
+CODE0_RULES: tuple[Code0Rule, ...] = get_args(Code0Rule)
+#: How keys are joined: cubic Hermite with the stored slopes, or straight lines.
+Method = Literal["hermite", "linear"]
+METHODS: tuple[Method, ...] = get_args(Method)
 #: Most values one sample() returns (64 MiB of float64): frame and track counts come from
 #: the file, so a few hostile bytes must not ask for gigabytes.
 MAX_SAMPLE_VALUES = 1 << 23
@@ -64,8 +67,8 @@ def record_table(record: Sampleable) -> KeyTable:
     return record.key_table
 
 
-def sample_record(record: Sampleable, *, code0: str = "zero", unit: str = "rad",
-                  method: str = "hermite") -> np.ndarray:
+def sample_record(record: Sampleable, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
+                  method: Method = "hermite") -> np.ndarray:
     """Evaluate every track of a keyframed record at frames 0 .. frame_count-1.
 
     Returns a float64 array (n_tracks, frame_count), rows in track order;
@@ -79,16 +82,16 @@ def sample_record(record: Sampleable, *, code0: str = "zero", unit: str = "rad",
                         method=method)
 
 
-def sample_many(records: Seq[Sampleable], *, code0: str = "zero", unit: str = "rad",
-                method: str = "hermite") -> list[np.ndarray]:
+def sample_many(records: Seq[Sampleable], *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
+                method: Method = "hermite") -> list[np.ndarray]:
     """:func:`sample_record` for many keyframed records in one vectorized pass
     (the same results; much faster than a loop for a whole file)."""
     return sample_tables([r.key_table for r in records], [r.frame_count for r in records],
                          code0=code0, unit=unit, method=method)
 
 
-def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: str = "zero",
-                  unit: str = "rad", method: str = "hermite") -> list[np.ndarray]:
+def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: Code0Rule = "zero",
+                  unit: RotationUnit = "rad", method: Method = "hermite") -> list[np.ndarray]:
     """:func:`sample_table` for many tables at once.
 
     Per segment the cubic's coefficients are computed once, then expanded to
@@ -240,8 +243,8 @@ def _check_options(code0: str, unit: str, method: str) -> None:
     rotation_scale(unit)
 
 
-def sample_table(table: KeyTable, frame_count: int, *, code0: str = "zero", unit: str = "rad",
-                 method: str = "hermite") -> np.ndarray:
+def sample_table(table: KeyTable, frame_count: int, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
+                 method: Method = "hermite") -> np.ndarray:
     """:func:`sample_record` on a :class:`KeyTable`."""
     return sample_tables([table], [frame_count], code0=code0, unit=unit, method=method)[0]
 

@@ -1,10 +1,10 @@
 """Export a loaded MOTN file as JSON (the stable ``motn dump`` layout), CSV, or
 the JSON layout of the original DashGL tool. See docs/DUMP-JSON.md.
 
-    from motn_kaitai import load, export
-    d = export.dump_dict(load("motion.bin"), names=["A_WALK_L_02"])
-    d["sequences"][0]["tracks"][0]["keyframes"][0]
-    # {'frame': 0, 'flags': 2, 'words': [...], 'value': ..., 'slope_in': ..., 'slope_out': ...}
+>>> from motn_kaitai import load, export, sample_path
+>>> d = export.dump_dict(load(sample_path()), names=["GEN_CODES"])
+>>> d["sequences"][0]["tracks"][0]["keyframes"][0]
+{'frame': 0, 'flags': 0, 'words': [], 'value': 0.0, 'slope_in': 0.0, 'slope_out': 0.0}
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from .errors import MotnError
-from .layout import half_to_float
+from .layout import RotationUnit, half_to_float
 from .model import MotnFile, Sequence, Track, rotation_scale
 
 __all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
@@ -32,7 +32,7 @@ CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", 
                "key", "frame", "flags", "words", "value", "slope_in", "slope_out", "unit")
 
 
-def value_unit(channel: str, unit: str = "rad") -> str:
+def value_unit(channel: str, unit: RotationUnit = "rad") -> str:
     """The unit of a channel's values: ``"m"`` for positions, ``unit`` for rotations
     (slopes are that unit per second)."""
     return unit if channel == "rot" else "m"
@@ -98,7 +98,7 @@ def _floats(a: np.ndarray) -> list[float | None]:
     return [_num(x) for x in values]
 
 
-def _keyframes(track: Track, unit: str = "rad") -> list[dict[str, Any]]:
+def _keyframes(track: Track, unit: RotationUnit = "rad") -> list[dict[str, Any]]:
     # plain lists first: a per-element numpy access is ten times slower
     frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
     words, ofs = np.asarray(track.words).tolist(), np.asarray(track.word_offsets).tolist()
@@ -110,12 +110,12 @@ def _keyframes(track: Track, unit: str = "rad") -> list[dict[str, Any]]:
             for j in range(len(frames))]
 
 
-def _track_dict(track: Track, unit: str = "rad") -> dict[str, Any]:
+def _track_dict(track: Track, unit: RotationUnit = "rad") -> dict[str, Any]:
     return {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
             "channel": track.channel, "axis": track.axis, "keyframes": _keyframes(track, unit)}
 
 
-def _dashgl_track(track: Track, unit: str = "rad") -> dict[str, Any]:
+def _dashgl_track(track: Track, unit: RotationUnit = "rad") -> dict[str, Any]:
     # DashGL's layout: "easing" holds the stored slope halfwords as plain half
     # floats (one for code 2, in and out for code 3, none otherwise) and a
     # key without data has value 0. Values are in the library's units.
@@ -136,7 +136,7 @@ def sequence_header(seq: Sequence) -> dict[str, Any]:
             "frame_count": seq.frame_count, "data_ofs": seq.data_ofs}
 
 
-def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None, unit: str = "rad"
+def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None, unit: RotationUnit = "rad"
                   ) -> dict[str, Any]:
     """One entry of ``dump_dict(...)["sequences"]``; a damaged sequence gets
     ``"error"`` (the MotnError message) instead of ``"tracks"``. ``cache``
@@ -159,7 +159,7 @@ def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None, unit: str
     return out
 
 
-def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | dict[str, str]:
+def dashgl_sequence(seq: Sequence, unit: RotationUnit = "rad") -> list[dict[str, Any]] | dict[str, str]:
     """One sequence in DashGL's layout: a list of ``{boneId, type, axis, frames}``,
     or ``{"error": ...}`` when it is damaged."""
     try:
@@ -170,7 +170,7 @@ def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
               dashgl: bool = False, sequences: Iterable[Sequence] | None = None,
-              unit: str = "rad") -> dict[str, Any]:
+              unit: RotationUnit = "rad") -> dict[str, Any]:
     """The JSON document of ``motn dump`` as a dict (see docs/DUMP-JSON.md).
 
     ``names`` picks sequences by name or index (all when None). With
@@ -228,7 +228,7 @@ def to_json(doc: dict[str, Any], indent: int | None = None) -> str:
 
 
 def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None,
-           unit: str = "rad") -> str:
+           unit: RotationUnit = "rad") -> str:
     """One CSV row per key (columns ``CSV_COLUMNS``); ``words`` is the key's raw
     words as space-separated 4-digit hex; ``unit`` is the row's value unit
     (``m``, or the rotation ``unit``; slopes are per second). Damaged sequences

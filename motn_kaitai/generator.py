@@ -1,7 +1,9 @@
 """Synthetic MOTN files that exercise every branch of the format.
 
-    m = generate(seed=7)            # a MotnFile; same seed, same model
-    write(m, "synthetic.motn")
+>>> from motn_kaitai import to_bytes
+>>> m = generate(seed=7)  # a MotnFile; write(m, "synthetic.motn") saves it
+>>> to_bytes(m) == to_bytes(generate(seed=7))  # same seed, same file
+True
 
 Every file holds a fixed set of coverage sequences (below) with seeded
 contents, plus ``num_random`` random sequences:

@@ -4,9 +4,12 @@ Both are pure functions of a record's bytes (as in ``Record.raw``): the
 structure comes from the generated parser of motn.ksy (``sampled_body`` and
 ``prop_body``), the arrays are numpy arrays in real units.
 
-    from motn_kaitai.kinds import decode_prop
-    prop = decode_prop(record.raw)
-    prop.nodes[1].rotations      # (frames + 1, 3) radians
+>>> from motn_kaitai import load, sample_path
+>>> from motn_kaitai.kinds import decode_prop
+>>> record = load(sample_path())["GEN_PROP"].record
+>>> prop = decode_prop(record.raw)
+>>> prop.nodes[0].rotations.shape  # (frames + 1, 3) radians
+(6, 3)
 
 Units: int16 angles are 16-bit turns (0x10000 = 360 degrees) and become
 radians; binary16 words become floats (scales as factors, positions in

@@ -16,7 +16,7 @@ the spec (and the generated parser) so the two cannot drift apart.
 """
 from __future__ import annotations
 
-from typing import Final, Literal
+from typing import Final, Literal, get_args
 from collections.abc import Sequence
 
 import numpy as np
@@ -48,7 +48,7 @@ U4_MAX: Final = 0xFFFFFFFF
 
 RecordKind = Literal["keyframed", "sampled", "prop"]
 #: The record kinds, in the order of the ``record_kind`` enum.
-KINDS: Final[tuple[RecordKind, ...]] = ("keyframed", "sampled", "prop")
+KINDS: Final[tuple[RecordKind, ...]] = get_args(RecordKind)
 #: Bits 0-14 of a record's frame word: the frame count.
 FRAME_COUNT_MASK: Final = 0x7FFF
 #: Bit 15 of the frame word: block 2 holds u2 key counts.
@@ -97,9 +97,9 @@ def frame_width(frame_count: int) -> int:
 Channel = Literal["pos", "rot"]
 Axis = Literal["x", "y", "z"]
 #: The ``channel_kind`` enum.
-CHANNELS: Final[tuple[Channel, ...]] = ("pos", "rot")
+CHANNELS: Final[tuple[Channel, ...]] = get_args(Channel)
 #: The ``axis`` enum.
-AXES: Final[tuple[Axis, ...]] = ("x", "y", "z")
+AXES: Final[tuple[Axis, ...]] = get_args(Axis)
 #: Track order of a bone's channels (block-1 bits from the top): px py pz rx ry rz.
 SLOTS: Final[tuple[tuple[Channel, Axis], ...]] = tuple((c, a) for c in CHANNELS for a in AXES)
 #: Slot number (0..5) of each (channel, axis).
@@ -156,13 +156,13 @@ TWO_PI: Final = 2.0 * np.pi
 FPS: Final = 30.0
 RotationUnit = Literal["rad", "deg", "rev"]
 #: Rotation units: file unit (revolutions) -> this unit.
-ROTATION_UNITS: Final[dict[str, float]] = {"rad": TWO_PI, "deg": 360.0, "rev": 1.0}
+ROTATION_UNITS: Final[dict[RotationUnit, float]] = {"rad": TWO_PI, "deg": 360.0, "rev": 1.0}
 
 
 def rotation_scale(unit: str) -> float:
     """Factor from revolutions (the file's rotation unit) to ``unit`` ("rad", "deg", "rev")."""
     try:
-        return ROTATION_UNITS[unit]
+        return ROTATION_UNITS[unit]  # type: ignore[index]  # checked here, at run time
     except KeyError:
         raise ValueError(f"unit must be one of {', '.join(ROTATION_UNITS)}, not {unit!r}") from None
 

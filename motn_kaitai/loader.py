@@ -18,22 +18,25 @@ import bisect
 import os
 import struct
 from pathlib import Path
-from typing import BinaryIO
+from typing import BinaryIO, Literal, get_args
 
 import numpy as np
 
 from . import checks, decode, spec
 from .errors import MotnError
 from .layout import (ENTRY_SIZE, FRAME_COUNT_MASK, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
-                     TRAILER_LEN, WIDE_COUNTS_BIT, record_extent, record_extents, record_kind)
+                     TRAILER_LEN, WIDE_COUNTS_BIT, RecordKind, record_extent, record_extents,
+                     record_kind)
 from .model import MotnFile, Record, Sequence, Track, tracks_from_table
 
 __all__ = ["load", "decode_all", "read_source", "tracks_from_table", "tracks_from_kaitai",
-           "FileSpan", "PARSERS", "Source"]
+           "FileSpan", "PARSERS", "Parser", "Source"]
 
 Source = str | os.PathLike | bytes | bytearray | memoryview | BinaryIO
 
-PARSERS = ("numpy", "kaitai")
+#: The two implementations that read keys: vectorized numpy, or the generated parser's objects.
+Parser = Literal["numpy", "kaitai"]
+PARSERS: tuple[Parser, ...] = get_args(Parser)
 
 
 def read_source(src: Source) -> bytes:
@@ -50,7 +53,7 @@ def read_source(src: Source) -> bytes:
     raise TypeError(f"load() takes a path, bytes or a binary file object, not {type(src).__name__}")
 
 
-def load(src: Source, *, parser: str = "numpy") -> MotnFile:
+def load(src: Source, *, parser: Parser = "numpy") -> MotnFile:
     """Load a MOTN file (path, bytes, or binary file object) into a :class:`MotnFile`.
 
     Nothing is decoded beyond the tables: each keyframed record decodes its
@@ -331,7 +334,7 @@ def _damaged(data: bytes, start: int, end: int, ofs_data: int, error: MotnError)
                   raw=data[start:end], data_ofs=start - ofs_data, error=error)
 
 
-def _make_record(data: bytes, start: int, end: int, kind: str, ofs_data: int, parser: str,
+def _make_record(data: bytes, start: int, end: int, kind: RecordKind, ofs_data: int, parser: str,
                  frame_info: int | None = None, rig_info: int | None = None) -> Record:
     if frame_info is None or rig_info is None:
         frame_info, rig_info = struct.unpack_from("<2H", data, start)

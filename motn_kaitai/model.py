@@ -22,8 +22,10 @@ from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
-from .layout import (AXES, Axis, Channel, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
-                     ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
+from .evaluate import Code0Rule
+from .layout import (AXES, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK, ROTATION_UNITS, SLOTS,
+                     TRAILER_LEN, Axis, Channel, RecordKind, RotationUnit, half_to_float,
+                     rotation_scale)
 
 __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
            "SampleTable", "track_label", "resolve_bone", "close_matches",
@@ -100,7 +102,7 @@ class Track:
         """Per key, the outgoing slope per second (metres/s or radians/s); 0 for codes 0 and 1."""
         return self.slopes_in()[1]
 
-    def values_in(self, unit: str = "rad") -> np.ndarray:
+    def values_in(self, unit: RotationUnit = "rad") -> np.ndarray:
         """Per-key values with rotations in ``unit``: ``"rad"``, ``"deg"`` or ``"rev"``
         (revolutions, the file's unit). Positions are always metres."""
         factor = rotation_scale(unit)  # checks the unit on position tracks too
@@ -114,7 +116,7 @@ class Track:
         raw[flags == 0] = 0.0
         return raw * scale if scale != 1.0 else raw
 
-    def slopes_in(self, unit: str = "rad") -> tuple[np.ndarray, np.ndarray]:
+    def slopes_in(self, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray]:
         """Per-key (slope_in, slope_out) per second, rotations in ``unit`` (see :meth:`values_in`).
         Code 3 stores [in, out, value], code 2 [slope, value] (both sides); codes 0 and 1 are flat."""
         factor = rotation_scale(unit)  # checks the unit on position tracks too
@@ -237,7 +239,7 @@ class Record:
                          :meth:`unchanged_original`).
     """
 
-    def __init__(self, kind: str, frame_count: int, *, rig_info: int = 0,
+    def __init__(self, kind: RecordKind, frame_count: int, *, rig_info: int = 0,
                  tracks: list[Track] | None = None, wide_key_counts: bool = False,
                  raw: bytes | None = None, data_ofs: int | None = None,
                  error: MotnError | None = None, source: KeySource | None = None) -> None:
@@ -429,7 +431,7 @@ class Sequence:
     error: MotnError | None = None
 
     @property
-    def kind(self) -> str:
+    def kind(self) -> RecordKind:
         return self.record.kind
 
     @property
@@ -471,7 +473,7 @@ class Sequence:
         except MotnError as exc:
             raise exc.with_context(sequence=self.name) from None
 
-    def sample(self, *, code0: str = "zero", unit: str = "rad") -> np.ndarray:
+    def sample(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad") -> np.ndarray:
         """Every track at every frame: a float array (n_tracks, frame_count).
 
         Cubic Hermite between keys with the stored slopes, steps at repeated
@@ -501,7 +503,7 @@ class Sequence:
                 return t
         raise KeyError(f"{self.name} has no {channel}.{axis} track for bone {bone_id}")
 
-    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> SampleTable:
+    def sample_table(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad") -> SampleTable:
         """:meth:`sample` with its labels: a :class:`SampleTable` whose ``values`` row i
         is ``tracks[i]`` labelled ``labels[i]`` (``"9:RightFoot.rot.x"``)."""
         values = self.sample(code0=code0, unit=unit)

@@ -6,9 +6,9 @@ installed as ``motn_kaitai._generated``; ``motn.ksy`` itself is installed as
 """
 from __future__ import annotations
 
+import ast
 import functools
 import importlib.util
-import linecache
 import re
 import sys
 from importlib import resources
@@ -45,7 +45,28 @@ if TYPE_CHECKING:  # the generated parser has no type hints: its objects are Any
 else:
     Motn = _load_generated().Motn
 
-__all__ = ["Motn", "parse", "parse_record", "ksy", "field_for_src_path", "wrap_kaitai_error"]
+__all__ = ["Motn", "parse", "parse_record", "ksy", "field_for_src_path", "wrap_kaitai_error",
+           "CHECK_MESSAGES"]
+
+#: What each never-valid ``check_*`` field of motn.ksy catches: the reason of the MotnError
+#: its validation error becomes (tests/test_spec.py keeps this in step with the spec).
+CHECK_MESSAGES: dict[str, str] = {
+    "file_header.check_num_entries": "the low 12 bits of `attributes` are 0",
+    "channel_list.check_block1_end": "words follow the terminator before `ofs_block2`",
+    "channel_set.check_reserved_bits": "bits 0-2 are set",
+    "keyframed_body.check_block2_end": "block 2 does not end exactly at `ofs_block3`",
+    "keyframed_body.check_block3_end": "block 3 does not end exactly at `ofs_block4`",
+    "keyframed_body.check_block4_end":
+        "block 4 (and its alignment byte) does not end exactly at `ofs_block5`",
+    "track_codes.check_unused_bits": "a bit pair after the last key is set",
+    "prop_node_arrays.check_position_array": "a position array offset is non-zero",
+    "prop_node_arrays.check_scales_start": "the scale array does not start at `ofs_scales`",
+    "prop_angle_array.check_start": "the angle array does not start at its node's `ofs_angles`",
+    "data_section.check_data_end": "the last record does not end exactly at the build stamp",
+    "name_strings.check_names_end": "the names run past the data section offset",
+    "extra_region.check_region_end": "the last block does not end exactly at the name table",
+    "extra_block.check_tail_start": "an unknown opcode or event type lies past the next block",
+}
 
 
 def parse(data: bytes) -> Motn:
@@ -130,21 +151,10 @@ def _scalar_width(src_path: str | None) -> int:
     return _WIDTHS.get(str(node.get("type")), 0)
 
 
-def _check_doc(src_path: str | None) -> str | None:
-    """For a ``check_*`` field (see motn.ksy), the condition its doc says it catches."""
+def _check_message(src_path: str | None) -> str | None:
+    """For a ``check_*`` field (see motn.ksy), the condition it catches."""
     field = field_for_src_path(src_path)
-    if not field or not field.rsplit(".", 1)[-1].startswith("check_"):
-        return None
-    type_name, _, attr = field.rpartition(".")
-    try:
-        node = ksy()["types"][type_name] if type_name else ksy()
-        doc = next(a for a in node["seq"] if a["id"] == attr)["doc"]
-    except (KeyError, StopIteration, TypeError):
-        return None
-    doc = " ".join(doc.split())
-    marker = "present only when "
-    return doc.split(marker, 1)[1].split(", which")[0].split("; ")[0].split(". ")[0].rstrip(".") \
-        if marker in doc else doc
+    return CHECK_MESSAGES.get(field) if field else None
 
 
 def _snake(name: str) -> str:
@@ -165,6 +175,50 @@ def _io_base(obj: Any) -> int:
     return 0
 
 
+@functools.lru_cache(maxsize=1)
+def _fields_read_at() -> dict[tuple[str, int], str]:
+    """For every line of a generated ``_read`` method: (class qualname, line) -> the seq
+    field that line's statement reads. Taken from the generated module's syntax tree:
+    each top-level statement of ``_read`` fills one field (``self.x = ...``, the
+    ``self.x.append(...)`` of a repeat, ``self._raw_x`` of a substream)."""
+    generated = Path(str(sys.modules[Motn.__module__].__file__))
+    tree = ast.parse(generated.read_text(encoding="utf-8"))
+    out: dict[tuple[str, int], str] = {}
+
+    def visit(node: ast.ClassDef, prefix: str) -> None:
+        qualname = f"{prefix}{node.name}"
+        for item in node.body:
+            if isinstance(item, ast.ClassDef):
+                visit(item, qualname + ".")
+            elif isinstance(item, ast.FunctionDef) and item.name == "_read":
+                for stmt in item.body:
+                    attr = _field_of(stmt)
+                    if attr is not None:
+                        for line in range(stmt.lineno, (stmt.end_lineno or stmt.lineno) + 1):
+                            out[(qualname, line)] = attr
+
+    for node in tree.body:
+        if isinstance(node, ast.ClassDef):
+            visit(node, "")
+    return out
+
+
+def _field_of(stmt: ast.stmt) -> str | None:
+    """The first ``self.<field>`` a statement stores into (or appends to)."""
+    for node in ast.walk(stmt):
+        target = None
+        if isinstance(node, ast.Attribute) and isinstance(node.ctx, ast.Store):
+            target = node
+        elif isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) \
+                and node.func.attr == "append" and isinstance(node.func.value, ast.Attribute):
+            target = node.func.value
+        if target is not None and isinstance(target.value, ast.Name) and target.value.id == "self":
+            name = re.sub(r"^_(raw|m)_", "", target.attr)
+            if not name.startswith("_"):
+                return name
+    return None
+
+
 def _generated_frame(exc: BaseException) -> tuple[str | None, int | None]:
     """The ksy field and absolute offset of the innermost generated-parser frame
     in ``exc``'s traceback (for errors that carry no ``src_path``: EOF, bad ASCII)."""
@@ -181,11 +235,9 @@ def _generated_frame(exc: BaseException) -> tuple[str | None, int | None]:
     if not isinstance(obj, kaitaistruct.KaitaiStruct):
         return None, None
     type_name = "motn" if type(obj) is Motn else _snake(type(obj).__name__)
-    attr: str | None = found.tb_frame.f_code.co_name
+    attr: str | None = found.tb_frame.f_code.co_name  # an instance: its getter's name
     if attr in ("_read", "__init__"):
-        line = linecache.getline(str(generated), found.tb_lineno)
-        match = re.search(r"self\.(?:_raw_|_m_)?([a-z]\w*)\s*(?:=|\.append)", line)
-        attr = match.group(1) if match else None
+        attr = _fields_read_at().get((type(obj).__qualname__, found.tb_lineno))
     field = f"{type_name}.{attr}" if attr else type_name
     offset = None
     try:
@@ -220,9 +272,9 @@ def wrap_kaitai_error(exc: BaseException, *, sequence: str | int | None = None,
         offset -= exc.bytes_available  # where the short read started
     elif offset is not None and isinstance(exc, kaitaistruct.ValidationFailedError):
         offset -= _scalar_width(getattr(exc, "src_path", None))  # point at the field, not past it
-    check_doc = _check_doc(getattr(exc, "src_path", None))
-    if check_doc is not None:
-        reason = check_doc
+    check = _check_message(getattr(exc, "src_path", None))
+    if check is not None:
+        reason = check
     elif isinstance(exc, kaitaistruct.ValidationFailedError):
         reason = "validation failed: " + str(exc).split("validation failed: ", 1)[-1]
     elif isinstance(exc, (EOFError, kaitaistruct.EndOfStreamError)):

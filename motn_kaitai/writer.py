@@ -9,6 +9,11 @@ other.
     write(model, "out.motn")          # atomic: temp file + os.replace
     rebuild("motion.bin", "copy.bin")  # load and write back; byte-identical
 
+>>> from motn_kaitai import load, sample_path
+>>> data = sample_path().read_bytes()
+>>> to_bytes(load(data)) == data
+True
+
 Every check runs before any byte is written; a problem raises
 :class:`~motn_kaitai.errors.MotnError` naming the sequence, track and key.
 """

@@ -67,10 +67,10 @@
  * 
  * Every figure in these docs was checked against the retail file; the
  * project's docs/FORMAT.md lists the command behind each one.
- * @see {@link https://github.com/DashGL/Tool-ShenmueMotn|README.md}
- * @see {@link https://github.com/Shenmue-Mods/ShenmueDK|src/shendk/files/animation/motn.cpp}
- * @see {@link https://github.com/Shenmue-Mods/ShenmueDKPy|files/animation/motn.py}
- * @see {@link https://github.com/Shenmue-Mods/Knowledgebase|Source}
+ * @see {@link https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md|DashGL Tool-ShenmueMotn, README (the block layout)}
+ * @see {@link https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp|ShenmueDK, motn.cpp (reader)}
+ * @see {@link https://github.com/Shenmue-Mods/ShenmueDKPy/blob/ad8943a5eb613d7632e314443afa5022d0e2d213/files/animation/motn.py|ShenmueDKPy, motn.py (reader)}
+ * @see {@link https://github.com/Shenmue-Mods/Knowledgebase/blob/ad31eeb8c09aee4c7187679ea6706c909ba8f2e8/Whats_Shenmue/MOTION_BIN_File_Structure.md|Shenmue-Mods Knowledgebase, MOTION.BIN file structure}
  * @see {@link https://www.shenmuedojo.com/forum/index.php?threads/shenmue-animation-debug-thread.3054/|Source}
  */
 
@@ -617,6 +617,7 @@ var Motn = (function() {
   /**
    * One sequence table entry: a named motion. Entries may share a record
    * (several entries with the same `ofs_record_rel`).
+   * @see {@link https://github.com/Shenmue-Mods/Knowledgebase/blob/ad31eeb8c09aee4c7187679ea6706c909ba8f2e8/Whats_Shenmue/MOTION_BIN_File_Structure.md|Shenmue-Mods Knowledgebase, MOTION.BIN file structure}
    */
 
   var Entry = Motn.Entry = (function() {
@@ -1221,6 +1222,8 @@ var Motn = (function() {
 
   /**
    * One key of one track.
+   * @see {@link https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md|DashGL Tool-ShenmueMotn, README (the block layout)}
+   * @see {@link https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp|ShenmueDK, motn.cpp (reader)}
    */
 
   var Key = Motn.Key = (function() {
@@ -1339,6 +1342,8 @@ var Motn = (function() {
    * Blocks 1-5 of a keyframed record. Each block must end where the next
    * one is declared to start (after its alignment byte, if any); a record
    * where they do not is rejected at the `*_end` check that fails.
+   * @see {@link https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md|DashGL Tool-ShenmueMotn, README (the block layout)}
+   * @see {@link https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp|ShenmueDK, motn.cpp (reader)}
    */
 
   var KeyframedBody = Motn.KeyframedBody = (function() {
@@ -1970,6 +1975,8 @@ var Motn = (function() {
   /**
    * One motion record. The first two words are common to all kinds; the
    * rest depends on `kind`.
+   * @see {@link https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md|DashGL Tool-ShenmueMotn, README (the block layout)}
+   * @see {@link https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp|ShenmueDK, motn.cpp (reader)}
    */
 
   var Record = Motn.Record = (function() {

@@ -69,19 +69,19 @@ class Motn(KaitaiStruct):
     project's docs/FORMAT.md lists the command behind each one.
     
     .. seealso::
-       README.md - https://github.com/DashGL/Tool-ShenmueMotn
+       DashGL Tool-ShenmueMotn, README (the block layout) - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md
     
     
     .. seealso::
-       src/shendk/files/animation/motn.cpp - https://github.com/Shenmue-Mods/ShenmueDK
+       ShenmueDK, motn.cpp (reader) - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp
     
     
     .. seealso::
-       files/animation/motn.py - https://github.com/Shenmue-Mods/ShenmueDKPy
+       ShenmueDKPy, motn.py (reader) - https://github.com/Shenmue-Mods/ShenmueDKPy/blob/ad8943a5eb613d7632e314443afa5022d0e2d213/files/animation/motn.py
     
     
     .. seealso::
-       Source - https://github.com/Shenmue-Mods/Knowledgebase
+       Shenmue-Mods Knowledgebase, MOTION.BIN file structure - https://github.com/Shenmue-Mods/Knowledgebase/blob/ad31eeb8c09aee4c7187679ea6706c909ba8f2e8/Whats_Shenmue/MOTION_BIN_File_Structure.md
     
     
     .. seealso::
@@ -538,6 +538,9 @@ class Motn(KaitaiStruct):
     class Entry(KaitaiStruct):
         """One sequence table entry: a named motion. Entries may share a record
         (several entries with the same `ofs_record_rel`).
+        
+        .. seealso::
+           Shenmue-Mods Knowledgebase, MOTION.BIN file structure - https://github.com/Shenmue-Mods/Knowledgebase/blob/ad31eeb8c09aee4c7187679ea6706c909ba8f2e8/Whats_Shenmue/MOTION_BIN_File_Structure.md
         """
         def __init__(self, index, _io, _parent=None, _root=None):
             super(Motn.Entry, self).__init__(_io)
@@ -994,7 +997,16 @@ class Motn(KaitaiStruct):
 
 
     class Key(KaitaiStruct):
-        """One key of one track."""
+        """One key of one track.
+        
+        .. seealso::
+           DashGL Tool-ShenmueMotn, README (the block layout) - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md
+        
+        
+        
+        .. seealso::
+           ShenmueDK, motn.cpp (reader) - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp
+        """
         def __init__(self, i_track, i_key, _io, _parent=None, _root=None):
             super(Motn.Key, self).__init__(_io)
             self._parent = _parent
@@ -1084,6 +1096,13 @@ class Motn(KaitaiStruct):
         """Blocks 1-5 of a keyframed record. Each block must end where the next
         one is declared to start (after its alignment byte, if any); a record
         where they do not is rejected at the `*_end` check that fails.
+        
+        .. seealso::
+           DashGL Tool-ShenmueMotn, README (the block layout) - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md
+        
+        
+        .. seealso::
+           ShenmueDK, motn.cpp (reader) - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp
         """
         def __init__(self, _io, _parent=None, _root=None):
             super(Motn.KeyframedBody, self).__init__(_io)
@@ -1564,6 +1583,13 @@ class Motn(KaitaiStruct):
     class Record(KaitaiStruct):
         """One motion record. The first two words are common to all kinds; the
         rest depends on `kind`.
+        
+        .. seealso::
+           DashGL Tool-ShenmueMotn, README (the block layout) - https://github.com/DashGL/Tool-ShenmueMotn/blob/8eab054bb8df13b3752d93e4a3e7cc6239d666cd/README.md
+        
+        
+        .. seealso::
+           ShenmueDK, motn.cpp (reader) - https://github.com/Shenmue-Mods/ShenmueDK/blob/596654248c2b747daec273b0524c49f65eb1812d/src/shendk/files/animation/motn.cpp
         """
         def __init__(self, ofs_record, _io, _parent=None, _root=None):
             super(Motn.Record, self).__init__(_io)
