@@ -279,12 +279,18 @@ def test_bad_option_values_are_usage_errors(args, needle, tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
-def test_plot_api_bounds_its_resolution(small):
+def test_plot_api_bounds_its_resolution(small, monkeypatch):
     from motn_kaitai import plot
     seq = load(small)["WALK"]
     for dpi in (0, -5, 100000, 2.5):
         with pytest.raises(ValueError, match="dpi"):
             plot.render(seq, "png", dpi=dpi)
+    pytest.importorskip("matplotlib")
+    monkeypatch.setattr(plot, "MAX_PIXELS", 10_000)  # a tiny budget: refused before drawing
+    with pytest.raises(ValueError, match="pixels, more than 10,000: lower the dpi"):
+        plot.render(seq, "png", dpi=100)
+    r = cli("plot", small, "WALK", "-o", "-")
+    assert_one_line_error(r, "lower the dpi")
 
 
 # ----------------------------------------------------------------- 10. motn alone
@@ -384,7 +390,8 @@ def test_reprs_are_one_short_line(real_path):
     for obj in objects:
         text = repr(obj)
         assert "\n" not in text and len(text) < 160, text
-    assert repr(f) == "MotnFile(1559 sequences, 1326 records: keyframed 1293, prop 17, sampled 9)"
+    assert repr(f) == ("MotnFile(1559 sequences, 1319 records (+7 unreferenced): "
+                       "keyframed 1293, prop 17, sampled 9)")
 
 
 # ----------------------------------------------------------------- 16. what is damaged
@@ -409,6 +416,30 @@ def test_damaged_is_reliable_before_any_decoding(tmp_path):
             touched.append(s.name)
     assert touched == [n for n, _ in before]
     assert load(sample_path()).damaged() == []
+
+
+def test_damaged_on_a_damaged_real_file(real_bytes):
+    """The real file with every 25th keyframed record broken (in memory): damaged() finds
+    each, the same whether or not decode_all ran first; Record.error alone does not."""
+    import struct
+    data = bytearray(real_bytes)
+    loaded = load(real_bytes)
+    ofs_data = struct.unpack_from("<I", data, 8)[0]
+    broken = [r for r in loaded.records if r.kind == "keyframed"][::25]
+    for r in broken:  # block 4 one byte early: check_block3_end fails
+        at = ofs_data + r.data_ofs + 8
+        struct.pack_into("<H", data, at, struct.unpack_from("<H", data, at)[0] - 1)
+    fresh = load(bytes(data))
+    known_at_load = sum(s.record.error is not None for s in fresh.sequences)
+    found = [(s.name, str(e)) for s, e in fresh.damaged()]
+    assert known_at_load < len(found)  # lazily decoded: Record.error alone misses most
+    referenced = {s.record.data_ofs for s in loaded.sequences}
+    assert {s.record.data_ofs for s, _ in fresh.damaged()} == \
+        {r.data_ofs for r in broken if r.data_ofs in referenced}
+    assert all("field keyframed_body." in e for _, e in found)  # check_block3_end, or the order rule
+    after = load(bytes(data))
+    motn_kaitai.decode_all(after)
+    assert [(s.name, str(e)) for s, e in after.damaged()] == found
 
 
 def test_damaged_entry_alone_is_found(tmp_path):
@@ -557,3 +588,20 @@ def test_region_diagram_is_current_and_page_wide():
 def shutil_which(name: str) -> str | None:
     import shutil
     return shutil.which(name)
+
+
+def test_cli_doc_names_every_option():
+    """docs/CLI.md's table shows every command and option the parser has."""
+    import argparse
+    from motn_kaitai.cli import build_parser
+    text = (ROOT / "docs" / "CLI.md").read_text()
+    sub = next(a for a in build_parser()._actions if isinstance(a, argparse._SubParsersAction))
+    missing = []
+    for name, parser in sub.choices.items():
+        if f"`motn {name}" not in text:
+            missing.append(name)
+        for action in parser._actions:
+            spellings = [o for o in action.option_strings if o not in ("-h", "--help")]
+            if spellings and not any(f"{o} " in text or f"{o}]" in text for o in spellings):
+                missing.append(f"{name} {'/'.join(spellings)}")
+    assert missing == []

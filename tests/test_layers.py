@@ -14,7 +14,7 @@ LAYERS: list[set[str]] = [
     {"evaluate"},
     {"model"},
     {"loader", "writer", "authoring"},
-    {"export", "audit", "generator", "plot"},
+    {"export", "audit", "generator", "plot", "stats", "realistic", "conformance"},
     {"cli", "__init__", "__main__"},
 ]
 LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
