@@ -397,11 +397,13 @@ def cmd_dump(args: argparse.Namespace) -> int:
     errors: list[str] = []
     layout = "csv" if args.format == "csv" else "dashgl" if args.dashgl else "json"
     if layout == "csv":
-        text = export.to_csv(bar, errors, unit=args.unit)
+        text: str | bytes = export.to_csv(bar, errors, unit=args.unit)
     else:
-        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit)
+        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit,
+                               encoded=args.indent is None)
         errors = export.damaged(doc)
-        text = export.to_json(doc, indent=args.indent)
+        text = export.encode_json(doc, indent=args.indent)
+        del doc  # (its objects are freed before the output is written)
     emit(text, out)
     for msg in errors:
         _warn(msg)
