@@ -16,7 +16,8 @@ quantiles only):
   is about 30); flat tangents (code 1) mostly at extrema, split tangents (code 3) and
   leading/trailing code-0 keys in the real shares;
 - loops that close (``*_LP`` names: periodic curves), mirrored ``_L``/``_R`` entries and
-  aliases sharing a record (every file has at least one mirrored pair and one loop), one
+  aliases sharing a record (every file has a mirrored pair, a loop, and from five records
+  on a sampled and a prop record), one
   large alias group (as the game's fallback entries), extra-data blocks with pre-commands
   and event lists of known-size event types;
 - a few sampled and prop records with smooth contents.
@@ -436,7 +437,10 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
             loop = k == 2 or rng.random() < g.p["names"]["loop"] * len(names)
             if loop:
                 names = [n + "_LP" for n in names]
-        rec = g.keyframed(False) if k == 0 else g.record(loop)
+        if k in (3, 4) and not loop:  # every file of five records or more has both rare kinds
+            rec = g.sampled() if k == 3 else g.prop()
+        else:
+            rec = g.keyframed(False) if k == 0 else g.record(loop)
         if sequences is not None:
             names = names[:sequences - len(entries)]
         records.append(rec)

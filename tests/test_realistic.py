@@ -132,6 +132,25 @@ def test_curves_are_smooth_and_slopes_per_second(corpus):
     assert np.median(errors) < 0.2 and np.percentile(errors, 75) < 0.5
 
 
+def test_sampled_and_prop_records_are_smooth(corpus):
+    """Their decoded arrays move little from frame to frame compared with their range (the
+    coverage profile's sampled angles are noise)."""
+    m = motn_kaitai.load(corpus[0])
+    sampled = [s.sampled for s in m.sequences if s.kind == "sampled"]
+    props = [s.prop for s in m.sequences if s.kind == "prop"]
+    assert sampled and props
+    for view in sampled:
+        words = view.words[:, 3:].astype(np.int16).astype(np.float64)  # the int16 angles
+        step = np.abs(np.diff(words, axis=0)).max(axis=0)
+        assert np.all(step <= 0.5 * np.ptp(words, axis=0) + 64)
+        root = view.root_position
+        assert np.all(np.abs(np.diff(root, axis=0)) <= 0.25 * np.ptp(root, axis=0) + 1e-3)
+    for view in props:
+        for node in view.nodes:
+            rot = np.asarray(node.rotations)
+            assert np.all(np.abs(np.diff(rot, axis=0)) <= 0.5 * np.ptp(rot, axis=0) + 1e-3)
+
+
 def test_round_trip_through_writer_and_generated_parser(corpus):
     for data in corpus:
         assert to_bytes(motn_kaitai.load(data)) == data
