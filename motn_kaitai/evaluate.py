@@ -218,7 +218,8 @@ class _Segments:
         acc = np.empty(total)
         # Whole segments at a time, about _FAST_CHUNK frames per pass, so the temporaries stay
         # a few chunk-sized arrays however large the output.
-        cuts = [0] + np.searchsorted(q_end, np.arange(_FAST_CHUNK, total, _FAST_CHUNK)).tolist() + [n]
+        cuts = [0, n] if total <= _FAST_CHUNK else \
+            [0] + np.searchsorted(q_end, np.arange(_FAST_CHUNK, total, _FAST_CHUNK)).tolist() + [n]
         for s0, s1 in zip(cuts, cuts[1:]):
             if s1 <= s0:
                 continue
@@ -226,15 +227,15 @@ class _Segments:
             q0, q1 = int(q_start[s0]), int(q_end[s1 - 1])
             # u = (frame - f0) / d per frame; Horner ((c3 u + c2) u + c1) u + v0 is exactly v0 at u = 0.
             u = np.arange(q0, q1, dtype=np.float64)
-            u -= np.repeat(q_start[s0:s1].astype(np.float64), cnt)
-            u *= np.repeat(inv_d[s0:s1], cnt)
-            a = np.repeat(c3[s0:s1], cnt)
+            u -= q_start[s0:s1].astype(np.float64).repeat(cnt)
+            u *= inv_d[s0:s1].repeat(cnt)
+            a = c3[s0:s1].repeat(cnt)
             a *= u
-            a += np.repeat(c2[s0:s1], cnt)
+            a += c2[s0:s1].repeat(cnt)
             a *= u
-            a += np.repeat(c1[s0:s1], cnt)
+            a += c1[s0:s1].repeat(cnt)
             a *= u
-            a += np.repeat(values[s0:s1], cnt)
+            a += values[s0:s1].repeat(cnt)
             acc[q0:q1] = a
         return acc
 

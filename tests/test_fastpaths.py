@@ -118,3 +118,29 @@ def test_csv_rows_are_the_tracks_keys(unit):
                     repr(float(s_in[j])), repr(float(s_out[j])),
                     export.value_unit(t.channel, unit))))
     assert lines[1:] == want
+
+
+def test_loaded_tracks_are_views_that_become_plain_when_edited():
+    from motn_kaitai.model import Track, TrackView
+    data = writer.to_bytes(generator.generate(2))
+    f = motn_kaitai.load(data)
+    rec = next(r for r in f.records if r.kind == "keyframed" and len(r.tracks) > 1)
+    table = decode.decode_keyframed(data, rec.span[0])
+    ko, wo = table.key_offsets, table.word_offsets
+    for i, t in enumerate(rec.tracks):
+        a, b = ko[i], ko[i + 1]
+        assert type(t) is TrackView and t.num_keys == b - a
+        assert np.array_equal(t.frames, table.frames[a:b])
+        assert np.array_equal(t.words, table.words[wo[a]:wo[b]])
+        assert np.array_equal(t.word_offsets, wo[a:b + 1] - wo[a])
+        assert np.array_equal(t.values, table.values()[a:b])
+        assert np.array_equal(t.values_in("deg"), Track.values_in(t, "deg"))
+        assert not t.values.flags.writeable  # shared with the table: edit by assigning
+    before = rec.key_table
+    first = rec.tracks[0]
+    bone, words = first.bone_id, first.words.copy()
+    first.frames = np.array(first.frames)  # an edit: the track holds its own arrays now
+    assert type(first) is Track and first.bone_id == bone
+    assert np.array_equal(first.words, words)
+    assert rec.key_table is not before  # gathered afresh from the tracks
+    assert np.array_equal(rec.key_table.words, before.words)
