@@ -17,7 +17,6 @@ from __future__ import annotations
 import bisect
 import os
 import struct
-from functools import lru_cache
 from pathlib import Path
 from typing import BinaryIO, Literal, get_args
 
@@ -95,7 +94,7 @@ def load(src: Source, *, parser: Parser = "numpy") -> MotnFile:
     motn = MotnFile(sequences, records, extra_blocks, trailer,
                     attributes_high=header.attributes_high,
                     header_padding=bytes(header.reserved), name_padding=name_padding)
-    motn._set_origin(data)
+    motn.remember_origin(data)
     return motn
 
 
@@ -229,8 +228,8 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         if pos == start and not rig_info & NOT_KEYFRAMED_BIT and e is not None \
                 and e <= (nxt or size):
             # The common case, inline: a keyframed record right where the last one ended.
-            rec = _loaded_keyframed(data, start, e, frame_info, rig_info, ofs_data,
-                                    FileSpan(data, start, e, parser, keys))
+            rec = Record.loaded_keyframed(data, start, e, frame_info, rig_info, start - ofs_data,
+                                          FileSpan(data, start, e, parser, keys))
         else:
             records += _orphans(data, pos, start, ofs_data, parser, keys)
             rec, e = _referenced(data, start, nxt, e, frame_info, rig_info, ofs_data, parser,
@@ -239,27 +238,6 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         by_ofs[start] = rec
         pos = end = e
     return records, by_ofs, data[end:]
-
-
-def _loaded_keyframed(data: bytes, start: int, end: int, frame_info: int, rig_info: int,
-                      ofs_data: int, source: FileSpan) -> Record:
-    """``Record("keyframed", ...)`` for a record found at ``start``, with its origin: the
-    attributes a new Record starts with, copied, then this record's (a third of the
-    time of ``__init__`` and ``_set_origin``, on the path every loaded record takes)."""
-    rec = Record.__new__(Record)
-    attrs = rec.__dict__
-    attrs.update(_new_keyframed_attributes())
-    fc, wide = frame_info & FRAME_COUNT_MASK, bool(frame_info & WIDE_COUNTS_BIT)
-    attrs.update(frame_count=fc, rig_info=rig_info, wide_key_counts=wide,
-                 data_ofs=start - ofs_data, source=source,
-                 _origin=(data, start, end, ("keyframed", fc, rig_info, wide)))
-    return rec
-
-
-@lru_cache(maxsize=1)
-def _new_keyframed_attributes() -> dict:
-    """The attributes of ``Record("keyframed", 0)``, whatever Record's __init__ sets."""
-    return dict(Record("keyframed", 0).__dict__)
 
 
 def _bogus_starts(data: bytes, inside: list[int], ofs_data: int) -> dict[int, Record]:
@@ -339,12 +317,10 @@ def _referenced(data: bytes, start: int, nxt: int | None, e: int | None, frame_i
 def _remember_originals(data: bytes, ofs_data: int, records) -> None:
     """Give each record the span of the file it came from (Record.original), so the
     writer can write an unedited record back byte for byte."""
-    for rec in records:
-        if rec._origin is None:
-            start = ofs_data + rec.data_ofs
-            span = rec.span
-            end = span[1] if span is not None else start + len(rec.raw or b"")
-            rec._set_origin(data, start, end)
+    for rec in records:  # a record already remembered keeps its origin
+        start = ofs_data + rec.data_ofs
+        span = rec.span
+        rec.remember_origin(data, start, span[1] if span is not None else start + len(rec.raw or b""))
 
 
 def _header_error(data: bytes, ofs: int) -> MotnError:

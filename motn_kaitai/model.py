@@ -11,6 +11,7 @@ are derived from the words.
 from __future__ import annotations
 
 import difflib
+import functools
 from dataclasses import dataclass, field
 from collections.abc import Callable, Iterator
 from typing import Protocol
@@ -23,9 +24,9 @@ from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
 from .evaluate import Code0Rule
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK, ROTATION_UNITS, SLOTS,
-                     TRAILER_LEN, Axis, Channel, RecordKind, RotationUnit, half_to_float,
-                     rotation_scale)
+from .layout import (AXES, CHANNEL_BITS, CHANNELS, FRAME_COUNT_MASK, KINDS, RIG_ID_MASK,
+                     ROTATION_UNITS, SLOTS, TRAILER_LEN, WIDE_COUNTS_BIT, Axis, Channel, RecordKind,
+                     RotationUnit, half_to_float, rotation_scale)
 
 __all__ = ["Track", "TrackView", "Record", "Sequence", "MotnFile", "KeySource",
            "tracks_from_table", "SampleTable", "track_label", "resolve_bone", "close_matches",
@@ -395,6 +396,28 @@ class Record:
         #: (file bytes, start, end, loaded header) when loaded; see :attr:`original`.
         self._origin: tuple[bytes, int, int, tuple] | None = None
 
+    @classmethod
+    def loaded_keyframed(cls, data: bytes, start: int, end: int, frame_info: int, rig_info: int,
+                         data_ofs: int, source: KeySource) -> Record:
+        """The keyframed record a loader finds at ``data[start:end]`` (frame and rig words as
+        read), decoded through ``source``, with that span as its :attr:`original`.
+
+        The same as ``Record("keyframed", ...)`` then :meth:`remember_origin`, in a third of
+        the time: the attributes a new Record starts with are copied, then this record's
+        (every loaded record is made this way)."""
+        rec = cls.__new__(cls)
+        attrs = rec.__dict__
+        attrs.update(_new_keyframed_attributes())
+        fc, wide = frame_info & FRAME_COUNT_MASK, bool(frame_info & WIDE_COUNTS_BIT)
+        attrs.update(frame_count=fc, rig_info=rig_info, wide_key_counts=wide, data_ofs=data_ofs,
+                     source=source, _origin=(data, start, end, ("keyframed", fc, rig_info, wide)))
+        return rec
+
+    def remember_origin(self, data: bytes, start: int, end: int) -> None:
+        """Remember where a loader found this record (see :attr:`original`), unless known."""
+        if self._origin is None:
+            self._set_origin(data, start, end)
+
     def _set_origin(self, data: bytes, start: int, end: int) -> None:
         """Remember where the loader found this record (see :attr:`original`)."""
         self._origin = (data, start, end,
@@ -546,6 +569,12 @@ class Record:
     def __repr__(self) -> str:
         where = f" at data+0x{self.data_ofs:x}" if self.data_ofs is not None else ""
         return f"Record({self.kind}, frames={self.frame_count}, rig={self.rig}{where})"
+
+
+@functools.lru_cache(maxsize=1)
+def _new_keyframed_attributes() -> dict:
+    """The attributes of ``Record("keyframed", 0)``, whatever Record's __init__ sets."""
+    return dict(Record("keyframed", 0).__dict__)
 
 
 @dataclass(eq=False)
@@ -749,7 +778,7 @@ class MotnFile:
                 self.attributes_high, bytes(self.header_padding),
                 None if self.name_padding is None else bytes(self.name_padding))
 
-    def _set_origin(self, data: bytes) -> None:
+    def remember_origin(self, data: bytes) -> None:
         """Remember the file this model was loaded from (see :meth:`unchanged_original`)."""
         self._origin = (data, self._snapshot())
 

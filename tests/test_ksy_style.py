@@ -91,7 +91,10 @@ def _check_fields() -> set[str]:
 
 
 def test_every_check_of_the_spec_has_its_message():
-    assert set(spec.CHECK_MESSAGES) == _check_fields()
+    fields = _check_fields()
+    assert set(spec.CHECK_MESSAGES) == fields, (
+        f"give each check_* field of motn.ksy its message in spec.CHECK_MESSAGES: missing "
+        f"{sorted(fields - set(spec.CHECK_MESSAGES))}, stale {sorted(set(spec.CHECK_MESSAGES) - fields)}")
     assert all(spec.CHECK_MESSAGES.values())
 
 
