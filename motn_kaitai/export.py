@@ -1,10 +1,10 @@
 """Export a loaded MOTN file as JSON (the stable ``motn dump`` layout), CSV, or
 the JSON layout of the original DashGL tool. See docs/DUMP-JSON.md.
 
-    from motn_kaitai import load, export
-    d = export.dump_dict(load("motion.bin"), names=["A_WALK_L_02"])
-    d["sequences"][0]["tracks"][0]["keyframes"][0]
-    # {'frame': 0, 'flags': 2, 'words': [...], 'value': ..., 'slope_in': ..., 'slope_out': ...}
+>>> from motn_kaitai import load, export, sample_path
+>>> d = export.dump_dict(load(sample_path()), names=["GEN_CODES"])
+>>> d["sequences"][0]["tracks"][0]["keyframes"][0]
+{'frame': 0, 'flags': 0, 'words': [], 'value': 0.0, 'slope_in': 0.0, 'slope_out': 0.0}
 """
 from __future__ import annotations
 
@@ -26,7 +26,7 @@ from .bones import bone_name
 from .decode import KeyTable, key_slope_words
 from .errors import MotnError
 from .evaluate import record_table
-from .layout import SLOTS, half_to_float
+from .layout import SLOTS, RotationUnit, half_to_float
 from .model import FrameTrack, MotnFile, Record, Sequence, Track, rotation_scale
 
 __all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
@@ -40,7 +40,7 @@ CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", 
                "node_index")
 
 
-def value_unit(channel: str, unit: str = "rad") -> str:
+def value_unit(channel: str, unit: RotationUnit = "rad") -> str:
     """The unit of a channel's values: ``"m"`` for positions, ``unit`` for rotations
     (slopes are that unit per second), ``""`` for prop scales (factors)."""
     return unit if channel == "rot" else "" if channel == "scale" else "m"
@@ -106,7 +106,7 @@ def _floats(a: np.ndarray) -> list[float | None]:
     return [_num(x) for x in values]
 
 
-def unit_values(table: KeyTable, unit: str = "rad") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def unit_values(table: KeyTable, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per key of a table, (value, slope_in, slope_out) with rotations in ``unit``, exactly
     as :meth:`Track.values_in` and :meth:`Track.slopes_in` give them track by track."""
     if unit == "rad":
@@ -117,7 +117,7 @@ def unit_values(table: KeyTable, unit: str = "rad") -> tuple[np.ndarray, np.ndar
             half_to_float(s_out) * scale)
 
 
-def track_dicts(record: Record, unit: str = "rad") -> list[dict[str, Any]]:
+def track_dicts(record: Record, unit: RotationUnit = "rad") -> list[dict[str, Any]]:
     """The ``tracks`` list of a keyframed record's sequence objects, built from its key
     table in one pass (plain lists first: per-element numpy access is ten times slower)."""
     if record.kind != "keyframed":
@@ -139,7 +139,7 @@ def track_dicts(record: Record, unit: str = "rad") -> list[dict[str, Any]]:
 
 
 
-def _frame_track_dict(track: Track, unit: str = "rad") -> dict[str, Any]:
+def _frame_track_dict(track: Track, unit: RotationUnit = "rad") -> dict[str, Any]:
     """A sampled or prop track (:class:`FrameTrack`): one key per frame, one word, no slopes."""
     assert isinstance(track, FrameTrack)
     out: dict[str, Any] = {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
@@ -157,7 +157,7 @@ def _frame_track_dict(track: Track, unit: str = "rad") -> dict[str, Any]:
     return out
 
 
-def _dashgl_track(track: Track, unit: str = "rad") -> dict[str, Any]:
+def _dashgl_track(track: Track, unit: RotationUnit = "rad") -> dict[str, Any]:
     # DashGL's layout: "easing" holds the stored slope halfwords as plain half
     # floats (one for code 2, in and out for code 3, none otherwise) and a
     # key without data has value 0. Values are in the library's units.
@@ -178,7 +178,7 @@ def sequence_header(seq: Sequence) -> dict[str, Any]:
             "frame_count": seq.frame_count, "data_ofs": seq.data_ofs}
 
 
-def sequence_dict(seq: Sequence, cache: dict[int, Any] | None = None, unit: str = "rad",
+def sequence_dict(seq: Sequence, cache: dict[int, Any] | None = None, unit: RotationUnit = "rad",
                   encoded: bool = False) -> dict[str, Any]:
     """One entry of ``dump_dict(...)["sequences"]``; a damaged sequence gets
     ``"error"`` (the MotnError message) instead of ``"tracks"``. ``cache``
@@ -208,7 +208,7 @@ def sequence_dict(seq: Sequence, cache: dict[int, Any] | None = None, unit: str 
     return out
 
 
-def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | dict[str, str]:
+def dashgl_sequence(seq: Sequence, unit: RotationUnit = "rad") -> list[dict[str, Any]] | dict[str, str]:
     """One sequence in DashGL's layout: a list of ``{boneId, type, axis, frames}``,
     or ``{"error": ...}`` when it is damaged."""
     try:
@@ -219,7 +219,7 @@ def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
               dashgl: bool = False, sequences: Iterable[Sequence] | None = None,
-              unit: str = "rad", encoded: bool = False) -> dict[str, Any]:
+              unit: RotationUnit = "rad", encoded: bool = False) -> dict[str, Any]:
     """The JSON document of ``motn dump`` as a dict (see docs/DUMP-JSON.md).
 
     ``names`` picks sequences by name or index (all when None). With
@@ -324,7 +324,7 @@ def float_texts(values: np.ndarray) -> list[str]:
     return texts
 
 
-def _csv_lines(record: Record, unit: str = "rad") -> list[str]:
+def _csv_lines(record: Record, unit: RotationUnit = "rad") -> list[str]:
     """The CSV lines of a keyframed record's keys, without the two sequence columns."""
     table = record_table(record)
     hex_words = _hex_words()
@@ -344,8 +344,7 @@ def _csv_lines(record: Record, unit: str = "rad") -> list[str]:
     return lines
 
 
-@lru_cache(maxsize=4096)
-def _frame_csv_lines(record: Record, unit: str = "rad") -> list[str]:
+def _frame_csv_lines(record: Record, unit: RotationUnit = "rad") -> list[str]:
     """The CSV lines of a sampled or prop record (one per frame and channel); prop rows
     have an empty bone_id and their node in node_index; a non-finite value is empty."""
     hex_words = _hex_words()
@@ -376,7 +375,7 @@ def _csv_row(fields: tuple) -> str:
 
 
 def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None,
-           unit: str = "rad") -> str:
+           unit: RotationUnit = "rad") -> str:
     """One CSV row per key (columns ``CSV_COLUMNS``); ``words`` is the key's raw
     words as space-separated 4-digit hex; ``unit`` is the row's value unit
     (``m``, or the rotation ``unit``; slopes are per second). Damaged sequences

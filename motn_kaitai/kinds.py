@@ -6,9 +6,12 @@ bytes; ``encode(decode(raw)) == raw`` for every record of the retail file).
 The layouts are those of ``sampled_body`` and ``prop_body`` in motn.ksy; the
 evidence behind them is in docs/SEMANTICS.md.
 
-    from motn_kaitai.kinds import decode_prop
-    prop = decode_prop(record.raw)
-    prop.nodes[1].rotations      # (frames + 1, 3) radians
+>>> from motn_kaitai import load, sample_path
+>>> from motn_kaitai.kinds import decode_prop
+>>> record = load(sample_path())["GEN_PROP"].record
+>>> prop = decode_prop(record.raw)
+>>> prop.nodes[0].rotations.shape  # (frames + 1, 3) radians
+(6, 3)
 
 Both views offer ``channels()`` (what ``Record.tracks`` turns into
 :class:`motn_kaitai.model.FrameTrack` objects, one key per frame, so the

@@ -11,6 +11,7 @@ are derived from the words.
 from __future__ import annotations
 
 import difflib
+import functools
 from dataclasses import dataclass, field
 from collections.abc import Callable, Iterator
 from typing import Protocol, cast
@@ -22,9 +23,11 @@ from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
+from .evaluate import Code0Rule
 from .extra import ExtraBlock, ExtraEvent, decode_extra, encode_extra
-from .layout import (AXES, Axis, Channel, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
-                     ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
+from .layout import (AXES, CHANNEL_BITS, CHANNELS, FRAME_COUNT_MASK, KINDS, RIG_ID_MASK,
+                     ROTATION_UNITS, SLOTS, TRAILER_LEN, WIDE_COUNTS_BIT, Axis, Channel, RecordKind,
+                     RotationUnit, half_to_float, rotation_scale)
 
 __all__ = ["Track", "TrackView", "FrameTrack", "Record", "Sequence", "MotnFile", "KeySource",
            "tracks_from_table", "frame_tracks", "SampleTable", "track_label", "resolve_bone",
@@ -117,7 +120,7 @@ class Track:
         """Per key, the outgoing slope per second (metres/s or radians/s); 0 for codes 0 and 1."""
         return self.slopes_in()[1]
 
-    def values_in(self, unit: str = "rad") -> np.ndarray:
+    def values_in(self, unit: RotationUnit = "rad") -> np.ndarray:
         """Per-key values with rotations in ``unit``: ``"rad"``, ``"deg"`` or ``"rev"``
         (revolutions, the file's unit). Positions are always metres."""
         factor = rotation_scale(unit)  # checks the unit on position tracks too
@@ -131,7 +134,7 @@ class Track:
         raw[flags == 0] = 0.0
         return raw * scale if scale != 1.0 else raw
 
-    def slopes_in(self, unit: str = "rad") -> tuple[np.ndarray, np.ndarray]:
+    def slopes_in(self, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray]:
         """Per-key (slope_in, slope_out) per second, rotations in ``unit`` (see :meth:`values_in`).
         Code 3 stores [in, out, value], code 2 [slope, value] (both sides); codes 0 and 1 are flat."""
         factor = rotation_scale(unit)  # checks the unit on position tracks too
@@ -275,11 +278,11 @@ class TrackView(Track):
         s = r.slope_out if r.slope_out is not None else r.read_slopes()[1]
         return s[r.keys[i]:r.keys[i + 1]]
 
-    def values_in(self, unit: str = "rad") -> np.ndarray:
+    def values_in(self, unit: RotationUnit = "rad") -> np.ndarray:
         """Per-key values with rotations in ``unit`` (see :meth:`Track.values_in`)."""
         return self.values if unit == "rad" else super().values_in(unit)
 
-    def slopes_in(self, unit: str = "rad") -> tuple[np.ndarray, np.ndarray]:
+    def slopes_in(self, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray]:
         """Per-key (slope_in, slope_out) per second (see :meth:`Track.slopes_in`)."""
         return (self.slope_in, self.slope_out) if unit == "rad" else super().slopes_in(unit)
 
@@ -443,7 +446,7 @@ class Record:
                          :meth:`unchanged_original`).
     """
 
-    def __init__(self, kind: str, frame_count: int, *, rig_info: int = 0,
+    def __init__(self, kind: RecordKind, frame_count: int, *, rig_info: int = 0,
                  tracks: list[Track] | None = None, wide_key_counts: bool = False,
                  raw: bytes | None = None, data_ofs: int | None = None,
                  error: MotnError | None = None, source: KeySource | None = None) -> None:
@@ -463,6 +466,28 @@ class Record:
         self._view: kinds.SampledRecord | kinds.PropRecord | None = None
         #: (file bytes, start, end, loaded header) when loaded; see :attr:`original`.
         self._origin: tuple[bytes, int, int, tuple] | None = None
+
+    @classmethod
+    def loaded_keyframed(cls, data: bytes, start: int, end: int, frame_info: int, rig_info: int,
+                         data_ofs: int, source: KeySource) -> Record:
+        """The keyframed record a loader finds at ``data[start:end]`` (frame and rig words as
+        read), decoded through ``source``, with that span as its :attr:`original`.
+
+        The same as ``Record("keyframed", ...)`` then :meth:`remember_origin`, in a third of
+        the time: the attributes a new Record starts with are copied, then this record's
+        (every loaded record is made this way)."""
+        rec = cls.__new__(cls)
+        attrs = rec.__dict__
+        attrs.update(_new_keyframed_attributes())
+        fc, wide = frame_info & FRAME_COUNT_MASK, bool(frame_info & WIDE_COUNTS_BIT)
+        attrs.update(frame_count=fc, rig_info=rig_info, wide_key_counts=wide, data_ofs=data_ofs,
+                     source=source, _origin=(data, start, end, ("keyframed", fc, rig_info, wide)))
+        return rec
+
+    def remember_origin(self, data: bytes, start: int, end: int) -> None:
+        """Remember where a loader found this record (see :attr:`original`), unless known."""
+        if self._origin is None:
+            self._set_origin(data, start, end)
 
     def _set_origin(self, data: bytes, start: int, end: int) -> None:
         """Remember where the loader found this record (see :attr:`original`)."""
@@ -629,6 +654,12 @@ class Record:
         return f"Record({self.kind}, frames={self.frame_count}, rig={self.rig}{where})"
 
 
+@functools.lru_cache(maxsize=1)
+def _new_keyframed_attributes() -> dict:
+    """The attributes of ``Record("keyframed", 0)``, whatever Record's __init__ sets."""
+    return dict(Record("keyframed", 0).__dict__)
+
+
 @dataclass(eq=False)
 class Sequence:
     """A named table entry and the record it points to.
@@ -652,7 +683,7 @@ class Sequence:
     extra_ofs: int | None = None
 
     @property
-    def kind(self) -> str:
+    def kind(self) -> RecordKind:
         return self.record.kind
 
     @property
@@ -694,7 +725,7 @@ class Sequence:
         except MotnError as exc:
             raise exc.with_context(sequence=self.name) from None
 
-    def sample(self, *, code0: str = "zero", unit: str = "rad") -> np.ndarray:
+    def sample(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad") -> np.ndarray:
         """Every track at every frame: a float array (n_tracks, frame_count), rows in
         :attr:`tracks` order; positions in metres, rotations in ``unit`` ("rad",
         "deg", "rev"), prop scales as factors.
@@ -760,7 +791,7 @@ class Sequence:
                 return t
         raise KeyError(f"{self.name} has no {channel}.{axis} track for bone {bone_id}")
 
-    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> SampleTable:
+    def sample_table(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad") -> SampleTable:
         """:meth:`sample` with its labels: a :class:`SampleTable` whose ``values`` row i
         is ``tracks[i]`` labelled ``labels[i]`` (``"9:RightFoot.rot.x"``)."""
         values = self.sample(code0=code0, unit=unit)
@@ -872,7 +903,7 @@ class MotnFile:
                 self.attributes_high, bytes(self.header_padding),
                 None if self.name_padding is None else bytes(self.name_padding))
 
-    def _set_origin(self, data: bytes) -> None:
+    def remember_origin(self, data: bytes) -> None:
         """Remember the file this model was loaded from (see :meth:`unchanged_original`)."""
         self._origin = (data, self._snapshot())
 
