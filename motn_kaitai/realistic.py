@@ -293,7 +293,11 @@ class _Realistic:
                 for lv, sp_ in ((0.0, 0.1), (1.0, 0.05), (0.0, 0.6))]
         angles = [self.curve(fc, rng.uniform(-0.3, 0.3), rng.uniform(0.0, 0.4), False, False,
                              False).at(frames)[0] for _ in range(n_angles)]
-        out = bytearray(struct.pack("<3HI2H", fc, NOT_KEYFRAMED_BIT | rig, stride, 0x80000000, 21, 0))
+        # The bone mask must select exactly the frame's words (kinds.sampled_columns): the
+        # retail file's two masks, bones 31/32/34/36 (16 words) and the rig-0xd set (49 words).
+        mask = {32: 0x80000000 | 21 << 32, 98: 0xD62552A2 | 21 << 32}[stride]
+        out = bytearray(struct.pack("<3HI2H", fc, NOT_KEYFRAMED_BIT | rig, stride,
+                                    mask & 0xFFFFFFFF, mask >> 32, 0))
         for i in range(fc):
             out += np.array([r[i] for r in root], dtype="<f2").tobytes()
             out += struct.pack(f"<{n_angles}h", *(_angle16(a[i]) for a in angles))

@@ -62,6 +62,7 @@ CHECK_MESSAGES: dict[str, str] = {
     "prop_node_arrays.check_position_array": "a position array offset is non-zero",
     "prop_node_arrays.check_scales_start": "the scale array does not start at `ofs_scales`",
     "prop_angle_array.check_start": "the angle array does not start at its node's `ofs_angles`",
+    "sampled_body.check_len_frame": "`len_frame` is not twice the number of words the bone mask selects",
     "data_section.check_data_end": "the last record does not end exactly at the build stamp",
     "name_strings.check_names_end": "the names run past the data section offset",
     "extra_region.check_region_end": "the last block does not end exactly at the name table",
