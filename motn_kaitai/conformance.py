@@ -22,9 +22,9 @@ from typing import Any
 
 import numpy as np
 
-from .errors import MotnError
 from .layout import MAX_U1_FRAME_COUNT, MAX_U1_INNER_KEYS, Axis, Channel
 from .model import MotnFile
+from .output import OutputError
 
 __all__ = ["write_suite", "suite_files", "exercises", "SUITE_VERSION", "SuiteFile"]
 
@@ -245,15 +245,21 @@ def _sha256(data: bytes) -> str:
 def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[str, Any]:
     """Write the conformance suite into ``directory`` (created if missing) and return its
     manifest. A directory that is not empty is refused unless ``force``; every file is
-    written atomically, so an interrupted run leaves no half-written file."""
+    written atomically, so an interrupted run leaves no half-written file. A directory
+    that cannot be written raises :class:`motn_kaitai.output.OutputError` (an OSError)."""
     from .export import DUMP_FORMAT_VERSION, dump_dict, to_json
     from .output import write_atomic
     root = Path(directory)
     if root.exists() and not root.is_dir():
-        raise MotnError(f"{root} exists and is not a directory")
+        raise OutputError(f"cannot write the suite into {root}: it exists and is not a directory")
     if root.is_dir() and any(root.iterdir()) and not force:
-        raise MotnError(f"{root} is not empty; give --force to write the suite into it")
-    root.mkdir(parents=True, exist_ok=True)
+        raise OutputError(f"{root} is not empty; give --force to write the suite into it")
+    if not root.parent.is_dir():  # as for -o files: a typo in a path makes no directories
+        raise OutputError(f"cannot write {root}: directory {root.parent} does not exist")
+    try:
+        root.mkdir(exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot write {root}: {exc.strerror or exc}") from None
     entries = []
     from .loader import load
     for f in suite_files():

@@ -14,6 +14,7 @@ import motn_kaitai
 from motn_kaitai import export, generate, to_bytes
 from motn_kaitai.cli import main
 from motn_kaitai.conformance import DAMAGES, write_suite
+from motn_kaitai.output import OutputError
 from motn_kaitai.writer import rebuild
 
 from spec_model import model_from_spec
@@ -107,5 +108,5 @@ def test_corpus_refuses_a_non_empty_directory(tmp_path, capsys):
     assert main(["corpus", str(tmp_path)]) == 2
     assert "not empty" in capsys.readouterr().err
     assert [p.name for p in tmp_path.iterdir()] == ["keep.txt"]
-    with pytest.raises(motn_kaitai.MotnError, match="not a directory"):
+    with pytest.raises(OutputError, match="not a directory"):  # an output problem, not bad data
         write_suite(tmp_path / "keep.txt")

@@ -161,6 +161,13 @@ def test_rebuild_of_a_damaged_table_keeps_it_or_says_what_was_lost(tmp_path, mon
 
 # ----------------------------------------------------------------- 5. output checked before work
 
+def test_corpus_into_an_unwritable_place_is_one_line(tmp_path):
+    for target in (tmp_path / "missing" / "suite", Path("/proc/motn-suite")):
+        r = cli("corpus", target)
+        assert_one_line_error(r, f"cannot write {target}")
+    assert not (tmp_path / "missing").exists()
+
+
 def test_unwritable_output_fails_before_reading_the_input(tmp_path):
     garbage = tmp_path / "garbage.bin"
     garbage.write_bytes(b"not a motn file at all" * 10)
