@@ -21,7 +21,7 @@ from pathlib import Path
 from collections.abc import Callable, Sequence as Seq
 
 from .errors import MotnError
-from .layout import RotationUnit
+from .layout import MAX_ENTRIES, RotationUnit
 from .model import UNIT_NAMES, MotnFile
 from .output import OutputError, check_writable, emit
 from .progress import progress
@@ -545,12 +545,22 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+#: Largest --target-size: the header's entry count (at most 4,094 entries) keeps a
+#: generated file under about 4.7 MB (realistic profile), so more is never reached.
+MAX_TARGET_SIZE = 4 << 20
+
+
 def size_arg(text: str) -> int:
     """A byte count for --target-size: digits with an optional k or M suffix (1024-based)."""
     m = re.fullmatch(r"\s*(\d+)\s*([kKmM]?)\s*", text)
     if not m or int(m.group(1)) == 0:
         raise argparse.ArgumentTypeError(f"{text!r} is not a size (e.g. 200000, 500k, 2M)")
-    return int(m.group(1)) << {"": 0, "k": 10, "m": 20}[m.group(2).lower()]
+    size = int(m.group(1)) << {"": 0, "k": 10, "m": 20}[m.group(2).lower()]
+    if size > MAX_TARGET_SIZE:
+        raise argparse.ArgumentTypeError(
+            f"{text} is more than {MAX_TARGET_SIZE >> 20}M; a MOTN file holds at most "
+            f"{MAX_ENTRIES:,} entries, so a generated file stays below about 5 MB")
+    return size
 
 
 def cmd_corpus(args: argparse.Namespace) -> int:
@@ -773,11 +783,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="file to write; - is stdout")
     p.add_argument("--profile", choices=("coverage", "realistic"), default="coverage",
                    help="coverage (default): every branch; realistic: looks like the game's data")
-    p.add_argument("--sequences", type=int_in(1), metavar="N",
+    p.add_argument("--sequences", type=int_in(1, MAX_ENTRIES), metavar="N",
                    help="number of table entries (coverage: at least its 27 fixed ones; "
                         "realistic default: 120)")
     p.add_argument("--target-size", type=size_arg, metavar="SIZE",
-                   help="add sequences until the file has at least SIZE bytes (k, M suffixes)")
+                   help="add sequences until the file has at least SIZE bytes (k, M suffixes; "
+                        f"at most {MAX_TARGET_SIZE >> 20}M)")
 
     p = _add(sub, "corpus", cmd_corpus, "write a conformance suite for MOTN readers",
              "Write files of both profiles into DIR with, for each, the expected JSON dump\n"

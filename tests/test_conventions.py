@@ -277,6 +277,8 @@ def test_names_get_case_insensitive_hints_and_negative_indexes():
     (("dump", "--indent", "-3"), "--indent"), (("sample", "0", "--width", "3"), "--width"),
     (("sample", "0", "--bone", "500"), "--bone"), (("plot", "0", "--bone", "Tail"), "--bone"),
     (("generate", "--seed", "-1", "-o", "x.motn"), "--seed"),
+    (("generate", "--seed", "1", "--sequences", "4095", "-o", "x.motn"), "--sequences"),
+    (("generate", "--seed", "1", "--target-size", "5M", "-o", "x.motn"), "--target-size"),
     (("info", "0", "--unit", "grad"), "--unit"), (("sample", "0", "--axis", "w"), "--axis")])
 def test_bad_option_values_are_usage_errors(args, needle, tmp_path):
     r = cli(*args, cwd=tmp_path)
