@@ -85,6 +85,14 @@ def read_bytes(file: str | None) -> tuple[str, bytes]:
         raise CliError(f"cannot read {path}: {exc.strerror or exc}") from None
 
 
+def source_name(file: str | None) -> str:
+    """The file name a dump records as its source: FILE's base name, ``stdin`` for ``-``,
+    or the bundled sample's name."""
+    if file == "-":
+        return "stdin"
+    return Path(file).name if file is not None else _sample_path().name
+
+
 def load_input(file: str | None) -> Input:
     """Read and load FILE (or the bundled sample); MotnError propagates."""
     from . import load
@@ -298,7 +306,8 @@ def cmd_dump(args: argparse.Namespace) -> int:
             raise CliError("dump: --dashgl is a JSON layout; it cannot be combined with --format csv")
         text = export.to_csv(bar, errors)
     else:
-        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar)
+        source = export.Source(source_name(file), inp.data)
+        doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, source=source)
         errors = export.damaged(doc)
         text = export.to_json(doc, indent=args.indent)
     emit(text, out)
@@ -411,6 +420,43 @@ def cmd_audit(args: argparse.Namespace) -> int:
     return EXIT_OK if report.ok else EXIT_DAMAGED
 
 
+#: Largest dump `motn pack` reads (the real file's whole dump is about 50 MB).
+MAX_DUMP = 2 << 30
+
+
+def cmd_pack(args: argparse.Namespace) -> int:
+    from .pack import DumpError, pack_text
+    out = _out_arg(args)
+    if args.input == "-":
+        label, text = "stdin", sys.stdin.buffer.read(MAX_DUMP + 1)
+    else:
+        label, path = args.input, Path(args.input)
+        try:
+            if not path.is_file():
+                raise CliError(f"cannot read {path}: " + ("it is a directory" if path.is_dir()
+                               else "no such file" if not path.exists() else "not a regular file"))
+            text = path.read_bytes()
+        except OSError as exc:
+            raise CliError(f"cannot read {path}: {exc.strerror or exc}") from None
+    if len(text) > MAX_DUMP:
+        raise CliError(f"{label}: more than {MAX_DUMP >> 30} GiB; not a motn dump")
+    try:
+        data = pack_text(text, strict=args.strict)
+    except DumpError as exc:
+        raise CliError(f"{label}: {exc}") from None
+    emit(data, out)
+    if out not in (None, "-"):
+        print(f"wrote {out} ({len(data):,} bytes)", file=sys.stderr)
+    return EXIT_OK
+
+
+def cmd_schema(args: argparse.Namespace) -> int:
+    from .schema import schema_json
+    out = _out_arg(args)
+    emit(schema_json(), out)
+    return EXIT_OK
+
+
 # --------------------------------------------------------------------------- parser
 
 class _Formatter(argparse.RawDescriptionHelpFormatter):
@@ -474,6 +520,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--dashgl", action="store_true",
                    help="the JSON layout of DashGL's Tool-ShenmueMotn (boneId, type, axis, frames)")
     p.add_argument("--indent", type=int, metavar="N", help="pretty-print JSON with N spaces")
+
+    p = _add(sub, "pack", cmd_pack, "write the MOTN file a JSON dump describes",
+             "Read a `motn dump` document (docs/DUMP-JSON.md) and write the MOTN file: an\n"
+             "unedited whole-file dump gives back the dumped file byte for byte. An edited\n"
+             "value or slope wins over the key's words and is re-encoded to binary16\n"
+             "(--strict refuses instead). Errors name the JSON path; nothing is written then.",
+             "  motn dump motion.bin -o d.json && motn pack d.json -o motion2.bin\n"
+             "  motn pack edited.json --strict -o out.bin\n",
+             usage="motn pack [-h] IN -o OUT [--strict]")
+    p.add_argument("input", metavar="IN", help="the JSON dump (- for stdin)")
+    p.add_argument("-o", "--output", required=True, metavar="OUT",
+                   help="MOTN file to write (atomically), - for stdout")
+    p.add_argument("--strict", action="store_true",
+                   help="refuse keys whose value/slopes disagree with their words")
+
+    p = _add(sub, "schema", cmd_schema, "print the JSON Schema of the dump",
+             "Print the JSON Schema (draft 2020-12) of the document `motn dump` writes\n"
+             "and `motn pack` reads (docs/DUMP-JSON.md).",
+             "  motn schema -o motn-dump.schema.json\n")
+    p.add_argument("-o", "--output", metavar="OUT", help="write here instead of stdout (atomically)")
 
     p = _add(sub, "sample", cmd_sample, "per-frame values of every channel",
              "Evaluate every channel of SEQ at every frame (positions in metres, rotations\n"

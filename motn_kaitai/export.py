@@ -3,7 +3,7 @@ the JSON layout of the original DashGL tool. See docs/DUMP-JSON.md.
 
     from motn_kaitai import load, export
     d = export.dump_dict(load("motion.bin"), names=["A_WALK_L_02"])
-    d["sequences"][0]["tracks"][0]["keyframes"][0]
+    d["records"][d["sequences"][0]["record"]]["tracks"][0]["keyframes"][0]
     # {'frame': 0, 'flags': 2, 'words': [...], 'value': ..., 'slope_in': ..., 'slope_out': ...}
 """
 from __future__ import annotations
@@ -16,14 +16,13 @@ from typing import Any, Iterable
 
 import numpy as np
 
+from . import dump_layout
+from .dump_layout import DUMP_FORMAT_VERSION, Source
 from .errors import MotnError
-from .model import MotnFile, Sequence, Track
+from .model import MotnFile, Sequence, Track, rotation_scale
 
 __all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
-           "DUMP_FORMAT_VERSION"]
-
-#: Bumped only if the JSON layout changes incompatibly (it is documented as stable).
-DUMP_FORMAT_VERSION = 1
+           "DUMP_FORMAT_VERSION", "Source"]
 
 CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", "axis",
                "key", "frame", "flags", "words", "value", "slope_in", "slope_out")
@@ -65,30 +64,6 @@ def _halves(words: np.ndarray) -> np.ndarray:
     return np.asarray(words, dtype="<u2").view("<f2").astype(np.float64)
 
 
-def _floats(a: np.ndarray) -> list[float | None]:
-    values = np.asarray(a, dtype=np.float64)
-    if np.isfinite(values).all():
-        return values.tolist()
-    return [_num(x) for x in values]
-
-
-def _keyframes(track: Track) -> list[dict[str, Any]]:
-    # plain lists first: a per-element numpy access is ten times slower
-    frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
-    words, ofs = np.asarray(track.words).tolist(), np.asarray(track.word_offsets).tolist()
-    values = _floats(track.values)
-    slope_in, slope_out = track.slopes_in()  # both at once (same as .slope_in, .slope_out)
-    s_in, s_out = _floats(slope_in), _floats(slope_out)
-    return [{"frame": frames[j], "flags": flags[j], "words": words[ofs[j]:ofs[j + 1]],
-             "value": values[j], "slope_in": s_in[j], "slope_out": s_out[j]}
-            for j in range(len(frames))]
-
-
-def _track_dict(track: Track) -> dict[str, Any]:
-    return {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
-            "channel": track.channel, "axis": track.axis, "keyframes": _keyframes(track)}
-
-
 def _dashgl_track(track: Track) -> dict[str, Any]:
     # DashGL's layout: "easing" holds the stored slope halfwords as plain half
     # floats (one for code 2, in and out for code 3, none otherwise) and a
@@ -104,34 +79,6 @@ def _dashgl_track(track: Track) -> dict[str, Any]:
             "frames": frames}
 
 
-def sequence_header(seq: Sequence) -> dict[str, Any]:
-    """The fields every sequence object has, damaged or not."""
-    return {"index": seq.index, "name": seq.name, "kind": seq.kind, "rig": seq.rig,
-            "frame_count": seq.frame_count, "data_ofs": seq.data_ofs}
-
-
-def sequence_dict(seq: Sequence, cache: dict[int, list] | None = None) -> dict[str, Any]:
-    """One entry of ``dump_dict(...)["sequences"]``; a damaged sequence gets
-    ``"error"`` (the MotnError message) instead of ``"tracks"``. ``cache``
-    (by record id) lets entries that share a record share the work."""
-    out = sequence_header(seq)
-    try:
-        tracks = seq.tracks  # raises for a damaged record or a damaged entry
-        key = id(seq.record)  # entries that share a record share its dicts
-        if cache is not None and key in cache:
-            out["tracks"] = cache[key]
-        else:
-            out["tracks"] = [_track_dict(t) for t in tracks]
-            if cache is not None:
-                cache[key] = out["tracks"]
-        view = seq.sampled if seq.kind == "sampled" else seq.prop if seq.kind == "prop" else None
-        if view is not None:
-            out[seq.kind] = view.to_dict()  # provisional layout, see docs/DUMP-JSON.md
-    except MotnError as exc:
-        out["error"] = str(exc.with_context(sequence=seq.name))
-    return out
-
-
 def dashgl_sequence(seq: Sequence) -> list[dict[str, Any]] | dict[str, str]:
     """One sequence in DashGL's layout: a list of ``{boneId, type, axis, frames}``,
     or ``{"error": ...}`` when it is damaged."""
@@ -142,26 +89,33 @@ def dashgl_sequence(seq: Sequence) -> list[dict[str, Any]] | dict[str, str]:
 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
-              dashgl: bool = False, sequences: Iterable[Sequence] | None = None
-              ) -> dict[str, Any]:
-    """The JSON document of ``motn dump`` as a dict (see docs/DUMP-JSON.md).
+              dashgl: bool = False, sequences: Iterable[Sequence] | None = None, *,
+              unit: str = "rad", source: Source | None = None) -> dict[str, Any]:
+    """The JSON document of ``motn dump`` as a dict (layout: docs/DUMP-JSON.md).
 
-    ``names`` picks sequences by name or index (all when None). With
-    ``dashgl=True`` the result maps each sequence name to its DashGL-layout
-    track list instead. ``sequences`` may pass the Sequence objects directly
-    (e.g. wrapped in a progress bar); it overrides ``names``.
+    ``names`` picks sequences by name or index (all when None); ``sequences``
+    may pass the Sequence objects directly (e.g. wrapped in a progress bar)
+    and overrides ``names``. A selection dumps only the records and extra
+    blocks its entries use (``"complete": false`` unless it is every entry in
+    table order). With ``dashgl=True`` the
+    result maps each sequence name to its DashGL-layout track list instead.
+    ``unit`` is the rotation unit (``"rad"``, ``"deg"``, ``"rev"``);
+    ``source`` (a :class:`Source`) fills the ``"source"`` header.
     """
+    rotation_scale(unit)  # checks the unit
     seqs = list(sequences) if sequences is not None else select(motn_file, names)
     if dashgl:
         return {seq.name: dashgl_sequence(seq) for seq in seqs}
-    cache: dict[int, list] = {}
-    return {"sequences": [sequence_dict(seq, cache) for seq in seqs]}
+    complete = len(seqs) == len(motn_file.sequences) and all(
+        a is b for a, b in zip(seqs, motn_file.sequences))
+    return dump_layout.build(motn_file, seqs, complete=complete, unit=unit, source=source)
 
 
 def damaged(doc: dict[str, Any]) -> list[str]:
-    """The error messages of the damaged sequences in a ``dump_dict`` result."""
-    if "sequences" in doc:
-        return [s["error"] for s in doc["sequences"] if "error" in s]
+    """The error messages of the damaged sequences in a ``dump_dict`` result: one per
+    entry that is damaged itself or whose record is damaged."""
+    if "sequences" in doc and "records" in doc:
+        return dump_layout.damaged_messages(doc)
     return [v["error"] for v in doc.values() if isinstance(v, dict) and "error" in v]
 
 

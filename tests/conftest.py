@@ -24,3 +24,20 @@ def real_path() -> Path:
 @pytest.fixture(scope="session")
 def real_bytes(real_path: Path) -> bytes:
     return real_path.read_bytes()
+
+
+@pytest.fixture(autouse=True)
+def _dumps_are_validated(monkeypatch):
+    """Every dump a test makes in-process is validated against `motn schema` (tests/dump_check.py)."""
+    from motn_kaitai import export
+    from dump_check import validate
+
+    made = export.dump_dict
+
+    def checked(*args, **kwargs):
+        doc = made(*args, **kwargs)
+        if not kwargs.get("dashgl", args[2] if len(args) > 2 else False):
+            validate(doc)
+        return doc
+
+    monkeypatch.setattr(export, "dump_dict", checked)

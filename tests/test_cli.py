@@ -4,6 +4,7 @@ bundled sample and on the real motion.bin."""
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import json
 import math
@@ -16,10 +17,11 @@ from pathlib import Path
 
 import pytest
 
+from dump_check import validate_text
 from motn_struct import keyframed_record, motn_file
 
 ROOT = Path(__file__).resolve().parent.parent
-COMMANDS = ("list", "info", "dump", "sample", "plot", "generate", "rebuild", "audit")
+COMMANDS = ("list", "info", "dump", "schema", "sample", "plot", "generate", "rebuild", "audit")
 
 # Half-float words used below: 1.0, 0.5, 2.0, -1.0, 0.25, 0.125.
 H1, H05, H2, HM1, H025, H0125 = 0x3C00, 0x3800, 0x4000, 0xBC00, 0x3400, 0x3000
@@ -64,9 +66,23 @@ def motn(*args: str, env: dict | None = None, stdin: str | None = None,
     """Run the command line from this checkout, stdout and stderr piped."""
     full_env = {**os.environ, "PYTHONPATH": str(ROOT), **(env or {})}
     full_env.pop("MOTN_PROGRESS", None)
-    return subprocess.run([sys.executable, "-m", "motn_kaitai", *map(str, args)], cwd=ROOT,
-                          env=full_env, input=stdin, stdout=subprocess.PIPE, stderr=stderr,
-                          text=True, timeout=120)
+    r = subprocess.run([sys.executable, "-m", "motn_kaitai", *map(str, args)], cwd=ROOT,
+                       env=full_env, input=stdin, stdout=subprocess.PIPE, stderr=stderr,
+                       text=True, timeout=120)
+    _validate_dump_output(list(map(str, args)), r)
+    return r
+
+
+def _validate_dump_output(args: list[str], r: subprocess.CompletedProcess) -> None:
+    """Every JSON dump `motn dump` makes in these tests fits `motn schema`."""
+    if not args or args[0] != "dump" or r.returncode not in (0, 1) or "--dashgl" in args \
+            or "csv" in args or "-h" in args or "--help" in args:
+        return
+    out = next((args[i + 1] for i, a in enumerate(args[:-1]) if a in ("-o", "--output")), "-")
+    if out == "-":
+        validate_text(r.stdout)
+    elif Path(out).is_file():
+        validate_text(Path(out).read_text())
 
 
 def assert_one_line_error(r: subprocess.CompletedProcess, *needles: str) -> None:
@@ -167,18 +183,30 @@ def test_dump_json_layout_and_values(small):
     r = motn("dump", small)
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
-    assert set(doc) == {"sequences"}
+    assert list(doc)[:2] == ["format", "dump_format_version"]
+    assert (doc["format"], doc["dump_format_version"], doc["frame_rate"]) == ("motn-dump", 2, 30)
+    data = small.read_bytes()
+    assert doc["source"] == {"file": "small.motn", "size": len(data),
+                             "sha256": hashlib.sha256(data).hexdigest()}
+    assert doc["tool"]["name"] == "motn-kaitai" and doc["units"]["rotation"] == "rad"
+    assert doc["complete"] is True
     seqs = doc["sequences"]
     assert [s["name"] for s in seqs] == ["WALK", "WALK_ALIAS", "IDLE"]
+    assert [s["record"] for s in seqs] == [0, 0, 1]  # the alias shares record 0
+    records = doc["records"]
+    assert [r["id"] for r in records] == [0, 1]
     for s in seqs:
-        assert set(s) == {"index", "name", "kind", "rig", "frame_count", "data_ofs", "tracks"}
-        for t in s["tracks"]:
+        assert set(s) == {"index", "name", "record", "extra"}
+    for rec in records:
+        assert set(rec) == {"id", "kind", "frame_count", "rig_info", "data_ofs", "orphan",
+                            "wide_key_counts", "tracks"}
+        for t in rec["tracks"]:
             assert set(t) == {"bone_id", "bone_name", "channel", "axis", "keyframes"}
             for k in t["keyframes"]:
                 assert set(k) == KEY_FIELDS
-    walk = seqs[0]
-    assert (walk["index"], walk["kind"], walk["rig"], walk["frame_count"], walk["data_ofs"]) == \
-        (0, "keyframed", 0, 10, 0)
+    walk = records[0]
+    assert (seqs[0]["index"], walk["kind"], walk["rig_info"], walk["frame_count"],
+            walk["data_ofs"], walk["orphan"]) == (0, "keyframed", 0, 10, 0, False)
     px, rz = walk["tracks"]
     assert (px["bone_id"], px["channel"], px["axis"]) == (0, "pos", "x")
     assert isinstance(px["bone_name"], str) and px["bone_name"]
@@ -190,16 +218,21 @@ def test_dump_json_layout_and_values(small):
     assert [k["slope_out"] for k in px["keyframes"]] == [0.0, 0.5, 0.0]
     assert (rz["channel"], rz["axis"]) == ("rot", "z")
     assert rz["keyframes"][1]["value"] == pytest.approx(math.pi / 2)  # 0.25 turn in radians
-    idle_key0 = seqs[2]["tracks"][0]["keyframes"][0]
+    idle = records[seqs[2]["record"]]
+    idle_key0 = idle["tracks"][0]["keyframes"][0]
     assert idle_key0 == {"frame": 0, "flags": 0, "words": [], "value": 0.0,
                          "slope_in": 0.0, "slope_out": 0.0}
-    assert seqs[2]["tracks"][0]["keyframes"][1]["value"] == pytest.approx(math.pi / 4)
-    assert seqs[2]["data_ofs"] == len(walk_record())
+    assert idle["tracks"][0]["keyframes"][1]["value"] == pytest.approx(math.pi / 4)
+    assert idle["data_ofs"] == len(walk_record())
 
 
 def test_dump_selected_sequences_in_order(small):
     doc = json.loads(motn("dump", small, "IDLE", "0").stdout)
     assert [s["name"] for s in doc["sequences"]] == ["IDLE", "WALK"]
+    assert doc["complete"] is False
+    # only the records the selection uses, in data-section order
+    assert [r["frame_count"] for r in doc["records"]] == [10, 5]
+    assert [doc["records"][s["record"]]["frame_count"] for s in doc["sequences"]] == [5, 10]
 
 
 def test_dump_damaged_sequence_gets_error_others_written(damaged, tmp_path):
@@ -207,10 +240,10 @@ def test_dump_damaged_sequence_gets_error_others_written(damaged, tmp_path):
     r = motn("dump", damaged, "-o", out)
     assert r.returncode == 1
     doc = json.loads(out.read_text())
-    walk, bad = doc["sequences"]
+    walk, bad = (doc["records"][s["record"]] for s in doc["sequences"])
     assert "tracks" in walk and "error" not in walk
-    assert "tracks" not in bad
-    assert "check_block3_end" in bad["error"] and "BAD" in bad["error"]
+    assert "tracks" not in bad and bad["raw"]  # written back as its bytes
+    assert "check_block3_end" in bad["error"]
     warnings = r.stderr.splitlines()
     assert warnings and all(w.startswith("motn: warning: ") for w in warnings)
     assert any("check_block3_end" in w for w in warnings)
@@ -458,6 +491,7 @@ def test_commands_default_to_the_bundled_sample():
     assert motn("info").returncode == 0
     doc = json.loads(motn("dump", expected[0]).stdout)
     assert doc["sequences"][0]["name"] == expected[0]
+    assert doc["source"]["file"] == sample_path().name
     assert motn("audit").returncode == 0
 
 
@@ -482,7 +516,8 @@ def test_real_file_walk(real_path, tmp_path):
     assert "A_WALK_L_02: keyframed, rig 0" in r.stdout
     out = tmp_path / "walk.json"
     assert motn("dump", real_path, "A_WALK_L_02", "-o", out).returncode == 0
-    seq = json.loads(out.read_text())["sequences"][0]
+    doc = json.loads(out.read_text())
+    seq = doc["records"][doc["sequences"][0]["record"]]
     tracks = seq["tracks"]
     for t in tracks:
         keys = t["keyframes"]
@@ -532,8 +567,10 @@ def test_dump_json_fields_are_documented(small):
     doc_text = (ROOT / "docs" / "DUMP-JSON.md").read_text()
     documented = {line.split("`")[1] for line in doc_text.splitlines() if line.startswith("| `")}
     doc = json.loads(motn("dump", small).stdout)
-    seq = doc["sequences"][0]
-    written = set(seq) | set(seq["tracks"][0]) | set(seq["tracks"][0]["keyframes"][0]) | {"error"}
+    rec = doc["records"][0]
+    written = (set(doc) | set(doc["source"]) | set(doc["units"]) | set(doc["file"])
+               | set(doc["sequences"][0]) | set(doc["extra_blocks"][0]) | set(rec)
+               | set(rec["tracks"][0]) | set(rec["tracks"][0]["keyframes"][0]) | {"error", "raw"})
     assert written <= documented, written - documented
 
 
@@ -543,7 +580,7 @@ def test_export_api_in_process(small):
     f = load(small)
     doc = dump_dict(f, names=["IDLE"])
     assert [s["name"] for s in doc["sequences"]] == ["IDLE"]
-    assert doc["sequences"][0]["tracks"][0]["bone_id"] == 5
+    assert doc["records"][doc["sequences"][0]["record"]]["tracks"][0]["bone_id"] == 5
     assert list(dump_dict(f, names=[2, "WALK"], dashgl=True)) == ["IDLE", "WALK"]
     with pytest.raises(KeyError, match="WALK"):
         dump_dict(f, names=["WALKK"])
@@ -555,8 +592,9 @@ def test_dump_sampled_and_prop_records_of_the_sample():
     wanted = [s.name for s in f.sequences if s.kind in ("sampled", "prop")]
     assert {f[n].kind for n in wanted} == {"sampled", "prop"}
     doc = json.loads(motn("dump", *wanted).stdout)
-    for seq in doc["sequences"]:
-        assert seq["tracks"] == []
+    for entry in doc["sequences"]:
+        seq = doc["records"][entry["record"]]
+        assert "tracks" not in seq and bytes.fromhex(seq["raw"])
         view = seq[seq["kind"]]
         assert view["kind"] == seq["kind"] and view["frame_count"] == seq["frame_count"]
         if seq["kind"] == "sampled":
@@ -640,9 +678,12 @@ def test_damaged_entry_sharing_a_good_record(tmp_path):
     path.write_bytes(bytes(data))
     r = motn("dump", path)
     assert r.returncode == 1
-    seqs = json.loads(r.stdout)["sequences"]
-    assert "tracks" in seqs[0] and "tracks" in seqs[2]
-    assert "tracks" not in seqs[1] and "name pointer" in seqs[1]["error"]
+    doc = json.loads(r.stdout)
+    seqs = doc["sequences"]
+    assert "error" not in seqs[0] and "error" not in seqs[2]
+    assert "name pointer" in seqs[1]["error"]
+    assert seqs[1]["record"] == seqs[0]["record"]  # the record itself is sound
+    assert "tracks" in doc["records"][seqs[1]["record"]]
     assert "name pointer" in r.stderr
     r = motn("list", path, "--no-header")
     assert r.returncode == 1

@@ -122,9 +122,23 @@ def load_reference(data: bytes) -> dict[str, Any]:
 
 
 def python_dump(data: bytes) -> dict[str, Any]:
-    """What ``motn dump --format json`` prints, as a dict."""
+    """What ``motn dump --format json`` prints, each entry's record resolved by its id
+    (tools/dump.js prints one object per entry)."""
     with np.errstate(invalid="ignore", over="ignore"):  # random words may be NaN or infinite halves
-        return export.dump_dict(motn_kaitai.load(data))
+        doc = export.dump_dict(motn_kaitai.load(data))
+    records = {r["id"]: r for r in doc["records"]}
+    sequences = []
+    for entry in doc["sequences"]:
+        rec = records[entry["record"]]
+        item = {"index": entry["index"], "name": entry["name"], "kind": rec["kind"],
+                "frame_count": rec["frame_count"]}
+        error = entry.get("error", rec.get("error"))
+        if error is not None:
+            item["error"] = error
+        else:
+            item["tracks"] = rec.get("tracks", [])
+        sequences.append(item)
+    return {"sequences": sequences}
 
 
 def _project_tracks(tracks: list[dict[str, Any]]) -> list[dict[str, Any]]:

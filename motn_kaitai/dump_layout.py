@@ -1,0 +1,219 @@
+"""The whole-file JSON layout of ``motn dump`` (version 2; docs/DUMP-JSON.md).
+
+The document holds everything the writer uses to rebuild the file, each
+thing once: the file-level fields (header words, paddings, trailer), the
+extra-data blocks, the records in data-section order (orphans included;
+damaged and non-keyframed records as raw bytes) and the sequence entries,
+which refer to records and extra blocks by ``id``. Entries that share a
+record share one record object, so an edit to it is unambiguous and the dump
+grows with the file, not with its aliases. ``motn_kaitai.pack`` reads it back.
+"""
+from __future__ import annotations
+
+import hashlib
+import math
+from dataclasses import dataclass
+from typing import Any, Iterable
+
+import numpy as np
+
+from .errors import MotnError
+from .model import MotnFile, Record, Sequence, Track, rotation_scale
+
+__all__ = ["DUMP_FORMAT", "DUMP_FORMAT_VERSION", "FRAME_RATE", "Source", "build",
+           "damaged_messages", "keyframes", "track_dict", "units"]
+
+#: The ``"format"`` field: what the document is.
+DUMP_FORMAT = "motn-dump"
+#: Bumped when the layout changes incompatibly (2: records and extra blocks by id).
+DUMP_FORMAT_VERSION = 2
+#: Frames per second of every MOTN animation (the unit of the slopes' "per second").
+FRAME_RATE = 30
+
+
+@dataclass(frozen=True)
+class Source:
+    """The file a dump was made from: its name (as given, or a label such as
+    ``"stdin"``) and its bytes (for the size and sha256)."""
+
+    name: str
+    data: bytes
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"file": self.name, "size": len(self.data),
+                "sha256": hashlib.sha256(self.data).hexdigest()}
+
+
+def units(unit: str = "rad") -> dict[str, str]:
+    """The ``"units"`` header for a dump whose rotations are in ``unit``."""
+    rotation_scale(unit)
+    return {"position": "m", "rotation": unit, "slope": "per second", "frame": "frame"}
+
+
+def _num(x: Any) -> float | None:
+    """A JSON number; non-finite floats (possible only in damaged data) become null."""
+    f = float(x)
+    return f if math.isfinite(f) else None
+
+
+def _floats(a: np.ndarray) -> list[float | None]:
+    values = np.asarray(a, dtype=np.float64)
+    if np.isfinite(values).all():
+        return values.tolist()
+    return [_num(x) for x in values]
+
+
+def keyframes(track: Track, unit: str = "rad") -> list[dict[str, Any]]:
+    """The keyframe objects of one track (rotations in ``unit``)."""
+    # plain lists first: a per-element numpy access is ten times slower
+    frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
+    words, ofs = np.asarray(track.words).tolist(), np.asarray(track.word_offsets).tolist()
+    with np.errstate(invalid="ignore", over="ignore"):  # damaged words may be NaN/Inf halves
+        values = _floats(track.values_in(unit))
+        slope_in, slope_out = track.slopes_in(unit)
+    s_in, s_out = _floats(slope_in), _floats(slope_out)
+    return [{"frame": frames[j], "flags": flags[j], "words": words[ofs[j]:ofs[j + 1]],
+             "value": values[j], "slope_in": s_in[j], "slope_out": s_out[j]}
+            for j in range(len(frames))]
+
+
+def track_dict(track: Track, unit: str = "rad") -> dict[str, Any]:
+    """One track object: bone, channel, axis and its keyframes."""
+    return {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
+            "channel": track.channel, "axis": track.axis, "keyframes": keyframes(track, unit)}
+
+
+def _record_dict(rec: Record, rid: int, orphan: bool, unit: str) -> dict[str, Any]:
+    out: dict[str, Any] = {"id": rid, "kind": rec.kind, "frame_count": int(rec.frame_count),
+                           "rig_info": int(rec.rig_info), "data_ofs": rec.data_ofs,
+                           "orphan": orphan}
+    if rec.kind == "keyframed":
+        out["wide_key_counts"] = bool(rec.wide_key_counts)
+    try:
+        if rec.kind == "keyframed":
+            tracks = rec.tracks  # decodes; a damaged record raises
+            out["tracks"] = [track_dict(t, unit) for t in tracks]
+        else:
+            view = rec.sampled if rec.kind == "sampled" else rec.prop
+            out["raw"] = bytes(rec.raw or b"").hex()
+            out[rec.kind] = view.to_dict()  # provisional, read-only (see docs/DUMP-JSON.md)
+    except MotnError as exc:
+        out.pop("tracks", None)
+        out["raw"] = bytes(rec.raw or b"").hex()
+        out["error"] = str(exc)
+    return out
+
+
+def _extra_blocks(motn_file: MotnFile) -> tuple[list[bytes], list[int]]:
+    """The blocks the writer writes and each entry's block index (writer rules:
+    by identity, else by value, else appended)."""
+    from .writer import _extra_order
+    return _extra_order(motn_file)
+
+
+def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = True,
+          unit: str = "rad", source: Source | None = None) -> dict[str, Any]:
+    """The version-2 dump of ``seqs`` (all entries when ``complete``)."""
+    from . import __version__
+    from .writer import _record_order
+    seqs = list(seqs)
+    blocks, block_of = _extra_blocks(motn_file)
+    block_by_seq = {id(s): i for s, i in zip(motn_file.sequences, block_of)}
+    all_records = _record_order(motn_file)
+    used = {id(s.record) for s in motn_file.sequences}
+    if complete:
+        records, kept_blocks = all_records, list(range(len(blocks)))
+    else:
+        wanted = {id(s.record) for s in seqs}
+        records = [r for r in all_records if id(r) in wanted]
+        kept_blocks = sorted({block_by_seq[id(s)] for s in seqs if id(s) in block_by_seq})
+    rec_id = {id(r): k for k, r in enumerate(records)}
+    block_id = {b: k for k, b in enumerate(kept_blocks)}
+
+    entries = []
+    for seq in seqs:
+        entry: dict[str, Any] = {"index": seq.index, "name": seq.name,
+                                 "record": rec_id[id(seq.record)]}
+        if id(seq) not in block_by_seq:
+            raise ValueError(f"sequence {seq.name!r} is not one of the file's sequences")
+        entry["extra"] = block_id[block_by_seq[id(seq)]]
+        if seq.error is not None:
+            entry["error"] = str(seq.error)
+        entries.append(entry)
+    record_dicts = [_record_dict(r, k, id(r) not in used, unit) for k, r in enumerate(records)]
+    header = motn_file
+    return {
+        "format": DUMP_FORMAT,
+        "dump_format_version": DUMP_FORMAT_VERSION,
+        "tool": {"name": "motn-kaitai", "version": __version__},
+        "source": source.to_dict() if source is not None else None,
+        "frame_rate": FRAME_RATE,
+        "units": units(unit),
+        "complete": complete,
+        "retail_conventions": follows_conventions(motn_file, records, blocks, complete=complete),
+        "file": {"attributes_high": int(header.attributes_high),
+                 "header_padding": bytes(header.header_padding).hex(),
+                 # a selection packs to a new file, whose names end elsewhere
+                 "name_padding": None if header.name_padding is None or not complete
+                 else bytes(header.name_padding).hex(),
+                 "trailer": bytes(header.trailer).hex()},
+        "sequences": entries,
+        "extra_blocks": [{"id": block_id[i], "bytes": blocks[i].hex()} for i in kept_blocks],
+        "records": record_dicts,
+    }
+
+
+def follows_conventions(motn_file: MotnFile, records: list[Record], blocks: list[bytes], *,
+                        complete: bool = True) -> bool:
+    """Whether the writer's strict rules hold for these records and blocks and the
+    file-level fields (frames never decrease, bones ascend, finite key words, extra
+    blocks of whole u32 ending in 0, zero name padding to a 4-byte boundary, a
+    32-byte trailer) and the names are unique. Damaged records are written as raw
+    bytes and do not count. ``motn pack`` enforces the rules when this is true."""
+    from . import writer
+    if len(bytes(motn_file.trailer)) != writer.TRAILER_LEN:
+        return False
+    names = [s.name for s in motn_file.sequences]
+    if len(set(names)) != len(names):
+        return False
+    pad = motn_file.name_padding
+    if complete and pad is not None:
+        pad = bytes(pad)
+        n = len(names)
+        names_end = (writer.HEADER_SIZE + 8 * n + sum(len(b) for b in blocks) + 4 * n
+                     + sum(len(str(name).encode("utf-8")) + 1 for name in names))
+        if pad.strip(b"\0") or (names_end + len(pad)) % 4:
+            return False
+    for i, block in enumerate(blocks):
+        try:
+            writer._check_extra(i, block, [])
+        except MotnError:
+            return False
+    for rec in records:
+        if rec.kind != "keyframed" or rec.error is not None:
+            continue
+        try:
+            tracks = rec.tracks
+            writer._block1(tracks, None, False)
+        except MotnError:
+            continue  # damaged (written raw) or not writable at all: the writer says so
+        try:
+            writer._block1(tracks, None, True)
+        except MotnError:
+            return False  # bones out of order
+        if writer._record_arrays(tracks, rec.frame_count, True) is None:
+            return False
+    return True
+
+
+def damaged_messages(doc: dict[str, Any]) -> list[str]:
+    """One message per entry of a version-2 dump that is damaged itself or whose
+    record is, naming the entry."""
+    errors = {r["id"]: r["error"] for r in doc["records"] if "error" in r}
+    out = []
+    for entry in doc["sequences"]:
+        if "error" in entry:
+            out.append(entry["error"])
+        elif entry["record"] in errors:
+            out.append(f"sequence {entry['name']!r}, {errors[entry['record']]}")
+    return out

@@ -1,0 +1,518 @@
+"""``motn pack``: a ``motn dump`` document (version 2) back into MOTN bytes.
+
+    from motn_kaitai import pack
+    data = pack.pack_text(open("d.json").read())      # bytes of the MOTN file
+    model = pack.model_from_dump(json.load(open("d.json")))
+
+An unedited dump packs to exactly ``writer.to_bytes`` of the dumped model, so a
+complete dump of a file packs to the file itself. Edits follow the rules in
+docs/DUMP-JSON.md ("Packing a dump"): an edited ``value``/``slope_in``/
+``slope_out`` wins over the key's ``words`` and is re-encoded to binary16;
+``strict=True`` refuses such a key instead. Every problem raises
+:class:`DumpError` naming the JSON path, before any byte is produced.
+"""
+from __future__ import annotations
+
+import contextlib
+import gc
+import json
+import math
+from operator import itemgetter
+from typing import Any, Iterator
+
+import numpy as np
+
+from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
+from .errors import MotnError
+from .model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, Track, rotation_scale
+
+__all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
+
+_CHANNELS, _AXES = set(CHANNELS), set(AXES)
+_NUM = (int, float)
+
+
+class DumpError(MotnError):
+    """A dump that cannot be packed. ``path`` is the JSON path of the bad value
+    (e.g. ``records[12].tracks[3].keyframes[5].frame``), "" for the whole document."""
+
+    def __init__(self, path: str, reason: str) -> None:
+        self.path = path
+        super().__init__(reason)
+
+    def _describe(self) -> str:
+        return f"{self.path}: {self.reason}" if getattr(self, "path", "") else self.reason
+
+    def with_context(self, **_: Any) -> "DumpError":
+        return self
+
+
+def _reject_constant(name: str) -> float:
+    raise ValueError(f"{name} is not a JSON number")
+
+
+@contextlib.contextmanager
+def _no_gc() -> Iterator[None]:
+    """A dump is millions of small acyclic dicts and lists: the cyclic collector would
+    only rescan them over and over (it doubles the time of parsing the real file's dump)."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def parse_json(text: str | bytes) -> Any:
+    """The document in ``text``; malformed JSON (NaN and Infinity included) raises DumpError."""
+    try:
+        with _no_gc():
+            return json.loads(text, parse_constant=_reject_constant)
+    except json.JSONDecodeError as exc:
+        raise DumpError("", f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}") \
+            from None
+    except ValueError as exc:  # parse_constant, or bytes that are not UTF-8
+        raise DumpError("", f"malformed JSON: {exc}") from None
+
+
+# --- small typed getters ------------------------------------------------------------------------
+
+def _type_name(value: Any) -> str:
+    return "null" if value is None else {bool: "boolean", int: "integer", float: "number",
+                                         str: "string", list: "array", dict: "object"}.get(
+        type(value), type(value).__name__)
+
+
+def _field(obj: dict, key: str, path: str, kind: type | tuple, *, what: str,
+           optional: bool = False, default: Any = None) -> Any:
+    if key not in obj:
+        if optional:
+            return default
+        raise DumpError(path, f"missing field {key!r}")
+    value = obj[key]
+    if not isinstance(value, kind) or (isinstance(value, bool) and kind is not bool):
+        raise DumpError(f"{path}.{key}" if path else key, f"expected {what}, got {_type_name(value)}")
+    return value
+
+
+def _int(obj: dict, key: str, path: str, lo: int, hi: int, **kw) -> int:
+    value = _field(obj, key, path, int, what="an integer", **kw)
+    if value is not None and not lo <= value <= hi:
+        raise DumpError(f"{path}.{key}" if path else key, f"{value} is outside {lo}..{hi}")
+    return value
+
+
+def _hex(obj: dict, key: str, path: str, **kw) -> bytes | None:
+    value = _field(obj, key, path, str, what="a hex string", **kw)
+    if value is None:
+        return None
+    try:
+        return bytes.fromhex(value)
+    except ValueError:
+        raise DumpError(f"{path}.{key}" if path else key,
+                        "expected bytes as hex digits, two per byte") from None
+
+
+def _object(value: Any, path: str) -> dict:
+    if not isinstance(value, dict):
+        raise DumpError(path, f"expected an object, got {_type_name(value)}")
+    return value
+
+
+def _array(obj: dict, key: str, path: str) -> list:
+    return _field(obj, key, path, list, what="an array")
+
+
+# --- the document -------------------------------------------------------------------------------
+
+def _header(doc: Any) -> tuple[str, bool]:
+    doc = _object(doc, "")
+    if "sequences" in doc and "format" not in doc:
+        raise DumpError("", "this is a version-1 dump (no \"format\" field), which holds no "
+                            "records or extra blocks; dump the file again with this version")
+    fmt = _field(doc, "format", "", str, what="a string")
+    if fmt != DUMP_FORMAT:
+        raise DumpError("format", f"expected {DUMP_FORMAT!r}, got {fmt!r}")
+    version = _field(doc, "dump_format_version", "", int, what="an integer")
+    if version != DUMP_FORMAT_VERSION:
+        raise DumpError("dump_format_version", f"version {version} is not supported (this tool "
+                                               f"reads version {DUMP_FORMAT_VERSION})")
+    units = _object(doc.get("units"), "units")
+    unit = _field(units, "rotation", "units", str, what="a string")
+    try:
+        rotation_scale(unit)
+    except ValueError as exc:
+        raise DumpError("units.rotation", str(exc)) from None
+    if units.get("position", "m") != "m":
+        raise DumpError("units.position", f"expected 'm', got {units.get('position')!r}")
+    conventions = _field(doc, "retail_conventions", "", bool, what="a boolean")
+    return unit, conventions
+
+
+def model_from_dump(doc: Any, *, strict: bool = False) -> MotnFile:
+    """The :class:`MotnFile` a version-2 dump describes (see docs/DUMP-JSON.md).
+
+    ``strict`` refuses a key whose decoded fields disagree with its words
+    instead of re-encoding it. Raises :class:`DumpError` naming the JSON path.
+    """
+    return _build(doc, strict)[0]
+
+
+def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
+    """The model, the JSON path of each record (by id()) and whether the retail
+    conventions are to be enforced."""
+    unit, conventions = _header(doc)
+    scale = rotation_scale(unit)
+    file = _object(doc.get("file"), "file")
+    attributes_high = _int(file, "attributes_high", "file", 0, (1 << 20) - 1)
+    header_padding = _hex(file, "header_padding", "file")
+    if len(header_padding) != 12:
+        raise DumpError("file.header_padding", f"expected 12 bytes, got {len(header_padding)}")
+    name_padding = _hex(file, "name_padding", "file", optional=True) \
+        if file.get("name_padding") is not None else None
+    trailer = _hex(file, "trailer", "file")
+
+    blocks: list[bytes] = []
+    block_by_id: dict[int, bytes] = {}
+    for i, b in enumerate(_array(doc, "extra_blocks", "")):
+        path = f"extra_blocks[{i}]"
+        b = _object(b, path)
+        bid = _int(b, "id", path, 0, 1 << 62)
+        if bid in block_by_id:
+            raise DumpError(f"{path}.id", f"id {bid} is used twice")
+        blocks.append(_hex(b, "bytes", path))
+        block_by_id[bid] = blocks[-1]
+
+    record_items = _array(doc, "records", "")
+    records: list[Record] = []
+    record_by_id: dict[int, int] = {}
+    keyframed: list[tuple[int, dict, Record]] = []
+    orphan_flags = []
+    for k, r in enumerate(record_items):
+        path = f"records[{k}]"
+        r = _object(r, path)
+        rid = _int(r, "id", path, 0, 1 << 62)
+        if rid in record_by_id:
+            raise DumpError(f"{path}.id", f"id {rid} is used twice")
+        record_by_id[rid] = k
+        kind = _field(r, "kind", path, str, what="a string")
+        if kind not in KINDS:
+            raise DumpError(f"{path}.kind", f"expected one of {', '.join(KINDS)}, got {kind!r}")
+        frame_count = _int(r, "frame_count", path, 0, 0x7FFF)
+        rig_info = _int(r, "rig_info", path, 0, 0xFFFF)
+        orphan_flags.append(_field(r, "orphan", path, bool, what="a boolean", optional=True,
+                                   default=False))
+        error = _field(r, "error", path, str, what="a string", optional=True)
+        if error is not None or kind != "keyframed":
+            raw = _hex(r, "raw", path)
+            records.append(Record(kind, frame_count, rig_info=rig_info, raw=raw,
+                                  error=MotnError(error) if error is not None else None))
+        else:
+            wide = _field(r, "wide_key_counts", path, bool, what="a boolean", optional=True,
+                          default=False)
+            rec = Record(kind, frame_count, rig_info=rig_info, tracks=[], wide_key_counts=wide)
+            records.append(rec)
+            keyframed.append((k, r, rec))
+    _tracks(keyframed, scale, conventions, strict)
+
+    sequences = []
+    used: set[int] = set()
+    names: dict[str, int] = {}
+    for i, e in enumerate(_array(doc, "sequences", "")):
+        path = f"sequences[{i}]"
+        e = _object(e, path)
+        name = _field(e, "name", path, str, what="a string")
+        if not name.isascii() or "\0" in name:
+            raise DumpError(f"{path}.name", f"name {name!r} must be ASCII without NUL")
+        if conventions and name in names:
+            raise DumpError(f"{path}.name", f"{name!r} is also the name of sequences[{names[name]}]")
+        names.setdefault(name, i)
+        rid = _int(e, "record", path, 0, 1 << 62)
+        if rid not in record_by_id:
+            raise DumpError(f"{path}.record", f"no record has id {rid}")
+        bid = _int(e, "extra", path, 0, 1 << 62)
+        if bid not in block_by_id:
+            raise DumpError(f"{path}.extra", f"no extra block has id {bid}")
+        k = record_by_id[rid]
+        used.add(k)
+        sequences.append(Sequence(name, records[k], block_by_id[bid], i))
+    kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
+    if conventions and name_padding is not None and not name_padding.strip(b"\0"):
+        name_padding = _realigned(name_padding, sequences, blocks)
+    model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
+                     header_padding=header_padding, name_padding=name_padding)
+    return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
+
+
+def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:
+    """Zero name padding as given if it still ends on a 4-byte boundary, else None (the
+    writer's zeros up to the boundary): renaming an entry moves where the names end."""
+    from .writer import HEADER_SIZE
+    n = len(sequences)
+    names_end = (HEADER_SIZE + 12 * n + sum(map(len, blocks))
+                 + sum(len(s.name) + 1 for s in sequences))
+    return padding if (names_end + len(padding)) % 4 == 0 else None
+
+
+# --- tracks and keys, in bulk -------------------------------------------------------------------
+
+def _track_path(keyframed, t_rec, t_local, i: int) -> str:
+    return f"records[{keyframed[t_rec[i]][0]}].tracks[{t_local[i]}]"
+
+
+def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions: bool,
+            strict: bool) -> None:
+    """Fill each keyframed record's tracks from its JSON, checking every key at once."""
+    track_items: list[dict] = []
+    t_rec: list[int] = []
+    t_local: list[int] = []
+    for n, (k, r, _) in enumerate(keyframed):
+        tracks = _array(r, "tracks", f"records[{k}]")
+        track_items.extend(tracks)
+        t_rec.extend([n] * len(tracks))
+        t_local.extend(range(len(tracks)))
+    if not track_items:
+        return
+    try:  # all tracks at once; on any problem the track-by-track pass names it
+        bones = [t["bone_id"] for t in track_items]
+        channels = [t["channel"] for t in track_items]
+        axes = [t["axis"] for t in track_items]
+        key_lists = [t["keyframes"] for t in track_items]
+        ok = (set(map(type, bones)) <= {int} and set(channels) <= _CHANNELS
+              and set(axes) <= _AXES and set(map(type, key_lists)) <= {list}
+              and 0 <= min(bones) and max(bones) <= 127 and min(map(len, key_lists)) >= 2)
+    except (TypeError, KeyError):
+        ok = False
+    if not ok:
+        for i, t in enumerate(track_items):
+            _check_track(t, _track_path(keyframed, t_rec, t_local, i))
+    meta = list(zip(bones, channels, axes, key_lists))
+    keys_l = [key for m in meta for key in m[3]]
+    counts = np.fromiter((len(m[3]) for m in meta), np.int64, len(meta))
+    starts = np.concatenate(([0], np.cumsum(counts)))
+
+    def key_path(j: int) -> str:
+        i = int(np.searchsorted(starts, j, side="right")) - 1
+        return f"{_track_path(keyframed, t_rec, t_local, i)}.keyframes[{j - int(starts[i])}]"
+
+    try:
+        frames = list(map(itemgetter("frame"), keys_l))
+        flags = list(map(itemgetter("flags"), keys_l))
+        words_l = list(map(itemgetter("words"), keys_l))
+    except (TypeError, KeyError):
+        _find_bad_key(keys_l, key_path)
+        raise
+    given = []
+    for f in ("value", "slope_in", "slope_out"):
+        try:
+            given.append(list(map(itemgetter(f), keys_l)))
+        except KeyError:  # optional: absent means "as the words say"
+            given.append([key.get(f) for key in keys_l])
+    _check_types(frames, (int,), "frame", "an integer", key_path)
+    _check_types(flags, (int,), "flags", "an integer", key_path)
+    _check_types(words_l, (list,), "words", "an array", key_path)
+    for f, values in zip(("value", "slope_in", "slope_out"), given):
+        _check_types(values, (int, float, type(None)), f, "a number or null", key_path)
+    n_words = np.fromiter(map(len, words_l), np.int64, len(words_l))
+    flat = [w for ws in words_l for w in ws]
+    if not set(map(type, flat)) <= {int}:
+        j = next(j for j, ws in enumerate(words_l) if any(type(w) is not int for w in ws))
+        raise DumpError(f"{key_path(j)}.words", "expected an array of integers")
+    frame_a = np.array(frames, dtype=np.int64)
+    code_a = np.array(flags, dtype=np.int64)
+    words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
+    bad = np.flatnonzero((code_a < 0) | (code_a > 3))
+    if bad.size:
+        raise DumpError(f"{key_path(int(bad[0]))}.flags", f"{int(code_a[bad[0]])} is not a code 0-3")
+    bad = np.flatnonzero(n_words > 3)
+    if bad.size:
+        raise DumpError(f"{key_path(int(bad[0]))}.words",
+                        f"{int(n_words[bad[0]])} words; a key stores 0 to 3")
+    bad = np.flatnonzero((words_a < 0) | (words_a > 0xFFFF))
+    if bad.size:
+        j = int(np.searchsorted(np.cumsum(n_words), int(bad[0]), side="right"))
+        raise DumpError(f"{key_path(j)}.words", f"word {int(words_a[bad[0]])} does not fit u16")
+    _check_frames(frame_a, starts, counts, keyframed, t_rec, conventions, key_path)
+
+    # Decode the words as the dump did (model.Track.values_in / slopes_in) and compare.
+    track_scale = np.array([scale if m[1] == "rot" else 1.0 for m in meta])
+    key_scale = np.repeat(track_scale, counts)
+    w_start = np.concatenate(([0], np.cumsum(n_words)[:-1])) if len(n_words) else n_words
+    halves = words_a.astype(np.uint16).view(np.float16).astype(np.float64)
+    with np.errstate(invalid="ignore", over="ignore"):
+        def word_at(pos, has):
+            out = np.zeros(len(n_words))
+            out[has] = halves[pos[has]]
+            return out
+        dec_v = word_at(w_start + n_words - 1, n_words > 0) * key_scale
+        dec_in = word_at(w_start, n_words >= 2) * key_scale
+        dec_out = np.where(n_words == 3, word_at(w_start + 1, n_words == 3) * key_scale, dec_in)
+        decoded = (dec_v, dec_in, dec_out)
+        given_a = [np.array([math.nan if v is None else v for v in values], dtype=np.float64)
+                   if None in values else np.array(values, dtype=np.float64) for values in given]
+        differs = [~np.isnan(g) & (g != d) & ~(np.isnan(d) & np.isnan(g)) for g, d in zip(given_a, decoded)]
+    edited = differs[0] | differs[1] | differs[2] | (n_words != code_a)
+    if edited.any():
+        j = int(np.flatnonzero(edited)[0])
+        if strict:
+            names = ("value", "slope_in", "slope_out")
+            what = next((names[f] for f in range(3) if differs[f][j]), None)
+            if what is None:
+                raise DumpError(f"{key_path(j)}.flags", f"flags {int(code_a[j])} but "
+                                f"{int(n_words[j])} words (--strict: words and flags must agree)")
+            raise DumpError(f"{key_path(j)}.{what}", f"{what} {given_a[names.index(what)][j]!r} "
+                            f"is not what the words decode to ({decoded[names.index(what)][j]!r}); "
+                            f"--strict refuses to re-encode")
+        for j in np.flatnonzero(edited).tolist():
+            fields = [float(g[j]) if not math.isnan(g[j]) else float(d[j])
+                      for g, d in zip(given_a, decoded)]
+            code, new = _encode_key(fields, int(code_a[j]), int(n_words[j]) == int(code_a[j]),
+                                    float(key_scale[j]), key_path(j))
+            code_a[j] = code
+            words_l[j] = new
+        n_words = code_a.copy()
+        flat = [w for ws in words_l for w in ws]
+        words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
+
+    word_ofs = np.concatenate(([0], np.cumsum(n_words)))
+    frames16, codes8, words16 = frame_a, code_a.astype(np.uint8), words_a.astype(np.uint16)
+    s_list, c_list = starts.tolist(), counts.tolist()
+    per_record: list[list[Track]] = [[] for _ in keyframed]
+    for i, (bone, channel, axis, _) in enumerate(meta):
+        a, b = s_list[i], s_list[i] + c_list[i]
+        rec = keyframed[t_rec[i]][2]
+        wa, wb = int(word_ofs[a]), int(word_ofs[b])
+        per_record[t_rec[i]].append(Track(bone, channel, axis, frames16[a:b], codes8[a:b],
+                                          words16[wa:wb], word_ofs[a:b + 1] - wa, rec.rig))
+    for (_, _, rec), tracks in zip(keyframed, per_record):
+        rec._tracks = tracks
+
+
+def _check_track(t: Any, path: str) -> None:
+    """Raise DumpError for the first bad field of one track object."""
+    t = _object(t, path)
+    _int(t, "bone_id", path, 0, 127)
+    channel = _field(t, "channel", path, str, what="a string")
+    if channel not in _CHANNELS:
+        raise DumpError(f"{path}.channel", f"expected 'pos' or 'rot', got {channel!r}")
+    axis = _field(t, "axis", path, str, what="a string")
+    if axis not in _AXES:
+        raise DumpError(f"{path}.axis", f"expected 'x', 'y' or 'z', got {axis!r}")
+    keys = _array(t, "keyframes", path)
+    if len(keys) < 2:
+        raise DumpError(f"{path}.keyframes", f"a track needs at least 2 keys (frame 0 and "
+                                             f"the last frame), got {len(keys)}")
+
+
+def _check_types(values: list, kinds: tuple, name: str, what: str, key_path) -> None:
+    if set(map(type, values)) <= set(kinds):
+        return
+    j = next(j for j, v in enumerate(values) if type(v) not in kinds)
+    raise DumpError(f"{key_path(j)}.{name}", f"expected {what}, got {_type_name(values[j])}")
+
+
+def _find_bad_key(keys_l: list, key_path) -> None:
+    for j, key in enumerate(keys_l):
+        if type(key) is not dict:
+            raise DumpError(key_path(j), f"expected an object, got {_type_name(key)}")
+        for f in ("frame", "flags", "words"):
+            if f not in key:
+                raise DumpError(key_path(j), f"missing field {f!r}")
+
+
+def _check_frames(frames: np.ndarray, starts: np.ndarray, counts: np.ndarray, keyframed, t_rec,
+                  conventions: bool, key_path) -> None:
+    firsts, lasts = starts[:-1], starts[1:] - 1
+    fc = np.array([keyframed[n][2].frame_count for n in t_rec], dtype=np.int64)
+    bad = np.flatnonzero(frames[firsts] != 0)
+    if bad.size:
+        j = int(firsts[bad[0]])
+        raise DumpError(f"{key_path(j)}.frame", f"the first key must be at frame 0, got {int(frames[j])}")
+    bad = np.flatnonzero(frames[lasts] != fc - 1)
+    if bad.size:
+        j = int(lasts[bad[0]])
+        raise DumpError(f"{key_path(j)}.frame", f"the last key must be at frame "
+                        f"{int(fc[bad[0]]) - 1} (the record's frame_count - 1), got {int(frames[j])}")
+    key_fc = np.repeat(fc, counts)
+    bad = np.flatnonzero((frames < 0) | (frames > key_fc - 1))
+    if bad.size:
+        j = int(bad[0])
+        raise DumpError(f"{key_path(j)}.frame", f"frame {int(frames[j])} is outside "
+                        f"0..{int(key_fc[j]) - 1}")
+    if conventions:
+        down = np.flatnonzero(np.diff(frames) < 0) + 1
+        down = down[~np.isin(down, firsts)]  # a new track starts at 0 again
+        if down.size:
+            j = int(down[0])
+            raise DumpError(f"{key_path(j)}.frame", f"frame {int(frames[j])} comes after frame "
+                            f"{int(frames[j - 1])}; frames must not decrease")
+
+
+def _holds(code: int, h: np.ndarray) -> bool:
+    """Whether a key of ``code`` can store binary16 (value, slope_in, slope_out) ``h``."""
+    v, s_in, s_out = h
+    return (code == 3 or (code == 2 and s_in == s_out) or (code == 1 and s_in == 0 and s_out == 0)
+            or (code == 0 and v == 0 and s_in == 0 and s_out == 0))
+
+
+def _encode_key(fields: list[float], code: int, code_was_kept: bool, scale: float,
+                path: str) -> tuple[int, list[int]]:
+    """(code, words) of a key re-encoded from (value, slope_in, slope_out) in dump units."""
+    names = ("value", "slope_in", "slope_out")
+    with np.errstate(over="ignore", invalid="ignore"):
+        h = (np.array(fields, dtype=np.float64) / scale).astype(np.float16)
+    for f in range(3):
+        if not math.isfinite(fields[f]):
+            raise DumpError(f"{path}.{names[f]}", f"{names[f]} is not finite")
+        if not np.isfinite(h[f]):
+            raise DumpError(f"{path}.{names[f]}", f"{names[f]} {fields[f]!r} does not fit binary16 "
+                            f"(at most 65504 in the file's units{', revolutions' if scale != 1 else ''})")
+    if not _holds(code, h):
+        if not code_was_kept:
+            raise DumpError(f"{path}.flags", f"flags {code} cannot hold value {fields[0]!r}, slopes "
+                            f"{fields[1]!r} / {fields[2]!r} (0: all zero, 1: flat, 2: equal slopes)")
+        code = next(c for c in (1, 2, 3) if _holds(c, h))
+    w = h.view(np.uint16).tolist()
+    return code, ([], [w[0]], [w[1], w[0]], [w[1], w[2], w[0]])[code]
+
+
+# --- packing ------------------------------------------------------------------------------------
+
+def _writer_error(exc: MotnError, model: MotnFile, paths: dict[int, str]) -> DumpError:
+    """A writer error in terms of the JSON: the record, extra block or entry it names."""
+    who = exc.sequence
+    if isinstance(who, int):
+        return DumpError(f"sequences[{who}]", exc.reason)
+    if isinstance(who, str):
+        if who.startswith("orphan record #"):
+            k = int(who.rsplit("#", 1)[1])
+            if k < len(model.records):
+                return DumpError(paths.get(id(model.records[k]), "records"), exc.reason)
+        seq = next((s for s in model.sequences if s.name == who), None)
+        if seq is not None:
+            if exc.field == "entry.ofs_extra":
+                return DumpError(f"sequences[{seq.index}].extra", exc.reason)
+            return DumpError(paths.get(id(seq.record), f"sequences[{seq.index}].record"),
+                             exc.reason)
+    if exc.field in ("name_strings.padding",):
+        return DumpError("file.name_padding", exc.reason)
+    if exc.field in ("data_section.trailer",):
+        return DumpError("file.trailer", exc.reason)
+    return DumpError("", str(exc))
+
+
+def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
+    """The MOTN bytes a dump document describes (see :func:`model_from_dump`)."""
+    from .writer import to_bytes
+    with _no_gc():
+        model, paths, conventions = _build(doc, strict)
+    try:
+        return to_bytes(model, strict=conventions)
+    except MotnError as exc:
+        raise _writer_error(exc, model, paths) from None
+
+
+def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:
+    """The MOTN bytes of a dump given as JSON text."""
+    return pack_dict(parse_json(text), strict=strict)
