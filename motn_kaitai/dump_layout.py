@@ -11,6 +11,7 @@ grows with the file, not with its aliases. ``motn_kaitai.pack`` reads it back.
 from __future__ import annotations
 
 import hashlib
+import importlib
 import math
 from dataclasses import dataclass
 from typing import Any, Iterable
@@ -42,6 +43,12 @@ class Source:
     def to_dict(self) -> dict[str, Any]:
         return {"file": self.name, "size": len(self.data),
                 "sha256": hashlib.sha256(self.data).hexdigest()}
+
+
+def tool_version() -> str:
+    """The package's version (``motn_kaitai.__version__``, its one source; the package
+    is always imported before this module, so this is a lookup, not an import)."""
+    return importlib.import_module(__package__ or "motn_kaitai").__version__
 
 
 def units(unit: str = "rad") -> dict[str, str]:
@@ -114,7 +121,6 @@ def _extra_blocks(motn_file: MotnFile) -> tuple[list[bytes], list[int]]:
 def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = True,
           unit: str = "rad", source: Source | None = None) -> dict[str, Any]:
     """The version-2 dump of ``seqs`` (all entries when ``complete``)."""
-    from . import __version__
     from .writer import _record_order
     seqs = list(seqs)
     blocks, block_of = _extra_blocks(motn_file)
@@ -145,7 +151,7 @@ def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = Tru
     return {
         "format": DUMP_FORMAT,
         "dump_format_version": DUMP_FORMAT_VERSION,
-        "tool": {"name": "motn-kaitai", "version": __version__},
+        "tool": {"name": "motn-kaitai", "version": tool_version()},
         "source": source.to_dict() if source is not None else None,
         "frame_rate": FRAME_RATE,
         "units": units(unit),

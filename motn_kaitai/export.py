@@ -19,6 +19,7 @@ import numpy as np
 from . import dump_layout
 from .dump_layout import DUMP_FORMAT_VERSION, Source
 from .errors import MotnError
+from .layout import half_to_float
 from .model import MotnFile, Sequence, Track, rotation_scale
 
 __all__ = ["select", "dump_dict", "to_json", "to_csv", "damaged", "CSV_COLUMNS",
@@ -61,7 +62,7 @@ def _num(x: Any) -> float | None:
 
 def _halves(words: np.ndarray) -> np.ndarray:
     """Raw block-5 words read as IEEE binary16 floats (no unit conversion)."""
-    return np.asarray(words, dtype="<u2").view("<f2").astype(np.float64)
+    return half_to_float(words)
 
 
 def _dashgl_track(track: Track) -> dict[str, Any]:
