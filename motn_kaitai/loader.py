@@ -14,6 +14,7 @@ damaged, the trailer, and every padding region.
 """
 from __future__ import annotations
 
+import bisect
 import os
 import struct
 from pathlib import Path
@@ -78,6 +79,8 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
     ofs_data = header.ofs_data
     abs_ofs = [ofs_data + r for r in rel_ofs]
     records, by_ofs, trailer = _walk_records(data, ofs_data, set(abs_ofs), parser)
+    _remember_originals(data, ofs_data, by_ofs.values())
+    _remember_originals(data, ofs_data, records)
     get_extra = extra_by_ofs.get
     sequences = list(map(Sequence, names, map(by_ofs.__getitem__, abs_ofs),
                          [get_extra(eo, b"") for eo in extra_ofs], range(len(names))))
@@ -85,9 +88,11 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
         sequences[i].error = err
     last_name_end = max(name_ends, default=header.ofs_name_table + NAME_POINTER_SIZE * len(names))
     name_padding = data[last_name_end:header.ofs_data] if last_name_end <= header.ofs_data else None
-    return MotnFile(sequences, records, extra_blocks, trailer,
+    motn = MotnFile(sequences, records, extra_blocks, trailer,
                     attributes_high=header.attributes_high,
                     header_padding=bytes(header.reserved), name_padding=name_padding)
+    motn._set_origin(data)
+    return motn
 
 
 # --- tables ------------------------------------------------------------------------------------
@@ -211,8 +216,14 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         # (only in damaged files, so the slower record-by-record checks are affordable).
         shapes, span_errors = checks.check_record_spans(data, inside)
         bogus = {}
+        shape_starts = sorted(shapes)
+        reach = np.maximum.accumulate([shapes[a].end for a in shape_starts]).tolist() \
+            if shape_starts else []
         for st, err in span_errors.items():
-            outer = next(((a, sh.end) for a, sh in shapes.items() if a < st < sh.end), None)
+            # The first good record that covers st: the first whose running end passes st.
+            k = bisect.bisect_right(reach, st)
+            outer = ((shape_starts[k], shapes[shape_starts[k]].end)
+                     if k < len(shape_starts) and shape_starts[k] < st else None)
             if outer is not None:  # also when the start itself is not a valid record
                 err = MotnError(f"record offset 0x{st:x} points into the middle of the record at "
                                 f"0x{outer[0]:x}..0x{outer[1]:x}", offset=st,
@@ -276,6 +287,17 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         by_ofs[start] = rec
         pos = end = e
     return records, by_ofs, data[end:]
+
+
+def _remember_originals(data: bytes, ofs_data: int, records) -> None:
+    """Give each record the span of the file it came from (Record.original), so the
+    writer can write an unedited record back byte for byte."""
+    for rec in records:
+        if rec._origin is None:
+            start = ofs_data + rec.data_ofs
+            span = rec.span
+            end = span[1] if span is not None else start + len(rec.raw or b"")
+            rec._set_origin(data, start, end)
 
 
 def _header_error(data: bytes, ofs: int) -> MotnError:
