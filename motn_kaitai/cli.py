@@ -9,6 +9,7 @@ sequence and exit status 1. See docs/CLI.md.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import re
 import sys
@@ -428,7 +429,7 @@ MAX_DUMP = 2 << 30
 
 
 def cmd_pack(args: argparse.Namespace) -> int:
-    from .pack import DumpError, pack_text
+    from .pack import DumpError, pack_dict, parse_json
     out = _out_arg(args)
     if args.input == "-":
         label, text = "stdin", sys.stdin.buffer.read(MAX_DUMP + 1)
@@ -444,12 +445,18 @@ def cmd_pack(args: argparse.Namespace) -> int:
     if len(text) > MAX_DUMP:
         raise CliError(f"{label}: more than {MAX_DUMP >> 30} GiB; not a motn dump")
     try:
-        data = pack_text(text, strict=args.strict)
+        doc = parse_json(text)
+        data = pack_dict(doc, strict=args.strict)
     except DumpError as exc:
         raise CliError(f"{label}: {exc}") from None
     emit(data, out)
     if out not in (None, "-"):
-        print(f"wrote {out} ({len(data):,} bytes)", file=sys.stderr)
+        source = doc.get("source") if isinstance(doc, dict) else None
+        how = ""
+        if isinstance(source, dict) and doc.get("complete") and "sha256" in source:
+            same = hashlib.sha256(data).hexdigest() == source["sha256"]
+            how = (", identical to " if same else ", edited from ") + f"the dumped {source.get('file')}"
+        print(f"wrote {out} ({len(data):,} bytes{how})", file=sys.stderr)
     return EXIT_OK
 
 

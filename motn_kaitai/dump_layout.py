@@ -14,7 +14,8 @@ import hashlib
 import importlib
 import math
 from dataclasses import dataclass
-from typing import Any, Iterable
+from typing import Any
+from collections.abc import Iterable
 
 import numpy as np
 
@@ -75,9 +76,8 @@ def keyframes(track: Track, unit: str = "rad") -> list[dict[str, Any]]:
     # plain lists first: a per-element numpy access is ten times slower
     frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
     words, ofs = np.asarray(track.words).tolist(), np.asarray(track.word_offsets).tolist()
-    with np.errstate(invalid="ignore", over="ignore"):  # damaged words may be NaN/Inf halves
-        values = _floats(track.values_in(unit))
-        slope_in, slope_out = track.slopes_in(unit)
+    values = _floats(track.values_in(unit))
+    slope_in, slope_out = track.slopes_in(unit)
     s_in, s_out = _floats(slope_in), _floats(slope_out)
     return [{"frame": frames[j], "flags": flags[j], "words": words[ofs[j]:ofs[j + 1]],
              "value": values[j], "slope_in": s_in[j], "slope_out": s_out[j]}
@@ -100,6 +100,9 @@ def _record_dict(rec: Record, rid: int, orphan: bool, unit: str) -> dict[str, An
         if rec.kind == "keyframed":
             tracks = rec.tracks  # decodes; a damaged record raises
             out["tracks"] = [track_dict(t, unit) for t in tracks]
+            irregular = _irregular_original(rec, tracks)
+            if irregular is not None:  # bytes the tracks cannot say: pack keeps them if unedited
+                out["raw"] = irregular.hex()
         else:
             view = rec.sampled if rec.kind == "sampled" else rec.prop
             out["raw"] = bytes(rec.raw or b"").hex()
@@ -109,6 +112,52 @@ def _record_dict(rec: Record, rid: int, orphan: bool, unit: str) -> dict[str, An
         out["raw"] = bytes(rec.raw or b"").hex()
         out["error"] = str(exc)
     return out
+
+
+def _irregular_original(rec: Record, tracks: list[Track]) -> bytes | None:
+    """The loaded bytes of a keyframed record that decodes but that the writer would lay
+    out differently, else None. The decoder accepts only canonical blocks 2-5 (exact
+    offsets, zero alignment bytes and unused code bits), so the one freedom left is block
+    1: a bone's channels split over several words, seen as a longer block 1."""
+    original = rec.original
+    if original is None or len(original) < 6:
+        return None
+    bones = [t.bone_id for t in tracks]
+    words = 1 + sum(1 for a, b in zip(bones, bones[1:]) if a != b) if bones else 0
+    ofs_block2 = int.from_bytes(original[4:6], "little")
+    return None if ofs_block2 == 12 + 2 * (words + 1) else bytes(original)
+
+
+def _file_original(motn_file: MotnFile, records: list[Record], source: Source | None
+                   ) -> tuple[bytes, bytes] | None:
+    """(source bytes, the bytes pack lays out from this dump) when they differ: table details
+    no model field says (names shared or out of order, damaged entries, pointers into
+    records). None when they agree or the source is unknown."""
+    from .writer import to_bytes
+    data = source.data if source is not None else None
+    if data is None and motn_file._origin is not None:
+        data = motn_file._origin[0]
+    if data is None:
+        return None
+    stand_in: dict[int, Record] = {}
+    for rec in records:
+        raw = rec.original if rec.kind == "keyframed" and rec.error is None else rec.raw
+        if raw is None:
+            return None
+        # written back as these bytes (the writer writes a damaged record from raw)
+        stand_in[id(rec)] = Record(rec.kind, rec.frame_count, rig_info=rec.rig_info,
+                                   raw=bytes(raw), error=MotnError("stand-in"))
+    seqs = [Sequence(s.name, stand_in[id(s.record)], s.extra, i)
+            for i, s in enumerate(motn_file.sequences)]
+    shadow = MotnFile(seqs, [stand_in[id(r)] for r in records], list(motn_file.extra_blocks),
+                      motn_file.trailer, attributes_high=motn_file.attributes_high,
+                      header_padding=motn_file.header_padding,
+                      name_padding=motn_file.name_padding)
+    try:
+        laid_out = to_bytes(shadow, strict=False)
+    except MotnError:
+        return None
+    return None if laid_out == data else (bytes(data), laid_out)
 
 
 def _extra_blocks(motn_file: MotnFile) -> tuple[list[bytes], list[int]]:
@@ -146,8 +195,21 @@ def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = Tru
         if seq.error is not None:
             entry["error"] = str(seq.error)
         entries.append(entry)
-    record_dicts = [_record_dict(r, k, id(r) not in used, unit) for k, r in enumerate(records)]
+    with np.errstate(invalid="ignore", over="ignore"):  # damaged words may be NaN/Inf halves
+        record_dicts = [_record_dict(r, k, id(r) not in used, unit) for k, r in enumerate(records)]
     header = motn_file
+    file_fields: dict[str, Any] = {
+        "attributes_high": int(header.attributes_high),
+        "header_padding": bytes(header.header_padding).hex(),
+        # a selection packs to a new file, whose names end elsewhere
+        "name_padding": None if header.name_padding is None or not complete
+        else bytes(header.name_padding).hex(),
+        "trailer": bytes(header.trailer).hex()}
+    if complete:
+        differs = _file_original(motn_file, records, source)
+        if differs is not None:
+            file_fields["original"] = differs[0].hex()
+            file_fields["layout_sha256"] = hashlib.sha256(differs[1]).hexdigest()
     return {
         "format": DUMP_FORMAT,
         "dump_format_version": DUMP_FORMAT_VERSION,
@@ -157,12 +219,7 @@ def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = Tru
         "units": units(unit),
         "complete": complete,
         "retail_conventions": follows_conventions(motn_file, records, blocks, complete=complete),
-        "file": {"attributes_high": int(header.attributes_high),
-                 "header_padding": bytes(header.header_padding).hex(),
-                 # a selection packs to a new file, whose names end elsewhere
-                 "name_padding": None if header.name_padding is None or not complete
-                 else bytes(header.name_padding).hex(),
-                 "trailer": bytes(header.trailer).hex()},
+        "file": file_fields,
         "sequences": entries,
         "extra_blocks": [{"id": block_id[i], "bytes": blocks[i].hex()} for i in kept_blocks],
         "records": record_dicts,

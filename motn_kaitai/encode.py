@@ -17,7 +17,7 @@ import numpy as np
 from .errors import MotnError
 from .layout import MAX_BONE_ID, SLOT_INDEX, TWO_PI, float_to_half, half_to_float
 
-__all__ = ["encode_half", "encoded", "choose_codes", "track_arrays"]
+__all__ = ["encode_half", "encoded", "choose_codes", "track_arrays", "code_holds", "encode_key"]
 
 
 def encode_half(values, *, rotation: bool, what: str = "value") -> np.ndarray:
@@ -169,3 +169,41 @@ def track_arrays(bone_id: int, channel: str, axis: str, frames, values, slope_in
         _check_codes(label, code_arr, v, s_in, s_out)
     offsets = np.concatenate(([0], np.cumsum(code_arr, dtype=np.int64)))
     return frame_arr, code_arr, _key_words(code_arr, v, s_in, s_out), offsets
+
+
+def code_holds(code: int, value_half, slope_in_half, slope_out_half) -> bool:
+    """Whether a key of ``code`` can store these binary16 values: 0 stores nothing (all
+    must be 0), 1 a value with a flat tangent, 2 one slope for both sides, 3 anything."""
+    return (code == 3 or (code == 2 and slope_in_half == slope_out_half)
+            or (code == 1 and slope_in_half == 0 and slope_out_half == 0)
+            or (code == 0 and value_half == 0 and slope_in_half == 0 and slope_out_half == 0))
+
+
+def encode_key(value: float, slope_in: float, slope_out: float, *, code: int, scale: float = 1.0,
+               keep_code: bool = True) -> tuple[int, list[int]]:
+    """(code, words) of one key re-encoded from its value and slopes (in units where the
+    file's unit is ``scale``: 1 for positions, 2 pi for radians, 360 for degrees).
+
+    The key keeps ``code`` when that code can hold the encoded values; otherwise the
+    smallest code that can (1, 2 or 3) when ``keep_code`` is false, else ValueError
+    (the caller asked for that code). A value binary16 cannot hold raises ValueError
+    naming the field ("value", "slope_in" or "slope_out") as ``args[1]``.
+    """
+    fields = (value, slope_in, slope_out)
+    names = ("value", "slope_in", "slope_out")
+    for name, x in zip(names, fields):
+        if not np.isfinite(x):
+            raise ValueError(f"{name} {x!r} is not finite", name)
+    half = float_to_half(np.array(fields, dtype=np.float64) / scale).view(np.float16)
+    for name, x, h in zip(names, fields, half):
+        if not np.isfinite(h):
+            unit = " (stored as revolutions)" if scale != 1.0 else ""
+            raise ValueError(f"{name} {x!r}{unit} does not fit binary16 (at most 65504 in the "
+                             f"file's units)", name)
+    if not code_holds(code, *half):
+        if keep_code:
+            raise ValueError(f"flags {code} cannot hold value {value!r}, slopes {slope_in!r} / "
+                             f"{slope_out!r} (0: all zero, 1: flat, 2: equal slopes)", "flags")
+        code = next(c for c in (1, 2, 3) if code_holds(c, *half))
+    w = half.view(np.uint16).tolist()
+    return code, ([], [w[0]], [w[1], w[0]], [w[1], w[2], w[0]])[code]

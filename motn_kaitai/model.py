@@ -11,6 +11,7 @@ are derived from the words.
 from __future__ import annotations
 
 import difflib
+import weakref
 from dataclasses import dataclass, field
 from typing import Iterator, Protocol
 
@@ -19,10 +20,11 @@ import numpy as np
 from . import evaluate, kinds
 from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
-from .encode import track_arrays
+from .encode import encode_key, track_arrays
 from .errors import MotnError
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, RIG_ID_MASK,
-                     ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
+from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, MAX_BONE_ID,
+                     RIG_ID_MASK, ROTATION_UNITS, SLOT_INDEX, SLOTS, TRAILER_LEN, half_to_float,
+                     rotation_scale)
 
 __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
            "BUILD_STAMP", "KINDS", "CHANNELS", "AXES", "CHANNEL_BITS", "ROTATION_UNITS",
@@ -132,9 +134,80 @@ class Track:
         return (f"Track(bone_id={self.bone_id}, channel={self.channel!r}, axis={self.axis!r}, "
                 f"keys={self.num_keys})")
 
+    def _key_fields(self, j: int, unit: str) -> list[float]:
+        values, (s_in, s_out) = self.values_in(unit), self.slopes_in(unit)
+        return [float(values[j]), float(s_in[j]), float(s_out[j])]
+
+    def _rebuilt(self, frames, codes, key_words: list[list[int]]) -> Track:
+        codes = np.asarray(codes, dtype=np.uint8)
+        words = np.array([w for ws in key_words for w in ws], dtype=np.uint16)
+        offsets = np.concatenate(([0], np.cumsum(codes, dtype=np.int64)))
+        return Track(self.bone_id, self.channel, self.axis, np.asarray(frames, dtype=np.int64),
+                     codes, words, offsets, self.rig)
+
+    def _all_key_words(self) -> list[list[int]]:
+        ofs = np.asarray(self.word_offsets).tolist()
+        words = np.asarray(self.words).tolist()
+        return [words[a:b] for a, b in zip(ofs, ofs[1:])]
+
+    def _check_index(self, j: int, *, end: bool = False) -> int:
+        if isinstance(j, bool) or not isinstance(j, (int, np.integer)):
+            raise TypeError(f"key index must be an int, not {type(j).__name__}")
+        n = self.num_keys + (1 if end else 0)
+        if not -n <= j < n:
+            raise IndexError(f"key {j} is out of range for a track of {self.num_keys} keys")
+        return int(j) % n
+
+    def with_key(self, j: int, *, frame: int | None = None, value: float | None = None,
+                 slope_in: float | None = None, slope_out: float | None = None,
+                 unit: str = "rad") -> Track:
+        """A copy with key ``j`` changed: its frame, and/or its value and slopes (per second;
+        rotations in ``unit``), re-encoded to binary16. The key keeps its code when the
+        code can hold the new values, else gets the smallest that can (as ``motn pack``
+        does with an edited dump). Fields not given keep their decoded values."""
+        j = self._check_index(j)
+        frames = np.array(self.frames, dtype=np.int64)
+        codes = np.array(self.flags, dtype=np.uint8)
+        key_words = self._all_key_words()
+        if frame is not None:
+            if isinstance(frame, bool) or not isinstance(frame, (int, np.integer)):
+                raise TypeError(f"frame must be an int, not {type(frame).__name__}")
+            frames[j] = frame
+        if (value, slope_in, slope_out) != (None, None, None):
+            old = self._key_fields(j, unit)
+            given = [old[f] if x is None else float(x) for f, x in enumerate((value, slope_in, slope_out))]
+            scale = rotation_scale(unit) if self.is_rotation else 1.0
+            codes[j], key_words[j] = encode_key(*given, code=int(codes[j]), scale=scale,
+                                                keep_code=False)
+        return self._rebuilt(frames, codes, key_words)
+
+    def insert_key(self, j: int, frame: int, value: float = 0.0, slope_in: float = 0.0,
+                   slope_out: float | None = None, *, unit: str = "rad") -> Track:
+        """A copy with a new key before key ``j`` (``j == num_keys`` appends), at ``frame``,
+        with the smallest code that holds its value and slopes (``slope_out`` defaults
+        to ``slope_in``)."""
+        j = self._check_index(j, end=True)
+        scale = rotation_scale(unit) if self.is_rotation else 1.0
+        code, words = encode_key(float(value), float(slope_in),
+                                 float(slope_in if slope_out is None else slope_out),
+                                 code=1, scale=scale, keep_code=False)
+        frames = np.insert(np.asarray(self.frames, dtype=np.int64), j, frame)
+        codes = np.insert(np.asarray(self.flags, dtype=np.uint8), j, code)
+        key_words = self._all_key_words()
+        key_words.insert(j, words)
+        return self._rebuilt(frames, codes, key_words)
+
+    def remove_key(self, j: int) -> Track:
+        """A copy without key ``j``."""
+        j = self._check_index(j)
+        key_words = self._all_key_words()
+        del key_words[j]
+        return self._rebuilt(np.delete(np.asarray(self.frames, dtype=np.int64), j),
+                             np.delete(np.asarray(self.flags, dtype=np.uint8), j), key_words)
+
     @classmethod
     def from_values(cls, bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
-                    slope_out=None, codes=None, rig: int = 0) -> "Track":
+                    slope_out=None, codes=None, rig: int = 0) -> Track:
         """A track from frames and values in real units (metres, radians, per second),
         encoded to binary16 with round-to-nearest-even; see
         :func:`motn_kaitai.encode.track_arrays` for the arguments. ``rig`` is the
@@ -368,6 +441,68 @@ class Record:
                 self._table_made_of = _snapshot(self._tracks)
         return self._tracks
 
+    @tracks.setter
+    def tracks(self, tracks: list[Track]) -> None:
+        """Replace the tracks of a keyframed record (every entry sharing it sees them).
+
+        They are checked against ``frame_count`` (keys from frame 0 to frame_count - 1,
+        frames never decrease, codes, words and offsets agree, one track per bone,
+        channel and axis) and put in file order. A damaged record given tracks is
+        sound again and is written from them.
+        """
+        if self.kind != "keyframed":
+            raise ValueError(f"a {self.kind} record has no tracks (it is written from its raw bytes)")
+        self._tracks = _checked_tracks(tracks, self.frame_count, self.rig)
+        self._table = self._table_made_of = None
+        self.error = None
+        self.raw = None
+        self.source = None
+
+    def _track_position(self, which) -> int:
+        tracks = self.tracks
+        if isinstance(which, Track):
+            for i, t in enumerate(tracks):
+                if t is which:
+                    return i
+            raise ValueError("that Track is not one of this record's tracks")
+        if isinstance(which, tuple):
+            for i, t in enumerate(tracks):
+                if (t.bone_id, t.channel, t.axis) == which:
+                    return i
+            raise ValueError(f"the record has no track {which!r} (bone_id, channel, axis)")
+        if isinstance(which, bool) or not isinstance(which, (int, np.integer)):
+            raise TypeError("a track is given by index, (bone_id, channel, axis) or the Track itself")
+        if not -len(tracks) <= which < len(tracks):
+            raise IndexError(f"track {which} is out of range for a record of {len(tracks)} tracks")
+        return int(which) % len(tracks)
+
+    def replace_track(self, which, track: Track) -> None:
+        """Replace one track (by index, ``(bone_id, channel, axis)`` or the Track itself)."""
+        tracks = list(self.tracks)
+        tracks[self._track_position(which)] = track
+        self.tracks = tracks
+
+    def add_track(self, track: Track) -> None:
+        """Add a track; it takes its place in file order."""
+        self.tracks = [*self.tracks, track]
+
+    def remove_track(self, which) -> Track:
+        """Remove one track (as :meth:`replace_track` names it) and return it."""
+        tracks = list(self.tracks)
+        removed = tracks.pop(self._track_position(which))
+        self.tracks = tracks
+        return removed
+
+    def copy(self) -> Record:
+        """An independent copy (its own tracks and arrays), e.g. to un-share an alias."""
+        if self.kind == "keyframed" and self.error is None:
+            tracks = [Track(t.bone_id, t.channel, t.axis, np.array(t.frames), np.array(t.flags),
+                            np.array(t.words), np.array(t.word_offsets), t.rig) for t in self.tracks]
+            return Record(self.kind, self.frame_count, rig_info=self.rig_info, tracks=tracks,
+                          wide_key_counts=self.wide_key_counts)
+        return Record(self.kind, self.frame_count, rig_info=self.rig_info,
+                      wide_key_counts=self.wide_key_counts, raw=self.raw, error=self.error)
+
     @property
     def sampled(self):
         """A sampled record decoded (:class:`motn_kaitai.kinds.SampledRecord`:
@@ -420,6 +555,17 @@ class Sequence:
     extra: bytes = b"\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0\0"
     index: int = -1
     error: MotnError | None = None
+
+    def __setattr__(self, name: str, value) -> None:
+        if name == "record":
+            if not isinstance(value, Record):
+                raise TypeError(f"a sequence's record must be a Record, not {type(value).__name__}")
+            owner = self.__dict__.get("_owner")
+            motn_file = owner() if owner is not None else None
+            if motn_file is not None and "record" in self.__dict__ \
+                    and self.__dict__["record"] is not value:
+                motn_file._assign_record(self, value)  # checks aliases, keeps records in step
+        object.__setattr__(self, name, value)
 
     @property
     def kind(self) -> str:
@@ -549,6 +695,10 @@ class MotnFile:
             return None
         return data
 
+    def __post_init__(self) -> None:
+        for seq in self.sequences:
+            seq._owner = weakref.ref(self)  # so `seq.record = ...` keeps this file in step
+
     def __len__(self) -> int:
         return len(self.sequences)
 
@@ -575,3 +725,222 @@ class MotnFile:
         """Records in the data section that no entry references."""
         used = {id(s.record) for s in self.sequences}
         return [r for r in self.records if id(r) not in used]
+
+    # --- editing (see docs/WRITING.md "Editing a file") ---------------------------------------
+
+    def _entry(self, key) -> Sequence:
+        """An entry by name, table index or the Sequence itself (which must be in this file)."""
+        if isinstance(key, Sequence):
+            if any(s is key for s in self.sequences):
+                return key
+            raise ValueError(f"sequence {key.name!r} is not an entry of this file")
+        if isinstance(key, bool) or not isinstance(key, (str, int, np.integer)):
+            raise TypeError(f"an entry is given by name, index or Sequence, not {type(key).__name__}")
+        if isinstance(key, str):
+            return self[key]
+        if not -len(self.sequences) <= key < len(self.sequences):
+            raise IndexError(f"no sequence #{key}; the file has {len(self.sequences)}")
+        return self.sequences[int(key)]
+
+    def _check_name(self, name, entry: Sequence | None = None) -> str:
+        if not isinstance(name, str):
+            raise TypeError(f"a name is a str, not {type(name).__name__}")
+        if not name.isascii() or "\0" in name:
+            raise ValueError(f"name {name!r} must be ASCII without NUL")
+        if any(s.name == name and s is not entry for s in self.sequences):
+            raise ValueError(f"there is already a sequence named {name!r}")
+        return name
+
+    def _renumber(self) -> None:
+        """After the table changed: entries' positions, and zero name padding shorter than
+        4 bytes left to the writer (zeros to the 4-byte boundary), as names moved."""
+        for i, seq in enumerate(self.sequences):
+            seq.index = i
+        pad = self.name_padding
+        if pad is not None and len(pad) < 4 and not bytes(pad).strip(b"\0"):
+            self.name_padding = None
+
+    def _users(self, record: Record) -> list[Sequence]:
+        return [s for s in self.sequences if s.record is record]
+
+    def _drop_if_unused(self, record: Record) -> None:
+        """Take a record no entry uses any more out of ``records`` (so it is not written as
+        an orphan; orphans are the unreferenced records the file came with)."""
+        if not self._users(record):
+            self.records = [r for r in self.records if r is not record]
+
+    def _place(self, record: Record, instead_of: Record | None = None) -> None:
+        """Put ``record`` in ``records``: where ``instead_of`` is, else at the end."""
+        if any(r is record for r in self.records):
+            return
+        for i, r in enumerate(self.records):
+            if r is instead_of:
+                self.records.insert(i, record)
+                return
+        self.records.append(record)
+
+    def aliases(self, key) -> list[Sequence]:
+        """The other entries that share this entry's record."""
+        seq = self._entry(key)
+        return [s for s in self._users(seq.record) if s is not seq]
+
+    def add_sequence(self, name: str, record: Record, *, extra: bytes | None = None,
+                     index: int | None = None) -> Sequence:
+        """Add an entry named ``name`` for ``record`` (a new record goes to the end of the
+        data section), before table position ``index`` (default: at the end). ``extra``
+        is its extra-data block (default: an empty 16-byte block)."""
+        name = self._check_name(name)
+        if not isinstance(record, Record):
+            raise TypeError(f"record must be a Record, not {type(record).__name__}")
+        if extra is None:
+            extra = Sequence.extra
+        elif not isinstance(extra, bytes):
+            raise TypeError(f"extra must be bytes, not {type(extra).__name__}")
+        elif len(extra) < 16 or len(extra) % 4 or extra[-4:] != b"\0\0\0\0":
+            raise ValueError("an extra block is a 12-byte header and commands: a multiple of 4 "
+                             f"bytes, at least 16, ending in u32 0 (got {len(extra)} bytes)")
+        seq = Sequence(name, record, extra)
+        self.sequences.insert(len(self.sequences) if index is None else index, seq)
+        seq._owner = weakref.ref(self)
+        self._place(record)
+        self._renumber()
+        return seq
+
+    def remove_sequence(self, key) -> Sequence:
+        """Remove an entry; its record goes too unless another entry uses it."""
+        seq = self._entry(key)
+        self.sequences = [s for s in self.sequences if s is not seq]
+        seq.__dict__.pop("_owner", None)
+        self._drop_if_unused(seq.record)
+        self._renumber()
+        return seq
+
+    def rename_sequence(self, key, name: str) -> None:
+        """Give an entry a new name (ASCII, no NUL, not another entry's)."""
+        seq = self._entry(key)
+        seq.name = self._check_name(name, seq)
+        self._renumber()
+
+    def repoint(self, key, target) -> None:
+        """Point one entry at another record: a :class:`Record`, or the name/index of an
+        entry whose record it then shares (an alias). Its aliases keep the old record;
+        a record no entry uses any more is dropped."""
+        seq = self._entry(key)
+        record = target if isinstance(target, Record) else self._entry(target).record
+        self._set_record(seq, record)
+
+    alias = repoint
+
+    def unalias(self, key) -> Record:
+        """Give an entry its own copy of the record it shares (placed right after it);
+        returns the copy. ValueError if no other entry shares it."""
+        seq = self._entry(key)
+        if not self.aliases(seq):
+            raise ValueError(f"sequence {seq.name!r} does not share its record")
+        old = seq.record
+        copy = old.copy()
+        i = next((k for k, r in enumerate(self.records) if r is old), len(self.records) - 1)
+        self.records.insert(i + 1, copy)
+        object.__setattr__(seq, "record", copy)
+        return copy
+
+    def replace_record(self, key, record: Record) -> None:
+        """Put ``record`` in place of a record (given as a Record, or by an entry using it)
+        for every entry that uses it, at its place in the data section."""
+        if not isinstance(record, Record):
+            raise TypeError(f"record must be a Record, not {type(record).__name__}")
+        old = key if isinstance(key, Record) else self._entry(key).record
+        users = self._users(old)
+        if not users and not any(r is old for r in self.records):
+            raise ValueError("that record is not part of this file")
+        self._place(record, instead_of=old)
+        for seq in users:
+            object.__setattr__(seq, "record", record)
+        self.records = [r for r in self.records if r is not old]
+
+    def _set_record(self, seq: Sequence, record: Record) -> None:
+        if not isinstance(record, Record):
+            raise TypeError(f"record must be a Record, not {type(record).__name__}")
+        old = seq.record
+        if old is record:
+            return
+        self._place(record, instead_of=old)
+        object.__setattr__(seq, "record", record)
+        self._drop_if_unused(old)
+
+    def _assign_record(self, seq: Sequence, record: Record) -> None:
+        """``seq.record = record`` on an entry of this file: refused when other entries share
+        the old record (say which, and how to choose), else the new record takes the old
+        one's place in the data section."""
+        others = self.aliases(seq)
+        if others:
+            names = ", ".join(s.name for s in others[:3]) + (", ..." if len(others) > 3 else "")
+            raise ValueError(
+                f"{seq.name!r} shares its record with {len(others)} other entr"
+                f"{'y' if len(others) == 1 else 'ies'} ({names}); use "
+                f"replace_record({seq.name!r}, rec) to change it for all of them, or "
+                f"repoint({seq.name!r}, rec) to re-point {seq.name!r} alone")
+        old = seq.record
+        self._place(record, instead_of=old)
+        seq.__dict__["record"] = record
+        self._drop_if_unused(old)
+
+
+# --- editing ------------------------------------------------------------------------------------
+# Records are shared by identity: every entry that uses a record sees an edit to it. Edits are
+# checked when made (TypeError for a wrong type, ValueError naming what is wrong), so a model
+# edited through this API writes (motn_kaitai.write) without surprises.
+
+def _checked_tracks(tracks, frame_count: int, rig: int) -> list[Track]:
+    """``tracks`` as a list in file order (bone, then px py pz rx ry rz), each checked
+    against the record's ``frame_count``; ValueError names the track and key."""
+    if isinstance(tracks, (str, bytes, Track)) or not hasattr(tracks, "__iter__"):
+        raise TypeError(f"tracks must be a list of Track objects, not {type(tracks).__name__}")
+    tracks = list(tracks)
+    seen: dict[tuple[int, int], int] = {}
+    for i, t in enumerate(tracks):
+        if not isinstance(t, Track):
+            raise TypeError(f"tracks[{i}] is a {type(t).__name__}, not a Track")
+        label = f"tracks[{i}] (bone {t.bone_id} {t.channel}.{t.axis})"
+        if (t.channel, t.axis) not in SLOT_INDEX:
+            raise ValueError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'")
+        if isinstance(t.bone_id, bool) or not isinstance(t.bone_id, (int, np.integer)) \
+                or not 0 <= t.bone_id <= MAX_BONE_ID:
+            raise ValueError(f"{label}: bone id {t.bone_id!r} is outside 0..{MAX_BONE_ID}")
+        _check_keys(label, t, frame_count)
+        key = (int(t.bone_id), SLOT_INDEX[(t.channel, t.axis)])
+        if key in seen:
+            raise ValueError(f"{label}: tracks[{seen[key]}] is the same bone, channel and axis")
+        seen[key] = i
+    ordered = sorted(tracks, key=lambda t: (int(t.bone_id), SLOT_INDEX[(t.channel, t.axis)]))
+    for t in ordered:
+        t.rig = rig
+    return ordered
+
+
+def _check_keys(label: str, t: Track, frame_count: int) -> None:
+    arrays = {}
+    for name in ("frames", "flags", "words", "word_offsets"):
+        a = np.asarray(getattr(t, name))
+        if a.ndim != 1 or (a.size and not np.issubdtype(a.dtype, np.integer)):
+            raise ValueError(f"{label}: {name} must be a 1-D array of integers")
+        arrays[name] = a.astype(np.int64)
+    frames, codes, words, offsets = (arrays[n] for n in ("frames", "flags", "words", "word_offsets"))
+    if len(frames) < 2:
+        raise ValueError(f"{label}: a track needs at least 2 keys (frame 0 and frame "
+                         f"{frame_count - 1}), got {len(frames)}")
+    if frames[0] != 0 or frames[-1] != frame_count - 1:
+        raise ValueError(f"{label}: keys must run from frame 0 to frame {frame_count - 1} "
+                         f"(the record's frame_count - 1), got {int(frames[0])}..{int(frames[-1])}")
+    down = np.flatnonzero(np.diff(frames) < 0)
+    if down.size:
+        j = int(down[0]) + 1
+        raise ValueError(f"{label}, key {j}: frame {int(frames[j])} comes after frame "
+                         f"{int(frames[j - 1])}; frames must not decrease")
+    if len(codes) != len(frames) or (codes.size and (codes.min() < 0 or codes.max() > 3)):
+        raise ValueError(f"{label}: flags must be one code 0-3 per key")
+    if len(words) != int(codes.sum()) or (words.size and (words.min() < 0 or words.max() > 0xFFFF)):
+        raise ValueError(f"{label}: {len(words)} words (u16), but the flag codes call for "
+                         f"{int(codes.sum())}")
+    if not np.array_equal(offsets, np.concatenate(([0], np.cumsum(codes)))):
+        raise ValueError(f"{label}: word_offsets disagree with the flag codes")

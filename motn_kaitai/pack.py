@@ -15,16 +15,21 @@ from __future__ import annotations
 
 import contextlib
 import gc
+import hashlib
 import json
 import math
 from operator import itemgetter
-from typing import Any, Iterator
+from typing import Any
+from collections.abc import Iterator
 
 import numpy as np
 
 from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
+from .encode import encode_key
 from .errors import MotnError
-from .model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, Track, rotation_scale
+from .decode import decode_keyframed
+from .model import (AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, Track, _same_tracks,
+                    rotation_scale, tracks_from_table)
 
 __all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
 
@@ -43,7 +48,7 @@ class DumpError(MotnError):
     def _describe(self) -> str:
         return f"{self.path}: {self.reason}" if getattr(self, "path", "") else self.reason
 
-    def with_context(self, **_: Any) -> "DumpError":
+    def with_context(self, **_: Any) -> DumpError:
         return self
 
 
@@ -211,7 +216,9 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         else:
             wide = _field(r, "wide_key_counts", path, bool, what="a boolean", optional=True,
                           default=False)
-            rec = Record(kind, frame_count, rig_info=rig_info, tracks=[], wide_key_counts=wide)
+            raw = _hex(r, "raw", path, optional=True)  # bytes the tracks cannot say, if any
+            rec = Record(kind, frame_count, rig_info=rig_info, tracks=[], wide_key_counts=wide,
+                         raw=raw)
             records.append(rec)
             keyframed.append((k, r, rec))
     _tracks(keyframed, scale, conventions, strict)
@@ -239,7 +246,8 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         sequences.append(Sequence(name, records[k], block_by_id[bid], i))
     kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
     if conventions and name_padding is not None and not name_padding.strip(b"\0"):
-        name_padding = _realigned(name_padding, sequences, blocks)
+        # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
+        name_padding = None if len(name_padding) < 4 else _realigned(name_padding, sequences, blocks)
     model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
                      header_padding=header_padding, name_padding=name_padding)
     return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
@@ -257,24 +265,29 @@ def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -
 
 # --- tracks and keys, in bulk -------------------------------------------------------------------
 
-def _track_path(keyframed, t_rec, t_local, i: int) -> str:
-    return f"records[{keyframed[t_rec[i]][0]}].tracks[{t_local[i]}]"
+_DECODED = ("value", "slope_in", "slope_out")
 
 
-def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions: bool,
-            strict: bool) -> None:
-    """Fill each keyframed record's tracks from its JSON, checking every key at once."""
-    track_items: list[dict] = []
-    t_rec: list[int] = []
-    t_local: list[int] = []
-    for n, (k, r, _) in enumerate(keyframed):
-        tracks = _array(r, "tracks", f"records[{k}]")
-        track_items.extend(tracks)
-        t_rec.extend([n] * len(tracks))
-        t_local.extend(range(len(tracks)))
-    if not track_items:
-        return
-    try:  # all tracks at once; on any problem the track-by-track pass names it
+class _Paths:
+    """JSON paths of the tracks and keys of a dump, from their positions in the flat lists."""
+
+    def __init__(self, keyframed: list[tuple[int, dict, Record]], t_rec: list[int],
+                 t_local: list[int]) -> None:
+        self.keyframed, self.t_rec, self.t_local = keyframed, t_rec, t_local
+        self.starts = np.zeros(1, np.int64)
+
+    def track(self, i: int) -> str:
+        return f"records[{self.keyframed[self.t_rec[i]][0]}].tracks[{self.t_local[i]}]"
+
+    def key(self, j: int) -> str:
+        i = int(np.searchsorted(self.starts, j, side="right")) - 1
+        return f"{self.track(i)}.keyframes[{j - int(self.starts[i])}]"
+
+
+def _track_meta(track_items: list, paths: _Paths) -> list[tuple[int, str, str, list]]:
+    """(bone, channel, axis, keyframes) per track, all checked at once; on any problem
+    the track-by-track pass names it."""
+    try:
         bones = [t["bone_id"] for t in track_items]
         channels = [t["channel"] for t in track_items]
         axes = [t["axis"] for t in track_items]
@@ -286,104 +299,149 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
         ok = False
     if not ok:
         for i, t in enumerate(track_items):
-            _check_track(t, _track_path(keyframed, t_rec, t_local, i))
-    meta = list(zip(bones, channels, axes, key_lists))
-    keys_l = [key for m in meta for key in m[3]]
-    counts = np.fromiter((len(m[3]) for m in meta), np.int64, len(meta))
-    starts = np.concatenate(([0], np.cumsum(counts)))
+            _check_track(t, paths.track(i))
+    return list(zip(bones, channels, axes, key_lists))
 
-    def key_path(j: int) -> str:
-        i = int(np.searchsorted(starts, j, side="right")) - 1
-        return f"{_track_path(keyframed, t_rec, t_local, i)}.keyframes[{j - int(starts[i])}]"
 
+def _key_lists(keys_l: list, paths: _Paths) -> tuple[list, list, list, list[list]]:
+    """frames, flags, words and the three decoded fields of every key, types checked."""
     try:
         frames = list(map(itemgetter("frame"), keys_l))
         flags = list(map(itemgetter("flags"), keys_l))
         words_l = list(map(itemgetter("words"), keys_l))
     except (TypeError, KeyError):
-        _find_bad_key(keys_l, key_path)
+        _find_bad_key(keys_l, paths.key)
         raise
     given = []
-    for f in ("value", "slope_in", "slope_out"):
+    for f in _DECODED:
         try:
             given.append(list(map(itemgetter(f), keys_l)))
         except KeyError:  # optional: absent means "as the words say"
             given.append([key.get(f) for key in keys_l])
-    _check_types(frames, (int,), "frame", "an integer", key_path)
-    _check_types(flags, (int,), "flags", "an integer", key_path)
-    _check_types(words_l, (list,), "words", "an array", key_path)
-    for f, values in zip(("value", "slope_in", "slope_out"), given):
-        _check_types(values, (int, float, type(None)), f, "a number or null", key_path)
+    _check_types(frames, (int,), "frame", "an integer", paths.key)
+    _check_types(flags, (int,), "flags", "an integer", paths.key)
+    _check_types(words_l, (list,), "words", "an array", paths.key)
+    for f, values in zip(_DECODED, given):
+        _check_types(values, (int, float, type(None)), f, "a number or null", paths.key)
+    return frames, flags, words_l, given
+
+
+def _words_array(words_l: list[list], paths: _Paths) -> tuple[np.ndarray, np.ndarray]:
+    """(words per key, all words) with each key's 0-3 u16 words checked."""
     n_words = np.fromiter(map(len, words_l), np.int64, len(words_l))
     flat = [w for ws in words_l for w in ws]
     if not set(map(type, flat)) <= {int}:
         j = next(j for j, ws in enumerate(words_l) if any(type(w) is not int for w in ws))
-        raise DumpError(f"{key_path(j)}.words", "expected an array of integers")
-    frame_a = np.array(frames, dtype=np.int64)
-    code_a = np.array(flags, dtype=np.int64)
+        raise DumpError(f"{paths.key(j)}.words", "expected an array of integers")
     words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
-    bad = np.flatnonzero((code_a < 0) | (code_a > 3))
-    if bad.size:
-        raise DumpError(f"{key_path(int(bad[0]))}.flags", f"{int(code_a[bad[0]])} is not a code 0-3")
     bad = np.flatnonzero(n_words > 3)
     if bad.size:
-        raise DumpError(f"{key_path(int(bad[0]))}.words",
+        raise DumpError(f"{paths.key(int(bad[0]))}.words",
                         f"{int(n_words[bad[0]])} words; a key stores 0 to 3")
     bad = np.flatnonzero((words_a < 0) | (words_a > 0xFFFF))
     if bad.size:
         j = int(np.searchsorted(np.cumsum(n_words), int(bad[0]), side="right"))
-        raise DumpError(f"{key_path(j)}.words", f"word {int(words_a[bad[0]])} does not fit u16")
-    _check_frames(frame_a, starts, counts, keyframed, t_rec, conventions, key_path)
+        raise DumpError(f"{paths.key(j)}.words", f"word {int(words_a[bad[0]])} does not fit u16")
+    return n_words, words_a
 
-    # Decode the words as the dump did (model.Track.values_in / slopes_in) and compare.
-    track_scale = np.array([scale if m[1] == "rot" else 1.0 for m in meta])
-    key_scale = np.repeat(track_scale, counts)
+
+def _decode_fields(words_a: np.ndarray, n_words: np.ndarray, key_scale: np.ndarray
+                   ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """(value, slope_in, slope_out) per key as the dump wrote them (model.Track.values_in,
+    slopes_in), reading each key's words by their number."""
     w_start = np.concatenate(([0], np.cumsum(n_words)[:-1])) if len(n_words) else n_words
     halves = words_a.astype(np.uint16).view(np.float16).astype(np.float64)
+
+    def word_at(pos: np.ndarray, has: np.ndarray) -> np.ndarray:
+        out = np.zeros(len(n_words))
+        out[has] = halves[pos[has]]
+        return out
+
     with np.errstate(invalid="ignore", over="ignore"):
-        def word_at(pos, has):
-            out = np.zeros(len(n_words))
-            out[has] = halves[pos[has]]
-            return out
-        dec_v = word_at(w_start + n_words - 1, n_words > 0) * key_scale
-        dec_in = word_at(w_start, n_words >= 2) * key_scale
-        dec_out = np.where(n_words == 3, word_at(w_start + 1, n_words == 3) * key_scale, dec_in)
-        decoded = (dec_v, dec_in, dec_out)
-        given_a = [np.array([math.nan if v is None else v for v in values], dtype=np.float64)
-                   if None in values else np.array(values, dtype=np.float64) for values in given]
-        differs = [~np.isnan(g) & (g != d) & ~(np.isnan(d) & np.isnan(g)) for g, d in zip(given_a, decoded)]
-    edited = differs[0] | differs[1] | differs[2] | (n_words != code_a)
+        value = word_at(w_start + n_words - 1, n_words > 0) * key_scale
+        s_in = word_at(w_start, n_words >= 2) * key_scale
+        s_out = np.where(n_words == 3, word_at(w_start + 1, n_words == 3) * key_scale, s_in)
+    return value, s_in, s_out
+
+
+def _edited(given: list[list], decoded: tuple, n_words: np.ndarray, code_a: np.ndarray
+            ) -> tuple[np.ndarray, list[np.ndarray], list[np.ndarray]]:
+    """Which keys were edited (a decoded field given and different, or flags changed),
+    the given fields as floats (NaN where absent) and which of them differ."""
+    given_a = [np.array([math.nan if v is None else v for v in values], dtype=np.float64)
+               if None in values else np.array(values, dtype=np.float64) for values in given]
+    with np.errstate(invalid="ignore"):
+        differs = [~np.isnan(g) & (g != d) for g, d in zip(given_a, decoded)]
+    return differs[0] | differs[1] | differs[2] | (n_words != code_a), given_a, differs
+
+
+def _refuse_strict(j: int, given_a, decoded, differs, n_words, code_a, paths: _Paths) -> None:
+    what = next((f for f in range(3) if differs[f][j]), None)
+    if what is None:
+        raise DumpError(f"{paths.key(j)}.flags", f"flags {int(code_a[j])} but {int(n_words[j])} "
+                        f"words (--strict: words and flags must agree)")
+    raise DumpError(f"{paths.key(j)}.{_DECODED[what]}",
+                    f"{_DECODED[what]} {given_a[what][j]!r} is not what the words decode to "
+                    f"({decoded[what][j]!r}); --strict refuses to re-encode")
+
+
+def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions: bool,
+            strict: bool) -> None:
+    """Fill each keyframed record's tracks from its JSON, checking every key at once."""
+    track_items: list = []
+    t_rec: list[int] = []
+    t_local: list[int] = []
+    for n, (k, r, _) in enumerate(keyframed):
+        tracks = _array(r, "tracks", f"records[{k}]")
+        track_items.extend(tracks)
+        t_rec.extend([n] * len(tracks))
+        t_local.extend(range(len(tracks)))
+    if not track_items:
+        return
+    paths = _Paths(keyframed, t_rec, t_local)
+    meta = _track_meta(track_items, paths)
+    keys_l = [key for m in meta for key in m[3]]
+    counts = np.fromiter((len(m[3]) for m in meta), np.int64, len(meta))
+    starts = paths.starts = np.concatenate(([0], np.cumsum(counts)))
+    frames, flags, words_l, given = _key_lists(keys_l, paths)
+    code_a = np.array(flags, dtype=np.int64)
+    bad = np.flatnonzero((code_a < 0) | (code_a > 3))
+    if bad.size:
+        raise DumpError(f"{paths.key(int(bad[0]))}.flags", f"{int(code_a[bad[0]])} is not a code 0-3")
+    n_words, words_a = _words_array(words_l, paths)
+    frame_a = np.array(frames, dtype=np.int64)
+    _check_frames(frame_a, starts, counts, keyframed, t_rec, conventions, paths.key)
+
+    key_scale = np.repeat(np.array([scale if m[1] == "rot" else 1.0 for m in meta]), counts)
+    decoded = _decode_fields(words_a, n_words, key_scale)
+    edited, given_a, differs = _edited(given, decoded, n_words, code_a)
     if edited.any():
-        j = int(np.flatnonzero(edited)[0])
         if strict:
-            names = ("value", "slope_in", "slope_out")
-            what = next((names[f] for f in range(3) if differs[f][j]), None)
-            if what is None:
-                raise DumpError(f"{key_path(j)}.flags", f"flags {int(code_a[j])} but "
-                                f"{int(n_words[j])} words (--strict: words and flags must agree)")
-            raise DumpError(f"{key_path(j)}.{what}", f"{what} {given_a[names.index(what)][j]!r} "
-                            f"is not what the words decode to ({decoded[names.index(what)][j]!r}); "
-                            f"--strict refuses to re-encode")
+            _refuse_strict(int(np.flatnonzero(edited)[0]), given_a, decoded, differs, n_words,
+                           code_a, paths)
         for j in np.flatnonzero(edited).tolist():
             fields = [float(g[j]) if not math.isnan(g[j]) else float(d[j])
                       for g, d in zip(given_a, decoded)]
-            code, new = _encode_key(fields, int(code_a[j]), int(n_words[j]) == int(code_a[j]),
-                                    float(key_scale[j]), key_path(j))
-            code_a[j] = code
-            words_l[j] = new
+            code_a[j], words_l[j] = _encode_key(fields, int(code_a[j]),
+                                                int(n_words[j]) == int(code_a[j]),
+                                                float(key_scale[j]), paths.key(j))
         n_words = code_a.copy()
         flat = [w for ws in words_l for w in ws]
         words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
+    _make_tracks(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a)
 
+
+def _make_tracks(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a) -> None:
+    """Track objects (views into the flat arrays) on each keyframed record."""
     word_ofs = np.concatenate(([0], np.cumsum(n_words)))
-    frames16, codes8, words16 = frame_a, code_a.astype(np.uint8), words_a.astype(np.uint16)
-    s_list, c_list = starts.tolist(), counts.tolist()
+    codes8, words16 = code_a.astype(np.uint8), words_a.astype(np.uint16)
+    s_list = starts.tolist()
     per_record: list[list[Track]] = [[] for _ in keyframed]
     for i, (bone, channel, axis, _) in enumerate(meta):
-        a, b = s_list[i], s_list[i] + c_list[i]
+        a, b = s_list[i], s_list[i + 1]
         rec = keyframed[t_rec[i]][2]
         wa, wb = int(word_ofs[a]), int(word_ofs[b])
-        per_record[t_rec[i]].append(Track(bone, channel, axis, frames16[a:b], codes8[a:b],
+        per_record[t_rec[i]].append(Track(bone, channel, axis, frame_a[a:b], codes8[a:b],
                                           words16[wa:wb], word_ofs[a:b + 1] - wa, rec.rig))
     for (_, _, rec), tracks in zip(keyframed, per_record):
         rec._tracks = tracks
@@ -449,32 +507,14 @@ def _check_frames(frames: np.ndarray, starts: np.ndarray, counts: np.ndarray, ke
                             f"{int(frames[j - 1])}; frames must not decrease")
 
 
-def _holds(code: int, h: np.ndarray) -> bool:
-    """Whether a key of ``code`` can store binary16 (value, slope_in, slope_out) ``h``."""
-    v, s_in, s_out = h
-    return (code == 3 or (code == 2 and s_in == s_out) or (code == 1 and s_in == 0 and s_out == 0)
-            or (code == 0 and v == 0 and s_in == 0 and s_out == 0))
-
-
 def _encode_key(fields: list[float], code: int, code_was_kept: bool, scale: float,
                 path: str) -> tuple[int, list[int]]:
-    """(code, words) of a key re-encoded from (value, slope_in, slope_out) in dump units."""
-    names = ("value", "slope_in", "slope_out")
-    with np.errstate(over="ignore", invalid="ignore"):
-        h = (np.array(fields, dtype=np.float64) / scale).astype(np.float16)
-    for f in range(3):
-        if not math.isfinite(fields[f]):
-            raise DumpError(f"{path}.{names[f]}", f"{names[f]} is not finite")
-        if not np.isfinite(h[f]):
-            raise DumpError(f"{path}.{names[f]}", f"{names[f]} {fields[f]!r} does not fit binary16 "
-                            f"(at most 65504 in the file's units{', revolutions' if scale != 1 else ''})")
-    if not _holds(code, h):
-        if not code_was_kept:
-            raise DumpError(f"{path}.flags", f"flags {code} cannot hold value {fields[0]!r}, slopes "
-                            f"{fields[1]!r} / {fields[2]!r} (0: all zero, 1: flat, 2: equal slopes)")
-        code = next(c for c in (1, 2, 3) if _holds(c, h))
-    w = h.view(np.uint16).tolist()
-    return code, ([], [w[0]], [w[1], w[0]], [w[1], w[2], w[0]])[code]
+    """(code, words) of a key re-encoded from (value, slope_in, slope_out) in dump units:
+    :func:`motn_kaitai.encode.encode_key`, its errors named by JSON path."""
+    try:
+        return encode_key(*fields, code=code, scale=scale, keep_code=not code_was_kept)
+    except ValueError as exc:
+        raise DumpError(f"{path}.{exc.args[1]}", exc.args[0]) from None
 
 
 # --- packing ------------------------------------------------------------------------------------
@@ -507,10 +547,47 @@ def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
     from .writer import to_bytes
     with _no_gc():
         model, paths, conventions = _build(doc, strict)
+    model, paths = _keeping_raw(model, paths)
     try:
-        return to_bytes(model, strict=conventions)
+        data = to_bytes(model, strict=conventions)
     except MotnError as exc:
         raise _writer_error(exc, model, paths) from None
+    file = doc["file"]
+    original = file.get("original")
+    if isinstance(original, str) and file.get("layout_sha256") == hashlib.sha256(data).hexdigest():
+        return _hex(file, "original", "file")  # unedited: the dumped file, table details included
+    return data
+
+
+def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict[int, str]]:
+    """The model to write: a keyframed record that came with ``raw`` (bytes its tracks
+    cannot say, such as a bone split over two block-1 words) is written as those bytes
+    while its tracks are still what they decode to; once edited, from its tracks."""
+    swap: dict[int, Record] = {}
+    for rec in model.records:
+        if rec.kind == "keyframed" and rec.error is None and rec.raw is not None \
+                and _tracks_of(rec.raw, rec.rig, rec._tracks):
+            swap[id(rec)] = Record(rec.kind, rec.frame_count, rig_info=rec.rig_info,
+                                   raw=rec.raw, error=MotnError("written as its raw bytes"))
+    if not swap:
+        return model, paths
+    seqs = [Sequence(s.name, swap.get(id(s.record), s.record), s.extra, s.index)
+            for s in model.sequences]
+    out = MotnFile(seqs, [swap.get(id(r), r) for r in model.records], model.extra_blocks,
+                   model.trailer, attributes_high=model.attributes_high,
+                   header_padding=model.header_padding, name_padding=model.name_padding)
+    paths = {**paths, **{id(new): paths.get(old, "records") for old, new in
+                         ((k, v) for k, v in swap.items())}}
+    return out, paths
+
+
+def _tracks_of(raw: bytes, rig: int, tracks: list[Track]) -> bool:
+    """Whether ``raw`` decodes to exactly ``tracks``."""
+    try:
+        decoded = tracks_from_table(decode_keyframed(raw, 0), rig)
+    except MotnError:
+        return False
+    return _same_tracks(tracks, decoded)
 
 
 def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:

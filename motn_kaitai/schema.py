@@ -76,7 +76,9 @@ def _record() -> dict[str, Any]:
             "wide_key_counts": {"type": "boolean"},
             "tracks": {"type": "array", "items": {"$ref": "#/$defs/track"}},
             "raw": {**_HEX, "description": "the record's bytes, written as they are: "
-                                            "sampled and prop records, and damaged records"},
+                                            "sampled and prop records, damaged records, and "
+                                            "keyframed records whose tracks are unedited but "
+                                            "whose bytes the writer would lay out otherwise"},
             "error": {"type": "string", "description": "why the record is damaged"},
             "sampled": {"type": "object", "description": "provisional decoded view; read-only"},
             "prop": {"type": "object", "description": "provisional decoded view; read-only"},
@@ -132,7 +134,14 @@ def dump_schema() -> dict[str, Any]:
                                              "maximum": (1 << 20) - 1},
                          "header_padding": {**_HEX, "minLength": 24, "maxLength": 24},
                          "name_padding": {"oneOf": [{"type": "null"}, _HEX]},
-                         "trailer": _HEX}},
+                         "trailer": _HEX,
+                         "original": {**_HEX, "description": "the source's bytes, only where "
+                                      "no model field says how its tables are laid out"},
+                         "layout_sha256": {"type": "string", "pattern": "^[0-9a-f]{64}$",
+                                           "description": "what pack lays out from this "
+                                           "dump unedited; when it matches, pack writes "
+                                           "original"}},
+                     "dependentRequired": {"original": ["layout_sha256"]}},
             "sequences": {"type": "array", "maxItems": 0xFFE, "items": {
                 "type": "object", "required": ["name", "record", "extra"],
                 "properties": {

@@ -2,10 +2,10 @@
 
 Every dump the tests make goes through :func:`validate` (tests/conftest.py wraps
 ``export.dump_dict``; tests/test_cli.py's ``motn()`` helper checks what ``motn dump``
-prints). jsonschema takes about 70 microseconds per keyframe, so a dump with more
-than :data:`FULL_LIMIT` keyframes (only the real file's) has every object but the
-keyframes validated in full and the keyframes on an evenly spaced sample of
-:data:`FULL_LIMIT`, the first and last key of every track included.
+prints). jsonschema takes about 70 microseconds per keyframe, so in a dump with more
+than :data:`FULL_LIMIT` keyframes (only the real file's) every object is validated
+except the tracks of most records: every n-th keyframed record is validated whole,
+tracks and keyframes included, so that about :data:`FULL_LIMIT` keyframes are.
 """
 from __future__ import annotations
 
@@ -32,20 +32,19 @@ def _thinned(doc: dict[str, Any]) -> dict[str, Any]:
     records = doc.get("records")
     if not isinstance(records, list):
         return doc
-    n_keys = sum(len(t.get("keyframes", ())) for r in records if isinstance(r, dict)
-                 for t in r.get("tracks", ()) if isinstance(t, dict))
-    if n_keys <= FULL_LIMIT:
+
+    def n_keys(r: Any) -> int:
+        if not isinstance(r, dict) or not isinstance(r.get("tracks"), list):
+            return 0
+        return sum(len(t.get("keyframes", ())) for t in r["tracks"] if isinstance(t, dict))
+
+    total = sum(map(n_keys, records))
+    if total <= FULL_LIMIT:
         return doc
-    step = -(-n_keys // FULL_LIMIT)
-    thin_records = []
-    for r in records:
-        if isinstance(r, dict) and isinstance(r.get("tracks"), list):
-            tracks = [{**t, "keyframes": [*t["keyframes"][:-1:step], t["keyframes"][-1]]}
-                      if isinstance(t, dict) and isinstance(t.get("keyframes"), list)
-                      and len(t["keyframes"]) > 2 else t for t in r["tracks"]]
-            r = {**r, "tracks": tracks}
-        thin_records.append(r)
-    return {**doc, "records": thin_records}
+    step = -(-total // FULL_LIMIT)
+    # every step-th keyframed record in full; the others with their own fields only
+    return {**doc, "records": [r if k % step == 0 or not n_keys(r) else {**r, "tracks": []}
+                               for k, r in enumerate(records)]}
 
 
 def validate(doc: Any) -> None:

@@ -626,10 +626,18 @@ def test_readme_tour_has_sessions():
     assert {c.split()[1] for c in commands} >= {"info", "list", "dump", "sample"}
 
 
+@pytest.fixture(scope="module")
+def tour_dir(tmp_path_factory) -> Path:
+    """One directory for the whole tour, as tools/readme-tour runs it: a command may read
+    what an earlier one wrote (`motn pack sample.json` after `motn dump -o sample.json`)."""
+    return tmp_path_factory.mktemp("tour")
+
+
 @pytest.mark.parametrize("command,expected", _readme_sessions(),
                          ids=[c for c, _ in _readme_sessions()])
-def test_readme_tour_output_is_current(command, expected, tmp_path, request):
-    """Each command pasted in the README prints what the README shows."""
+def test_readme_tour_output_is_current(command, expected, tour_dir, request):
+    """Each command pasted in the README prints what the README shows (in README order)."""
+    tmp_path = tour_dir
     args, _, pipe = command.partition(" | ")
     words = args.split()
     assert words[0] == "motn"

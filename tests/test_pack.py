@@ -13,7 +13,6 @@ import jsonschema
 import numpy as np
 import pytest
 
-import motn_kaitai
 from motn_kaitai import export, generate, load, pack, sample_path, writer
 from motn_kaitai.pack import DumpError
 from motn_kaitai.schema import dump_schema
@@ -282,3 +281,19 @@ def test_damaged_file_dump_packs_byte_identical(tmp_path):
     doc = dump(load(data))
     assert "error" in doc["records"][1] and doc["records"][1]["raw"]
     assert pack.pack_dict(doc) == data
+
+
+def test_a_bone_split_over_two_block1_words_packs_back_until_edited():
+    """The model merges a bone's channels into one block-1 word; the dump keeps the record's
+    bytes so an unedited pack is still byte-identical, and an edit re-lays it out."""
+    from motn_struct import keyframed_record, motn_file
+    split = keyframed_record(3, [(4, 0x100), (4, 0x08)],
+                             [([], [1, 1], [[0x3C00], [0x4000]]), ([], [1, 1], [[0x3800], [0]])])
+    data = motn_file([("SPLIT", 0)], [split])
+    doc = dump(load(data), source=export.Source("split.motn", data))
+    assert "raw" in doc["records"][0] and doc["records"][0]["tracks"]
+    assert pack.pack_dict(doc) == data
+    doc["records"][0]["tracks"][0]["keyframes"][1]["value"] = 3.0
+    edited = load(pack.pack_dict(doc))
+    assert len(edited.sequences[0].tracks) == 2 and edited.sequences[0].tracks[0].values[1] == 3.0
+    assert edited.sequences[0].tracks[1].values.tolist() == [np.pi, 0.0]  # half a turn
