@@ -1027,14 +1027,19 @@ def _checked_tracks(tracks, frame_count: int, rig: int) -> list[Track]:
                 or not 0 <= t.bone_id <= MAX_BONE_ID:
             raise ValueError(f"{label}: bone id {t.bone_id!r} is outside 0..{MAX_BONE_ID}")
         _check_keys(label, t, frame_count)
-        key = (int(t.bone_id), SLOT_INDEX[(t.channel, t.axis)])
+        key = (int(t.bone_id), _slot(t))
         if key in seen:
             raise ValueError(f"{label}: tracks[{seen[key]}] is the same bone, channel and axis")
         seen[key] = i
-    ordered = sorted(tracks, key=lambda t: (int(t.bone_id), SLOT_INDEX[(t.channel, t.axis)]))
+    ordered = sorted(tracks, key=lambda t: (int(t.bone_id), _slot(t)))
     for t in ordered:
         t.rig = rig
     return ordered
+
+
+def _slot(t: Track) -> int:
+    """The block-1 slot of a track's channel and axis (checked to be one)."""
+    return SLOT_INDEX[(t.channel, t.axis)]  # type: ignore[index]  # Track.channel is a plain str
 
 
 def _check_keys(label: str, t: Track, frame_count: int) -> None:

@@ -108,10 +108,15 @@ def _int(obj: dict, key: str, path: str, lo: int, hi: int, **kw) -> int:
     return value
 
 
-def _hex(obj: dict, key: str, path: str, **kw) -> bytes | None:
-    value = _field(obj, key, path, str, what="a hex string", **kw)
-    if value is None:
+def _hex_opt(obj: dict, key: str, path: str) -> bytes | None:
+    """The bytes of an optional hex field (None when absent or null)."""
+    if obj.get(key) is None:
         return None
+    return _hex(obj, key, path)
+
+
+def _hex(obj: dict, key: str, path: str) -> bytes:
+    value = _field(obj, key, path, str, what="a hex string")
     try:
         return bytes.fromhex(value)
     except ValueError:
@@ -174,8 +179,7 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
     header_padding = _hex(file, "header_padding", "file")
     if len(header_padding) != 12:
         raise DumpError("file.header_padding", f"expected 12 bytes, got {len(header_padding)}")
-    name_padding = _hex(file, "name_padding", "file", optional=True) \
-        if file.get("name_padding") is not None else None
+    name_padding = _hex_opt(file, "name_padding", "file")
     trailer = _hex(file, "trailer", "file")
 
     blocks: list[bytes] = []
@@ -216,9 +220,9 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         else:
             wide = _field(r, "wide_key_counts", path, bool, what="a boolean", optional=True,
                           default=False)
-            raw = _hex(r, "raw", path, optional=True)  # bytes the tracks cannot say, if any
+            as_loaded = _hex_opt(r, "raw", path)  # bytes the tracks cannot say, if any
             rec = Record(kind, frame_count, rig_info=rig_info, tracks=[], wide_key_counts=wide,
-                         raw=raw)
+                         raw=as_loaded)
             records.append(rec)
             keyframed.append((k, r, rec))
     _tracks(keyframed, scale, conventions, strict)
@@ -566,7 +570,7 @@ def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict
     swap: dict[int, Record] = {}
     for rec in model.records:
         if rec.kind == "keyframed" and rec.error is None and rec.raw is not None \
-                and _tracks_of(rec.raw, rec.rig, rec._tracks):
+                and rec._tracks is not None and _tracks_of(rec.raw, rec.rig, rec._tracks):
             swap[id(rec)] = Record(rec.kind, rec.frame_count, rig_info=rec.rig_info,
                                    raw=rec.raw, error=MotnError("written as its raw bytes"))
     if not swap:

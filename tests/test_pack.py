@@ -297,3 +297,20 @@ def test_a_bone_split_over_two_block1_words_packs_back_until_edited():
     edited = load(pack.pack_dict(doc))
     assert len(edited.sequences[0].tracks) == 2 and edited.sequences[0].tracks[0].values[1] == 3.0
     assert edited.sequences[0].tracks[1].values.tolist() == [np.pi, 0.0]  # half a turn
+
+
+def test_cli_strict_refuses_an_edited_value(tmp_path, sample_doc):
+    k = first_keyframed(sample_doc)
+    sample_doc["records"][k]["tracks"][0]["keyframes"][1]["value"] = 0.75
+    src, out = tmp_path / "d.json", tmp_path / "out.motn"
+    src.write_text(json.dumps(sample_doc))
+    one_line_error(motn("pack", src, "--strict", "-o", out),
+                   f"records[{k}].tracks[0].keyframes[1].value", "--strict")
+    assert not out.exists()
+    r = motn("pack", src, "-o", out)  # without --strict the edit wins
+    assert r.returncode == 0 and "wrote" in r.stderr.decode()
+    rid = sample_doc["records"][k]["id"]
+    name = next(s["name"] for s in sample_doc["sequences"] if s["record"] == rid)
+    track = load(out)[name].tracks[0]
+    scale = 2 * np.pi if track.channel == "rot" else 1.0
+    assert track.values[1] == float(np.float16(0.75 / scale)) * scale
