@@ -26,23 +26,6 @@ def real_bytes(real_path: Path) -> bytes:
     return real_path.read_bytes()
 
 
-<<<<<<< HEAD
-@pytest.fixture(autouse=True)
-def _dumps_are_validated(monkeypatch):
-    """Every dump a test makes in-process is validated against `motn schema` (tests/dump_check.py)."""
-    from motn_kaitai import export
-    from dump_check import validate
-
-    made = export.dump_dict
-
-    def checked(*args, **kwargs):
-        doc = made(*args, **kwargs)
-        if not kwargs.get("dashgl", args[2] if len(args) > 2 else False):
-            validate(doc)
-        return doc
-
-    monkeypatch.setattr(export, "dump_dict", checked)
-=======
 @pytest.fixture(scope="session")
 def small(tmp_path_factory) -> Path:
     """A small good file (tests/cli_files.py small_file: WALK, WALK_ALIAS, IDLE)."""
@@ -59,4 +42,20 @@ def damaged(tmp_path_factory) -> Path:
     path = tmp_path_factory.mktemp("damaged") / "damaged.motn"
     path.write_bytes(damaged_file())
     return path
->>>>>>> main
+
+
+@pytest.fixture(autouse=True)
+def _dumps_are_validated(monkeypatch):
+    """Every dump a test makes in-process is validated against `motn schema` (tests/dump_check.py)."""
+    from motn_kaitai import export
+    from dump_check import validate
+
+    made = export.dump_dict
+
+    def checked(*args, **kwargs):
+        doc = made(*args, **kwargs)
+        if not kwargs.get("dashgl", args[2] if len(args) > 2 else False):
+            validate(doc)
+        return doc
+
+    monkeypatch.setattr(export, "dump_dict", checked)
