@@ -19,15 +19,12 @@ import shutil
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import TYPE_CHECKING, Callable, Sequence as Seq
+from collections.abc import Callable, Sequence as Seq
 
 from .errors import MotnError
-from .model import UNIT_NAMES
-from .output import OutputError, check_writable, emit, write_atomic
+from .model import UNIT_NAMES, MotnFile
+from .output import OutputError, check_writable, emit
 from .progress import progress
-
-if TYPE_CHECKING:
-    from .model import MotnFile
 
 PROG = "motn"
 EXIT_OK, EXIT_DAMAGED, EXIT_ERROR = 0, 1, 2
@@ -338,9 +335,9 @@ def _info_sequence(inp: Input, key: str, unit: str, as_json: bool) -> int:
     try:
         tracks = seq.tracks
         if seq.kind == "sampled":
-            seq.sampled
+            _ = seq.sampled  # decoded for its error
         elif seq.kind == "prop":
-            seq.prop
+            _ = seq.prop
     except MotnError as exc:
         doc["error"] = str(exc.with_context(sequence=seq.name))
         emit(_json_text(doc) if as_json else "\n".join(lines) + "\n", None)
@@ -879,7 +876,7 @@ def _run(argv: Seq[str] | None) -> int:
     except KeyboardInterrupt:
         print(file=sys.stderr)
         return 130
-    except Exception as exc:  # noqa: BLE001 - a user never gets a traceback
+    except Exception as exc:
         if os.environ.get("MOTN_DEBUG"):
             raise
         _error(f"internal error ({type(exc).__name__}: {exc}); "

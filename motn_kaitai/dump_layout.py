@@ -20,7 +20,9 @@ from collections.abc import Iterable
 import numpy as np
 
 from .errors import MotnError
+from .layout import HEADER_SIZE, TRAILER_LEN
 from .model import MotnFile, Record, Sequence, Track, rotation_scale
+from .validate import check_keys
 
 __all__ = ["DUMP_FORMAT", "DUMP_FORMAT_VERSION", "FRAME_RATE", "Source", "build",
            "damaged_messages", "keyframes", "track_dict", "units"]
@@ -234,7 +236,7 @@ def follows_conventions(motn_file: MotnFile, records: list[Record], blocks: list
     32-byte trailer) and the names are unique. Damaged records are written as raw
     bytes and do not count. ``motn pack`` enforces the rules when this is true."""
     from . import writer
-    if len(bytes(motn_file.trailer)) != writer.TRAILER_LEN:
+    if len(bytes(motn_file.trailer)) != TRAILER_LEN:
         return False
     names = [s.name for s in motn_file.sequences]
     if len(set(names)) != len(names):
@@ -243,7 +245,7 @@ def follows_conventions(motn_file: MotnFile, records: list[Record], blocks: list
     if complete and pad is not None:
         pad = bytes(pad)
         n = len(names)
-        names_end = (writer.HEADER_SIZE + 8 * n + sum(len(b) for b in blocks) + 4 * n
+        names_end = (HEADER_SIZE + 8 * n + sum(len(b) for b in blocks) + 4 * n
                      + sum(len(str(name).encode("utf-8")) + 1 for name in names))
         if pad.strip(b"\0") or (names_end + len(pad)) % 4:
             return False
@@ -261,10 +263,9 @@ def follows_conventions(motn_file: MotnFile, records: list[Record], blocks: list
         except MotnError:
             continue  # damaged (written raw) or not writable at all: the writer says so
         try:
-            writer._block1(tracks, None, True)
+            writer._block1(tracks, None, True)  # bones in order
+            check_keys(tracks, rec.frame_count, strict=True)  # frames, finite words
         except MotnError:
-            return False  # bones out of order
-        if writer._record_arrays(tracks, rec.frame_count, True) is None:
             return False
     return True
 

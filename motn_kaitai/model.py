@@ -13,7 +13,8 @@ from __future__ import annotations
 import difflib
 import weakref
 from dataclasses import dataclass, field
-from typing import Iterator, Protocol
+from typing import Protocol
+from collections.abc import Iterator
 
 import numpy as np
 
@@ -22,9 +23,9 @@ from .bones import bone_name
 from .decode import KeyTable, table_from_tracks
 from .encode import encode_key, track_arrays
 from .errors import MotnError
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, MAX_BONE_ID,
-                     RIG_ID_MASK, ROTATION_UNITS, SLOT_INDEX, SLOTS, TRAILER_LEN, half_to_float,
-                     rotation_scale)
+from .layout import (AXES, Axis, Channel, CHANNEL_BITS, CHANNELS, KINDS, RIG_ID_MASK,
+                     ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
+from .validate import check_identity, check_keys
 
 __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
            "SampleTable", "track_label", "resolve_bone", "close_matches",
@@ -59,8 +60,8 @@ class Track:
     """
 
     bone_id: int
-    channel: str
-    axis: str
+    channel: Channel
+    axis: Axis
     frames: np.ndarray
     flags: np.ndarray
     words: np.ndarray
@@ -210,7 +211,7 @@ class Track:
                              np.delete(np.asarray(self.flags, dtype=np.uint8), j), key_words)
 
     @classmethod
-    def from_values(cls, bone_id: int, channel: str, axis: str, frames, values, slope_in=None,
+    def from_values(cls, bone_id: int, channel: Channel, axis: Axis, frames, values, slope_in=None,
                     slope_out=None, codes=None, rig: int = 0) -> Track:
         """A track from frames and values in real units (metres, radians, per second),
         encoded to binary16 with round-to-nearest-even; see
@@ -646,7 +647,7 @@ class Sequence:
                 return t
         raise KeyError(f"{self.name} has no {channel}.{axis} track for bone {bone_id}")
 
-    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> "SampleTable":
+    def sample_table(self, *, code0: str = "zero", unit: str = "rad") -> SampleTable:
         """:meth:`sample` with its labels: a :class:`SampleTable` whose ``values`` row i
         is ``tracks[i]`` labelled ``labels[i]`` (``"9:RightFoot.rot.x"``)."""
         values = self.sample(code0=code0, unit=unit)
@@ -825,9 +826,7 @@ class MotnFile:
         out = []
         for seq in self.sequences:
             try:
-                seq.tracks
-                seq.sampled
-                seq.prop
+                _ = seq.tracks, seq.sampled, seq.prop  # decoded for their errors
             except MotnError as exc:
                 out.append((seq, exc))
         return out
@@ -1011,60 +1010,32 @@ class MotnFile:
 # edited through this API writes (motn_kaitai.write) without surprises.
 
 def _checked_tracks(tracks, frame_count: int, rig: int) -> list[Track]:
-    """``tracks`` as a list in file order (bone, then px py pz rx ry rz), each checked
-    against the record's ``frame_count``; ValueError names the track and key."""
+    """``tracks`` as a list in file order (bone, then px py pz rx ry rz), checked by the
+    writer's validator (:mod:`motn_kaitai.validate`, strict rules) against the record's
+    ``frame_count``; ValueError names the track and key."""
     if isinstance(tracks, (str, bytes, Track)) or not hasattr(tracks, "__iter__"):
         raise TypeError(f"tracks must be a list of Track objects, not {type(tracks).__name__}")
     tracks = list(tracks)
     seen: dict[tuple[int, int], int] = {}
-    for i, t in enumerate(tracks):
-        if not isinstance(t, Track):
-            raise TypeError(f"tracks[{i}] is a {type(t).__name__}, not a Track")
-        label = f"tracks[{i}] (bone {t.bone_id} {t.channel}.{t.axis})"
-        if (t.channel, t.axis) not in SLOT_INDEX:
-            raise ValueError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'")
-        if isinstance(t.bone_id, bool) or not isinstance(t.bone_id, (int, np.integer)) \
-                or not 0 <= t.bone_id <= MAX_BONE_ID:
-            raise ValueError(f"{label}: bone id {t.bone_id!r} is outside 0..{MAX_BONE_ID}")
-        _check_keys(label, t, frame_count)
-        key = (int(t.bone_id), _slot(t))
-        if key in seen:
-            raise ValueError(f"{label}: tracks[{seen[key]}] is the same bone, channel and axis")
-        seen[key] = i
-    ordered = sorted(tracks, key=lambda t: (int(t.bone_id), _slot(t)))
+    try:
+        for i, t in enumerate(tracks):
+            if not isinstance(t, Track):
+                raise TypeError(f"tracks[{i}] is a {type(t).__name__}, not a Track")
+            key = (int(t.bone_id) if isinstance(t.bone_id, (int, np.integer)) else -1,
+                   check_identity(_edit_label(i, t), t.bone_id, t.channel, t.axis))
+            if key in seen:
+                raise ValueError(f"{_edit_label(i, t)}: tracks[{seen[key]}] is the same bone, "
+                                 f"channel and axis")
+            seen[key] = i
+        check_keys(tracks, frame_count, label=_edit_label)
+    except MotnError as exc:
+        raise ValueError(exc.reason) from None
+    keys = list(seen)  # one per track, in track order
+    ordered = [tracks[i] for i in sorted(range(len(tracks)), key=keys.__getitem__)]
     for t in ordered:
         t.rig = rig
     return ordered
 
 
-def _slot(t: Track) -> int:
-    """The block-1 slot of a track's channel and axis (checked to be one)."""
-    return SLOT_INDEX[(t.channel, t.axis)]  # type: ignore[index]  # Track.channel is a plain str
-
-
-def _check_keys(label: str, t: Track, frame_count: int) -> None:
-    arrays = {}
-    for name in ("frames", "flags", "words", "word_offsets"):
-        a = np.asarray(getattr(t, name))
-        if a.ndim != 1 or (a.size and not np.issubdtype(a.dtype, np.integer)):
-            raise ValueError(f"{label}: {name} must be a 1-D array of integers")
-        arrays[name] = a.astype(np.int64)
-    frames, codes, words, offsets = (arrays[n] for n in ("frames", "flags", "words", "word_offsets"))
-    if len(frames) < 2:
-        raise ValueError(f"{label}: a track needs at least 2 keys (frame 0 and frame "
-                         f"{frame_count - 1}), got {len(frames)}")
-    if frames[0] != 0 or frames[-1] != frame_count - 1:
-        raise ValueError(f"{label}: keys must run from frame 0 to frame {frame_count - 1} "
-                         f"(the record's frame_count - 1), got {int(frames[0])}..{int(frames[-1])}")
-    down = np.flatnonzero(np.diff(frames) < 0)
-    if down.size:
-        j = int(down[0]) + 1
-        raise ValueError(f"{label}, key {j}: frame {int(frames[j])} comes after frame "
-                         f"{int(frames[j - 1])}; frames must not decrease")
-    if len(codes) != len(frames) or (codes.size and (codes.min() < 0 or codes.max() > 3)):
-        raise ValueError(f"{label}: flags must be one code 0-3 per key")
-    if len(words) != int(codes.sum()) or (words.size and (words.min() < 0 or words.max() > 0xFFFF)):
-        raise ValueError(f"{label}: {len(words)} words (u16), but the flag codes call for "
-                         f"{int(codes.sum())}")
-    if not np.array_equal(offsets, np.concatenate(([0], np.cumsum(codes)))):
-        raise ValueError(f"{label}: word_offsets disagree with the flag codes")
+def _edit_label(i: int, t: Track) -> str:
+    return f"tracks[{i}] (bone {t.bone_id} {t.channel}.{t.axis})"

@@ -260,7 +260,7 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
 def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:
     """Zero name padding as given if it still ends on a 4-byte boundary, else None (the
     writer's zeros up to the boundary): renaming an entry moves where the names end."""
-    from .writer import HEADER_SIZE
+    from .layout import HEADER_SIZE
     n = len(sequences)
     names_end = (HEADER_SIZE + 12 * n + sum(map(len, blocks))
                  + sum(len(s.name) + 1 for s in sequences))
@@ -438,15 +438,22 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
 def _make_tracks(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a) -> None:
     """Track objects (views into the flat arrays) on each keyframed record."""
     word_ofs = np.concatenate(([0], np.cumsum(n_words)))
+    counts = np.diff(starts)
+    firsts = starts[:-1]
+    # Every track's word offsets from 0, back to back (n_keys + 1 per track), in one pass.
+    spans = counts + 1
+    idx = np.arange(int(spans.sum())) - np.repeat(np.cumsum(spans) - spans, spans) \
+        + np.repeat(firsts, spans)
+    local = word_ofs[idx] - np.repeat(word_ofs[firsts], spans)
     codes8, words16 = code_a.astype(np.uint8), words_a.astype(np.uint16)
-    s_list = starts.tolist()
+    s_list, w_list = starts.tolist(), word_ofs.tolist()
     per_record: list[list[Track]] = [[] for _ in keyframed]
+    rigs = [rec.rig for _, _, rec in keyframed]
     for i, (bone, channel, axis, _) in enumerate(meta):
         a, b = s_list[i], s_list[i + 1]
-        rec = keyframed[t_rec[i]][2]
-        wa, wb = int(word_ofs[a]), int(word_ofs[b])
-        per_record[t_rec[i]].append(Track(bone, channel, axis, frame_a[a:b], codes8[a:b],
-                                          words16[wa:wb], word_ofs[a:b + 1] - wa, rec.rig))
+        n = t_rec[i]
+        per_record[n].append(Track(bone, channel, axis, frame_a[a:b], codes8[a:b],
+                                   words16[w_list[a]:w_list[b]], local[a + i:b + i + 1], rigs[n]))
     for (_, _, rec), tracks in zip(keyframed, per_record):
         rec._tracks = tracks
 

@@ -114,7 +114,8 @@ def test_tracks_setter_checks_and_orders(sample):
         [(t.bone_id, t.channel, t.axis) for t in tracks]
     with pytest.raises(ValueError, match="same bone, channel and axis"):
         rec.tracks = [tracks[0], tracks[0]]
-    short = track_from_values(tracks[0].bone_id, "pos", "x", [0, n], [0.0, 1.0])
+    free = next(b for b in range(127, -1, -1) if b not in {t.bone_id for t in tracks})
+    short = track_from_values(free, "pos", "x", [0, n], [0.0, 1.0])
     with pytest.raises(ValueError, match=f"frame {n - 1}"):
         rec.add_track(short)
     with pytest.raises(TypeError):

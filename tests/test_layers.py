@@ -10,7 +10,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "motn_kaitai"
 #: Bottom to top. Keep in step with docs/ARCHITECTURE.md.
 LAYERS: list[set[str]] = [
     {"errors", "layout", "output", "progress", "bones", "_generated", "_spec"},
-    {"spec", "checks", "decode", "encode", "kinds"},
+    {"spec", "checks", "decode", "encode", "validate", "kinds"},
     {"evaluate"},
     {"model"},
     {"loader", "writer", "authoring"},
@@ -84,5 +84,5 @@ def test_no_import_circle():
 def test_the_model_layer_does_not_reach_up():
     # model.py is what every layer above shares: it must not know the loader, writer,
     # authoring or exports (the import circle this rule replaced).
-    assert _graph()["model"] <= {"errors", "layout", "bones", "decode", "encode", "kinds",
-                                 "evaluate"}
+    assert _graph()["model"] <= {"errors", "layout", "bones", "decode", "encode", "validate",
+                                 "kinds", "evaluate"}
