@@ -14,7 +14,8 @@ LAYERS: list[set[str]] = [
     {"evaluate"},
     {"model"},
     {"loader", "writer", "authoring"},
-    {"export", "audit", "generator", "plot", "dump_layout", "schema", "pack"},
+    {"export", "audit", "generator", "plot", "dump_layout", "schema", "pack", "stats", "realistic",
+     "conformance"},
     {"cli", "__init__", "__main__"},
 ]
 LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
