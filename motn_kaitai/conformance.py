@@ -297,12 +297,14 @@ format (`motion.bin`), in any language, against the reference reader.
   position, orphans, sampled and prop records, extra-data blocks); `realistic-*` look like
   the game's data (rigs, bone sets, smooth curves, loops, mirrored and aliased entries);
   `damaged-*` each break one rule of the spec in one record named `DAMAGED`.
-- `*.dump.json`: for each file, what `motn dump FILE` prints: per sequence its index, name,
-  kind, rig, frame count and record offset, then per track the bone id, channel, axis and
-  keyframes (`frame`, `flags` = the 2-bit code, `words` = the raw block-5 words, and the
-  decoded `value`, `slope_in`, `slope_out` in metres, radians and per second). A damaged
-  sequence has `"error"` instead of `"tracks"`. The layout is described in the project's
-  docs/DUMP-JSON.md.
+- `*.dump.json`: for each file, what `motn dump FILE` prints (dump format version 2): the
+  entries (index, name, and the ids of their record and extra block), then each record once
+  (kind, frame count, rig word, data offset) with, for keyframed records, per track the bone
+  id, channel, axis and keyframes (`frame`, `flags` = the 2-bit code, `words` = the raw
+  block-5 words, and the decoded `value`, `slope_in`, `slope_out` in metres, radians and per
+  second). A damaged record has `"error"` (and its `"raw"` bytes) instead of `"tracks"`.
+  The layout is described in the project's docs/DUMP-JSON.md; `motn schema` prints its
+  JSON Schema.
 - `*.samples.json` (some files): every track of a few sequences evaluated at every frame
   (cubic Hermite with the stored slopes, code-0 keys read as 0, radians).
 - `manifest.json`: per file its size, sha256, profile, seed and generator arguments, what it
@@ -314,7 +316,7 @@ format (`motion.bin`), in any language, against the reference reader.
 1. Check each file's sha256 against the manifest (the suite is reproducible: the same
    motn-kaitai version writes the same bytes).
 2. Parse each file with your reader. For every sequence of the dump, compare the table
-   entry (index, name, kind, frame count) and for keyframed records every track's bone id,
+   entry (index, name) and its record (kind, frame count), and for keyframed records every track's bone id,
    channel, axis and keyframes field by field. `frame`, `flags` and `words` must be equal;
    `value` and the slopes are binary16 decoded exactly, so they must be equal too (rotations:
    revolutions times 2 pi).

@@ -17,7 +17,7 @@ from motn_kaitai.conformance import DAMAGES, write_suite
 from motn_kaitai.writer import rebuild
 
 from spec_model import model_from_spec
-from test_js import ERROR_FIELD, assert_same, js_dump, node  # noqa: F401 (node: a fixture)
+from test_js import ERROR_FIELD, assert_same, js_dump, node, per_entry  # noqa: F401 (node: a fixture)
 
 
 @pytest.fixture(scope="module")
@@ -96,7 +96,7 @@ def test_javascript_parser_passes_the_suite(node, suite):
     for f in manifest["files"]:
         js = js_dump(node, root / f["file"])
         expected = json.loads((root / f["dump"]).read_text())
-        assert_same(js, expected)
+        assert_same(js, per_entry(expected))
         failed = {s["name"]: ERROR_FIELD.search(s["error"]).group(1)
                   for s in js["sequences"] if "error" in s}
         assert failed == f["damaged_sequences"], f["file"]

@@ -171,45 +171,60 @@ class Both:
                 and any(s["record"] == r["id"] for s in self.doc["sequences"])]
 
 
+def _edit_track(both: Both, op: str, data, pick) -> None:
+    records = both.keyframed()
+    if not records:
+        return
+    r = records[pick(len(records))]
+    rec = both.record_of[r["id"]]
+    t = pick(len(r["tracks"]))
+    keys = r["tracks"][t]["keyframes"]
+    track = rec.tracks[t]
+    if op == "value":
+        j, v = pick(len(keys)), data.draw(st.floats(-3.0, 3.0))
+        keys[j]["value"] = v
+        rec.replace_track(t, track.with_key(j, value=v))
+    elif op == "slope":
+        j, v = pick(len(keys)), data.draw(st.floats(-20.0, 20.0))
+        keys[j]["slope_out"] = v
+        rec.replace_track(t, track.with_key(j, slope_out=v))
+    elif op == "frame" and len(keys) > 2:
+        j = 1 + pick(len(keys) - 2)
+        f = data.draw(st.integers(keys[j - 1]["frame"], keys[j + 1]["frame"]))
+        keys[j]["frame"] = f
+        rec.replace_track(t, track.with_key(j, frame=f))
+    elif op == "insert":
+        j = 1 + pick(len(keys) - 1)
+        f = data.draw(st.integers(keys[j - 1]["frame"], keys[j]["frame"]))
+        v = data.draw(st.floats(-2.0, 2.0))
+        keys.insert(j, {"frame": f, "flags": 1, "words": [], "value": v})
+        rec.replace_track(t, track.insert_key(j, f, value=v))
+    elif op == "delete" and len(keys) > 2:
+        j = 1 + pick(len(keys) - 2)
+        del keys[j]
+        rec.replace_track(t, track.remove_key(j))
+    elif op == "drop_track" and len(r["tracks"]) > 1:
+        del r["tracks"][t]
+        rec.remove_track(t)
+    elif op == "add_track" and max(tr["bone_id"] for tr in r["tracks"]) < 127:
+        bone = max(tr["bone_id"] for tr in r["tracks"]) + 1  # after the others: file order
+        last = r["frame_count"] - 1
+        v0, v1 = data.draw(st.floats(-2.0, 2.0)), data.draw(st.floats(-2.0, 2.0))
+        r["tracks"].append({"bone_id": bone, "channel": "pos", "axis": "x", "keyframes": [
+            {"frame": 0, "flags": 1, "words": [], "value": v0},
+            {"frame": last, "flags": 1, "words": [], "value": v1}]})
+        rec.add_track(track_from_values(bone, "pos", "x", [0, last], [v0, v1]))
+
+
+TRACK_OPS = ("value", "slope", "frame", "insert", "delete", "drop_track", "add_track")
+
+
 def _edit(both: Both, op: str, data) -> None:
     doc, model = both.doc, both.model
     pick = lambda n: data.draw(st.integers(0, n - 1))
     seqs = doc["sequences"]
-    if op in ("value", "slope", "frame", "insert", "delete", "drop_track"):
-        records = both.keyframed()
-        if not records:
-            return
-        r = records[pick(len(records))]
-        rec = both.record_of[r["id"]]
-        t = pick(len(r["tracks"]))
-        keys = r["tracks"][t]["keyframes"]
-        track = rec.tracks[t]
-        if op == "value":
-            j, v = pick(len(keys)), data.draw(st.floats(-3.0, 3.0))
-            keys[j]["value"] = v
-            rec.replace_track(t, track.with_key(j, value=v))
-        elif op == "slope":
-            j, v = pick(len(keys)), data.draw(st.floats(-20.0, 20.0))
-            keys[j]["slope_out"] = v
-            rec.replace_track(t, track.with_key(j, slope_out=v))
-        elif op == "frame" and len(keys) > 2:
-            j = 1 + pick(len(keys) - 2)
-            f = data.draw(st.integers(keys[j - 1]["frame"], keys[j + 1]["frame"]))
-            keys[j]["frame"] = f
-            rec.replace_track(t, track.with_key(j, frame=f))
-        elif op == "insert":
-            j = 1 + pick(len(keys) - 1)
-            f = data.draw(st.integers(keys[j - 1]["frame"], keys[j]["frame"]))
-            v = data.draw(st.floats(-2.0, 2.0))
-            keys.insert(j, {"frame": f, "flags": 1, "words": [], "value": v})
-            rec.replace_track(t, track.insert_key(j, f, value=v))
-        elif op == "delete" and len(keys) > 2:
-            j = 1 + pick(len(keys) - 2)
-            del keys[j]
-            rec.replace_track(t, track.remove_key(j))
-        elif op == "drop_track" and len(r["tracks"]) > 1:
-            del r["tracks"][t]
-            rec.remove_track(t)
+    if op in TRACK_OPS:
+        _edit_track(both, op, data, pick)
     elif op == "rename":
         i, name = pick(len(seqs)), f"EDITED_{data.draw(st.integers(0, 10 ** 6))}"
         if name not in model.names:
@@ -230,8 +245,8 @@ def _edit(both: Both, op: str, data) -> None:
             model.add_sequence(name, model.sequences[j].record, extra=model.sequences[j].extra)
 
 
-OPS = ("value", "slope", "frame", "insert", "delete", "drop_track", "rename", "remove", "repoint",
-       "add")
+OPS = ("value", "slope", "frame", "insert", "delete", "drop_track", "add_track", "rename", "remove",
+       "repoint", "add")
 
 
 @settings(max_examples=30, deadline=None, suppress_health_check=[HealthCheck.too_slow,

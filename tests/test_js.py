@@ -125,7 +125,12 @@ def python_dump(data: bytes) -> dict[str, Any]:
     """What ``motn dump --format json`` prints, each entry's record resolved by its id
     (tools/dump.js prints one object per entry)."""
     with np.errstate(invalid="ignore", over="ignore"):  # random words may be NaN or infinite halves
-        doc = export.dump_dict(motn_kaitai.load(data))
+        return per_entry(export.dump_dict(motn_kaitai.load(data)))
+
+
+def per_entry(doc: dict[str, Any]) -> dict[str, Any]:
+    """A version-2 dump as one object per entry, its record resolved by id (the shape
+    tools/dump.js prints)."""
     records = {r["id"]: r for r in doc["records"]}
     sequences = []
     for entry in doc["sequences"]:
