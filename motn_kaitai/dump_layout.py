@@ -14,15 +14,16 @@ import hashlib
 import importlib
 import math
 from dataclasses import dataclass
+from collections.abc import Callable, Iterable
 from typing import Any
-from collections.abc import Iterable
 
 import numpy as np
 
 from .errors import MotnError
-from .layout import HEADER_SIZE, TRAILER_LEN
+from .decode import KeyTable
+from .evaluate import record_table
+from .layout import HALF_EXP_MASK, HEADER_SIZE, TRAILER_LEN
 from .model import MotnFile, Record, Sequence, Track, rotation_scale
-from .validate import check_keys
 
 __all__ = ["DUMP_FORMAT", "DUMP_FORMAT_VERSION", "FRAME_RATE", "Source", "build",
            "damaged_messages", "keyframes", "track_dict", "units"]
@@ -92,7 +93,8 @@ def track_dict(track: Track, unit: str = "rad") -> dict[str, Any]:
             "channel": track.channel, "axis": track.axis, "keyframes": keyframes(track, unit)}
 
 
-def _record_dict(rec: Record, rid: int, orphan: bool, unit: str) -> dict[str, Any]:
+def _record_dict(rec: Record, rid: int, orphan: bool, unit: str,
+                 tracks: Callable[[Record], Any]) -> dict[str, Any]:
     out: dict[str, Any] = {"id": rid, "kind": rec.kind, "frame_count": int(rec.frame_count),
                            "rig_info": int(rec.rig_info), "data_ofs": rec.data_ofs,
                            "orphan": orphan}
@@ -100,9 +102,8 @@ def _record_dict(rec: Record, rid: int, orphan: bool, unit: str) -> dict[str, An
         out["wide_key_counts"] = bool(rec.wide_key_counts)
     try:
         if rec.kind == "keyframed":
-            tracks = rec.tracks  # decodes; a damaged record raises
-            out["tracks"] = [track_dict(t, unit) for t in tracks]
-            irregular = _irregular_original(rec, tracks)
+            out["tracks"] = tracks(rec)  # decodes; a damaged record raises
+            irregular = _irregular_original(rec, record_table(rec))
             if irregular is not None:  # bytes the tracks cannot say: pack keeps them if unedited
                 out["raw"] = irregular.hex()
         else:
@@ -116,7 +117,7 @@ def _record_dict(rec: Record, rid: int, orphan: bool, unit: str) -> dict[str, An
     return out
 
 
-def _irregular_original(rec: Record, tracks: list[Track]) -> bytes | None:
+def _irregular_original(rec: Record, table: KeyTable) -> bytes | None:
     """The loaded bytes of a keyframed record that decodes but that the writer would lay
     out differently, else None. The decoder accepts only canonical blocks 2-5 (exact
     offsets, zero alignment bytes and unused code bits), so the one freedom left is block
@@ -124,8 +125,8 @@ def _irregular_original(rec: Record, tracks: list[Track]) -> bytes | None:
     original = rec.original
     if original is None or len(original) < 6:
         return None
-    bones = [t.bone_id for t in tracks]
-    words = 1 + sum(1 for a, b in zip(bones, bones[1:]) if a != b) if bones else 0
+    bones = table.bone
+    words = 1 + int(np.count_nonzero(np.diff(bones))) if len(bones) else 0
     ofs_block2 = int.from_bytes(original[4:6], "little")
     return None if ofs_block2 == 12 + 2 * (words + 1) else bytes(original)
 
@@ -170,8 +171,13 @@ def _extra_blocks(motn_file: MotnFile) -> tuple[list[bytes], list[int]]:
 
 
 def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = True,
-          unit: str = "rad", source: Source | None = None) -> dict[str, Any]:
-    """The version-2 dump of ``seqs`` (all entries when ``complete``)."""
+          unit: str = "rad", source: Source | None = None,
+          tracks: Callable[[Record], Any] | None = None) -> dict[str, Any]:
+    """The version-2 dump of ``seqs`` (all entries when ``complete``). ``tracks`` makes a
+    keyframed record's ``"tracks"`` value (default: a list of :func:`track_dict`)."""
+    def plain_tracks(rec: Record) -> Any:
+        return [track_dict(t, unit) for t in rec.tracks]
+    tracks_of = tracks if tracks is not None else plain_tracks
     from .writer import _record_order
     seqs = list(seqs)
     blocks, block_of = _extra_blocks(motn_file)
@@ -198,7 +204,8 @@ def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = Tru
             entry["error"] = str(seq.error)
         entries.append(entry)
     with np.errstate(invalid="ignore", over="ignore"):  # damaged words may be NaN/Inf halves
-        record_dicts = [_record_dict(r, k, id(r) not in used, unit) for k, r in enumerate(records)]
+        record_dicts = [_record_dict(r, k, id(r) not in used, unit, tracks_of)
+                        for k, r in enumerate(records)]
     header = motn_file
     file_fields: dict[str, Any] = {
         "attributes_high": int(header.attributes_high),
@@ -258,16 +265,27 @@ def follows_conventions(motn_file: MotnFile, records: list[Record], blocks: list
         if rec.kind != "keyframed" or rec.error is not None:
             continue
         try:
-            tracks = rec.tracks
-            writer._block1(tracks, None, False)
+            table = record_table(rec)
         except MotnError:
-            continue  # damaged (written raw) or not writable at all: the writer says so
-        try:
-            writer._block1(tracks, None, True)  # bones in order
-            check_keys(tracks, rec.frame_count, strict=True)  # frames, finite words
-        except MotnError:
+            continue  # damaged: written from its raw bytes
+        if not _table_follows_conventions(table):
             return False
     return True
+
+
+def _table_follows_conventions(table: KeyTable) -> bool:
+    """Bones ascend, each track's frames never decrease, every word is a finite binary16
+    (the writer's strict rules for a record's keys)."""
+    if len(table.bone) > 1 and np.any(np.diff(table.bone.astype(np.int64)) < 0):
+        return False
+    frames = table.frames.astype(np.int64)
+    if len(frames) > 1:
+        down = np.diff(frames) < 0
+        down[table.key_offsets[1:-1] - 1] = False  # a new track starts at frame 0 again
+        if down.any():
+            return False
+    words = table.words.astype(np.int64)
+    return not np.any((words & HALF_EXP_MASK) == HALF_EXP_MASK)
 
 
 def damaged_messages(doc: dict[str, Any]) -> list[str]:

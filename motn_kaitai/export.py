@@ -9,20 +9,27 @@ the JSON layout of the original DashGL tool. See docs/DUMP-JSON.md.
 from __future__ import annotations
 
 import csv
+import gc
 import io
 import json
 import math
 import re
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
+from contextlib import contextmanager
+from functools import lru_cache
 from typing import Any
 
 import numpy as np
+import orjson
 
 from . import dump_layout
+from .bones import bone_name
+from .decode import KeyTable, key_slope_words
 from .dump_layout import DUMP_FORMAT_VERSION, Source
 from .errors import MotnError
-from .layout import half_to_float
-from .model import MotnFile, Sequence, Track, rotation_scale
+from .evaluate import record_table
+from .layout import SLOTS, half_to_float
+from .model import MotnFile, Record, Sequence, Track, rotation_scale
 
 __all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
            "CSV_COLUMNS", "DUMP_FORMAT_VERSION", "Source"]
@@ -90,6 +97,46 @@ def _halves(words: np.ndarray) -> np.ndarray:
     return half_to_float(words)
 
 
+def _floats(a: np.ndarray) -> list[float | None]:
+    values = np.asarray(a, dtype=np.float64)
+    if np.isfinite(values).all():
+        return values.tolist()
+    return [_num(x) for x in values]
+
+
+def unit_values(table: KeyTable, unit: str = "rad") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per key of a table, (value, slope_in, slope_out) with rotations in ``unit``, exactly
+    as :meth:`Track.values_in` and :meth:`Track.slopes_in` give them track by track."""
+    if unit == "rad":
+        return (table.values(), *table.slopes())
+    scale = np.where(table.is_rotation_key, rotation_scale(unit), 1.0)
+    s_in, s_out = key_slope_words(table.flags, table.word_offsets, table.words)
+    return (half_to_float(table.value_words()) * scale, half_to_float(s_in) * scale,
+            half_to_float(s_out) * scale)
+
+
+def track_dicts(record: Record, unit: str = "rad") -> list[dict[str, Any]]:
+    """The ``tracks`` list of a keyframed record's sequence objects, built from its key
+    table in one pass (plain lists first: per-element numpy access is ten times slower)."""
+    if record.kind != "keyframed":
+        return []
+    table = record_table(record)
+    frames, flags = table.frames.tolist(), table.flags.tolist()
+    words, ofs = table.words.tolist(), table.word_offsets.tolist()
+    key_words = [words[a:b] for a, b in zip(ofs, ofs[1:])]
+    values, slope_in, slope_out = unit_values(table, unit)
+    keys = [{"frame": f, "flags": c, "words": w, "value": v, "slope_in": i, "slope_out": o}
+            for f, c, w, v, i, o in zip(frames, flags, key_words, _floats(values),
+                                        _floats(slope_in), _floats(slope_out))]
+    ko = table.key_offsets.tolist()
+    rig = record.rig
+    return [{"bone_id": bone, "bone_name": bone_name(bone, rig), "channel": SLOTS[slot][0],
+             "axis": SLOTS[slot][1], "keyframes": keys[a:b]}
+            for bone, slot, a, b in zip(table.bone.tolist(), table.slot.tolist(), ko, ko[1:])]
+
+
+
+
 def _dashgl_track(track: Track, unit: str = "rad") -> dict[str, Any]:
     # DashGL's layout: "easing" holds the stored slope halfwords as plain half
     # floats (one for code 2, in and out for code 3, none otherwise) and a
@@ -116,25 +163,38 @@ def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
               dashgl: bool = False, sequences: Iterable[Sequence] | None = None, *,
-              unit: str = "rad", source: Source | None = None) -> dict[str, Any]:
+              unit: str = "rad", source: Source | None = None, encoded: bool = False
+              ) -> dict[str, Any]:
     """The JSON document of ``motn dump`` as a dict (layout: docs/DUMP-JSON.md).
 
     ``names`` picks sequences by name or index (all when None); ``sequences``
     may pass the Sequence objects directly (e.g. wrapped in a progress bar)
     and overrides ``names``. A selection dumps only the records and extra
     blocks its entries use (``"complete": false`` unless it is every entry in
-    table order). With ``dashgl=True`` the
-    result maps each sequence name to its DashGL-layout track list instead.
-    ``unit`` is the rotation unit (``"rad"``, ``"deg"``, ``"rev"``);
+    table order). With ``dashgl=True`` the result maps each sequence name to
+    its DashGL-layout track list instead. ``unit`` is the rotation unit of
+    values and slopes ("rad", "deg" or "rev"; positions are metres);
     ``source`` (a :class:`Source`) fills the ``"source"`` header.
+
+    With ``encoded``, each record's ``"tracks"`` list is held already encoded
+    (an ``orjson.Fragment``, made as soon as the record is done): the document
+    then takes a fraction of the memory, and only compact :func:`encode_json`
+    can write it. ``motn dump`` uses this for compact JSON.
     """
-    rotation_scale(unit)  # checks the unit
+    rotation_scale(unit)  # a bad unit is an error before any work
     seqs = list(sequences) if sequences is not None else select(motn_file, names)
     if dashgl:
         return {seq.name: dashgl_sequence(seq, unit) for seq in seqs}
     complete = len(seqs) == len(motn_file.sequences) and all(
         a is b for a, b in zip(seqs, motn_file.sequences))
-    return dump_layout.build(motn_file, seqs, complete=complete, unit=unit, source=source)
+
+    def tracks(record: Record) -> Any:
+        dicts = track_dicts(record, unit)
+        return orjson.Fragment(orjson.dumps(dicts)) if encoded else dicts
+
+    with bulk_objects():
+        return dump_layout.build(motn_file, seqs, complete=complete, unit=unit, source=source,
+                                 tracks=tracks)
 
 
 def damaged(doc: dict[str, Any]) -> list[str]:
@@ -168,14 +228,89 @@ def _pretty(obj: Any, indent: int, level: int, out: list[str]) -> None:
     out.append("\n" + pad + ("}" if isinstance(obj, dict) else "]"))
 
 
+def encode_json(doc: dict[str, Any], indent: int | None = None) -> bytes:
+    """:func:`to_json` as UTF-8 bytes: compact output is encoded by orjson (ten times
+    faster than the standard library on a whole-file dump; the same document)."""
+    if indent is None:
+        return orjson.dumps(doc, option=orjson.OPT_APPEND_NEWLINE)
+    out: list[str] = []
+    _pretty(doc, indent, 0, out)
+    return ("".join(out) + "\n").encode("utf-8")
+
+
 def to_json(doc: dict[str, Any], indent: int | None = None) -> str:
     """Serialise a ``dump_dict`` result: compact, or with ``indent`` spaces per
     level and each keyframe (any object of plain values) kept on one line."""
-    if indent is None:
-        return json.dumps(doc, separators=(",", ":"), allow_nan=False) + "\n"
-    out: list[str] = []
-    _pretty(doc, indent, 0, out)
-    return "".join(out) + "\n"
+    return encode_json(doc, indent).decode("utf-8")
+
+
+@contextmanager
+def bulk_objects() -> Iterator[None]:
+    """Pause the cyclic garbage collector while building many small acyclic objects
+    (dicts, lists, rows): its passes would otherwise take most of a whole-file dump."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()
+
+
+@lru_cache(maxsize=1)
+def _hex_words() -> list[str]:
+    """Every u16 as 4-digit lower-case hex (the CSV ``words`` column)."""
+    return [f"{w:04x}" for w in range(1 << 16)]
+
+
+def float_texts(values: np.ndarray) -> list[str]:
+    """``[repr(float(x)) for x in values]``, fast. orjson prints the same shortest
+    round-trip digits as repr, a hundred times faster; it spells exponents and tiny
+    or non-finite numbers differently, so those few go through repr.
+    (tests/test_cli.py checks this against repr for every value a key can have.)"""
+    values = np.asarray(values, dtype=np.float64)
+    texts = orjson.dumps(values, option=orjson.OPT_SERIALIZE_NUMPY)[1:-1].decode().split(",")
+    if not len(values):
+        return []
+    with np.errstate(invalid="ignore"):
+        size = np.abs(values)
+        odd = np.flatnonzero(~(size < 1e16) | ((size < 1e-4) & (size != 0)))
+    for i in odd.tolist():
+        texts[i] = repr(float(values[i]))
+    return texts
+
+
+def _csv_lines(record: Record, unit: str = "rad") -> list[str]:
+    """The CSV lines of a keyframed record's keys, without the two sequence columns."""
+    table = record_table(record)
+    hex_words = _hex_words()
+    words = [hex_words[w] for w in table.words.tolist()]
+    ofs = table.word_offsets.tolist()
+    key_words = [" ".join(words[a:b]) for a, b in zip(ofs, ofs[1:])]
+    frames, flags = table.frames.tolist(), table.flags.tolist()
+    values, slope_in, slope_out = (float_texts(v) for v in unit_values(table, unit))
+    ko = table.key_offsets.tolist()
+    rig = record.rig
+    lines = []
+    for bone, slot, a, b in zip(table.bone.tolist(), table.slot.tolist(), ko, ko[1:]):
+        head = _csv_track_head(bone, slot, rig)
+        tail = f",{value_unit(SLOTS[slot][0], unit)}\n"
+        lines += [f"{head}{j},{frames[k]},{flags[k]},{key_words[k]},{values[k]},{slope_in[k]},"
+                  f"{slope_out[k]}{tail}" for j, k in enumerate(range(a, b))]
+    return lines
+
+
+@lru_cache(maxsize=4096)
+def _csv_track_head(bone: int, slot: int, rig: int) -> str:
+    """The bone_id, bone_name, channel and axis columns of a track's rows, and a comma."""
+    return _csv_row((bone, bone_name(bone, rig)) + SLOTS[slot] + ("",))
+
+
+def _csv_row(fields: tuple) -> str:
+    """One CSV row as the csv module writes it, without the line end."""
+    buf = io.StringIO()
+    csv.writer(buf, lineterminator="").writerow(fields)
+    return buf.getvalue()
 
 
 def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None,
@@ -189,23 +324,21 @@ def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None,
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(CSV_COLUMNS)
-    for seq in sequences:
-        try:
-            tracks = seq.tracks
-            rows = []
-            for t in tracks:
-                values = t.values_in(unit)
-                s_in, s_out = t.slopes_in(unit)
-                row_unit = value_unit(t.channel, unit)
-                for j in range(t.num_keys):
-                    rows.append((seq.index, seq.name, t.bone_id, t.bone_name, t.channel, t.axis,
-                                 j, int(t.frames[j]), int(t.flags[j]),
-                                 " ".join(f"{int(w):04x}" for w in t.key_words(j)),
-                                 repr(float(values[j])), repr(float(s_in[j])),
-                                 repr(float(s_out[j])), row_unit))
-        except MotnError as exc:
-            if errors is not None:
-                errors.append(str(exc.with_context(sequence=seq.name)))
-            continue
-        writer.writerows(rows)
+    lines_of: dict[int, list[str]] = {}  # by record: entries that share a record share lines
+    with bulk_objects():
+        for seq in sequences:
+            try:
+                for error in (seq.error, seq.record.error):
+                    if error is not None:
+                        raise error
+                lines = lines_of.get(id(seq.record))
+                if lines is None:
+                    lines = lines_of[id(seq.record)] = (
+                        _csv_lines(seq.record, unit) if seq.kind == "keyframed" else [])
+            except MotnError as exc:
+                if errors is not None:
+                    errors.append(str(exc.with_context(sequence=seq.name)))
+                continue
+            prefix = _csv_row((seq.index, seq.name, ""))  # "index,name,", quoted if need be
+            buf.write("".join([prefix + line for line in lines]))
     return buf.getvalue()

@@ -16,13 +16,13 @@ from __future__ import annotations
 import contextlib
 import gc
 import hashlib
-import json
 import math
 from operator import itemgetter
 from typing import Any
 from collections.abc import Iterator
 
 import numpy as np
+import orjson
 
 from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
 from .encode import encode_key
@@ -52,10 +52,6 @@ class DumpError(MotnError):
         return self
 
 
-def _reject_constant(name: str) -> float:
-    raise ValueError(f"{name} is not a JSON number")
-
-
 @contextlib.contextmanager
 def _no_gc() -> Iterator[None]:
     """A dump is millions of small acyclic dicts and lists: the cyclic collector would
@@ -70,15 +66,17 @@ def _no_gc() -> Iterator[None]:
 
 
 def parse_json(text: str | bytes) -> Any:
-    """The document in ``text``; malformed JSON (NaN and Infinity included) raises DumpError."""
+    """The document in ``text`` (parsed by orjson, several times faster than the standard
+    library on a whole-file dump); malformed JSON, NaN and Infinity included, raises
+    DumpError naming the line and column."""
     try:
         with _no_gc():
-            return json.loads(text, parse_constant=_reject_constant)
-    except json.JSONDecodeError as exc:
-        raise DumpError("", f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}") \
-            from None
-    except ValueError as exc:  # parse_constant, or bytes that are not UTF-8
-        raise DumpError("", f"malformed JSON: {exc}") from None
+            return orjson.loads(text)
+    except orjson.JSONDecodeError as exc:
+        data = text.encode("utf-8", "replace") if isinstance(text, str) else bytes(text)
+        near = data[exc.pos:exc.pos + 12].decode("utf-8", "replace")
+        raise DumpError("", f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}"
+                            + (f" (at {near!r})" if near else "")) from None
 
 
 # --- small typed getters ------------------------------------------------------------------------

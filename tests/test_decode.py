@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from motn_kaitai import MotnError, decode, loader, spec
+from motn_kaitai import MotnError, decode, filekeys, loader, spec
 
 from motn_struct import keyframed_record, motn_file
 
@@ -296,7 +296,7 @@ def test_decode_many_equals_decode_keyframed(real_bytes):
     f = motn_kaitai.load(real_bytes)
     ofs_data = struct.unpack_from("<I", real_bytes, 8)[0]
     offsets = [ofs_data + r.data_ofs for r in f.records if r.kind == "keyframed"]
-    many = decode.decode_many(real_bytes, offsets, with_values=True)
+    many = filekeys.decode_many(real_bytes, offsets, with_values=True)
     for o, a in zip(offsets, many):
         b = decode.decode_keyframed(real_bytes, o)
         for name in ("bone", "slot", "key_offsets", "frames", "flags", "word_offsets", "words"):
@@ -314,7 +314,7 @@ def test_decode_many_reports_the_same_errors(what, mutate):
     data = motn_file([("A", 0), ("BAD", 1), ("C", 2)], [good, bytes(rec), good])
     root = spec.parse(data)
     offsets = [e.ofs_record for e in root.entries]
-    a, bad, c = decode.decode_many(data, offsets)
+    a, bad, c = filekeys.decode_many(data, offsets)
     assert isinstance(a, decode.KeyTable) and isinstance(c, decode.KeyTable)
     assert isinstance(bad, MotnError)
     with pytest.raises(MotnError) as info:
@@ -372,7 +372,7 @@ def test_wide_key_counts_match_the_generated_parser(frame_count):
         assert t.words.tolist() == [w for key in k.keys for w in key.words]
     assert seq.tracks[0].frames.tolist() == [0] + inner + [frame_count - 1]
     # decode_many takes such records on the one-by-one path, with the same result.
-    table, _ = decode.decode_many(data, [e.ofs_record for e in root.entries])
+    table, _ = filekeys.decode_many(data, [e.ofs_record for e in root.entries])
     assert np.array_equal(table.words, seq.record.key_table.words)
     assert np.array_equal(table.frames, seq.record.key_table.frames)
     assert len(f["NEXT"].tracks) == 6
@@ -384,15 +384,15 @@ def test_decode_many_bounds_its_batch_on_overlapping_records(monkeypatch):
     data = motn_file([(f"S{i}", 0) for i in range(3)], [good])
     ofs = spec.parse(data).entries[0].ofs_record
     calls = []
-    real_many = decode.decode_many
+    real_decode_file = filekeys.decode_file
 
-    def counting(*args, **kwargs):
-        calls.append(len(args[1]))
-        return real_many(*args, **kwargs)
+    def counting(data, offsets):
+        calls.append(len(offsets))
+        return real_decode_file(data, offsets)
 
-    monkeypatch.setattr(decode, "BATCH_MIN_WORK", 1)
-    monkeypatch.setattr(decode, "decode_many", counting)
-    many = counting(data, [ofs] * 200)
+    monkeypatch.setattr(filekeys, "BATCH_MIN_WORK", 1)
+    monkeypatch.setattr(filekeys, "decode_file", counting)
+    many = filekeys.decode_many(data, [ofs] * 200)
     assert len(many) == 200 and all(isinstance(t, decode.KeyTable) for t in many)
     assert all(np.array_equal(t.words, many[0].words) for t in many)
-    assert len(calls) > 2 and max(calls[1:]) < 200  # split into smaller batches
+    assert len(calls) > 2 and max(calls) < 200 and sum(calls) == 200  # smaller batches
