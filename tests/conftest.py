@@ -1,3 +1,4 @@
+import json
 import os
 from pathlib import Path
 
@@ -55,7 +56,8 @@ def _dumps_are_validated(monkeypatch):
     def checked(*args, **kwargs):
         doc = made(*args, **kwargs)
         if not kwargs.get("dashgl", args[2] if len(args) > 2 else False):
-            validate(doc)
+            # an encoded document holds pre-encoded parts: check what it writes
+            validate(json.loads(export.encode_json(doc)) if kwargs.get("encoded") else doc)
         return doc
 
     monkeypatch.setattr(export, "dump_dict", checked)
