@@ -22,7 +22,7 @@ import numpy as np
 from .errors import MotnError
 from .decode import KeyTable
 from .evaluate import record_table
-from .layout import HALF_EXP_MASK, HEADER_SIZE, TRAILER_LEN
+from .layout import HALF_EXP_MASK, HEADER_SIZE, TRAILER_LEN, RotationUnit
 from .model import MotnFile, Record, Sequence, Track, rotation_scale
 
 __all__ = ["DUMP_FORMAT", "DUMP_FORMAT_VERSION", "FRAME_RATE", "Source", "build",
@@ -55,7 +55,7 @@ def tool_version() -> str:
     return importlib.import_module(__package__ or "motn_kaitai").__version__
 
 
-def units(unit: str = "rad") -> dict[str, str]:
+def units(unit: RotationUnit = "rad") -> dict[str, str]:
     """The ``"units"`` header for a dump whose rotations are in ``unit``."""
     rotation_scale(unit)
     return {"position": "m", "rotation": unit, "slope": "per second", "frame": "frame"}
@@ -74,7 +74,7 @@ def _floats(a: np.ndarray) -> list[float | None]:
     return [_num(x) for x in values]
 
 
-def keyframes(track: Track, unit: str = "rad") -> list[dict[str, Any]]:
+def keyframes(track: Track, unit: RotationUnit = "rad") -> list[dict[str, Any]]:
     """The keyframe objects of one track (rotations in ``unit``)."""
     # plain lists first: a per-element numpy access is ten times slower
     frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
@@ -87,7 +87,7 @@ def keyframes(track: Track, unit: str = "rad") -> list[dict[str, Any]]:
             for j in range(len(frames))]
 
 
-def track_dict(track: Track, unit: str = "rad") -> dict[str, Any]:
+def track_dict(track: Track, unit: RotationUnit = "rad") -> dict[str, Any]:
     """One track object: bone, channel, axis and its keyframes."""
     return {"bone_id": int(track.bone_id), "bone_name": track.bone_name,
             "channel": track.channel, "axis": track.axis, "keyframes": keyframes(track, unit)}
@@ -171,7 +171,7 @@ def _extra_blocks(motn_file: MotnFile) -> tuple[list[bytes], list[int]]:
 
 
 def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = True,
-          unit: str = "rad", source: Source | None = None,
+          unit: RotationUnit = "rad", source: Source | None = None,
           tracks: Callable[[Record], Any] | None = None) -> dict[str, Any]:
     """The version-2 dump of ``seqs`` (all entries when ``complete``). ``tracks`` makes a
     keyframed record's ``"tracks"`` value (default: a list of :func:`track_dict`)."""

@@ -1,10 +1,10 @@
 """Export a loaded MOTN file as JSON (the stable ``motn dump`` layout), CSV, or
 the JSON layout of the original DashGL tool. See docs/DUMP-JSON.md.
 
-    from motn_kaitai import load, export
-    d = export.dump_dict(load("motion.bin"), names=["A_WALK_L_02"])
-    d["records"][d["sequences"][0]["record"]]["tracks"][0]["keyframes"][0]
-    # {'frame': 0, 'flags': 2, 'words': [...], 'value': ..., 'slope_in': ..., 'slope_out': ...}
+>>> from motn_kaitai import load, export, sample_path
+>>> d = export.dump_dict(load(sample_path()), names=["GEN_CODES"])
+>>> d["records"][d["sequences"][0]["record"]]["tracks"][0]["keyframes"][0]
+{'frame': 0, 'flags': 0, 'words': [], 'value': 0.0, 'slope_in': 0.0, 'slope_out': 0.0}
 """
 from __future__ import annotations
 
@@ -28,7 +28,7 @@ from .decode import KeyTable, key_slope_words
 from .dump_layout import DUMP_FORMAT_VERSION, Source
 from .errors import MotnError
 from .evaluate import record_table
-from .layout import SLOTS, half_to_float
+from .layout import SLOTS, RotationUnit, half_to_float
 from .model import MotnFile, Record, Sequence, Track, rotation_scale
 
 __all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
@@ -38,7 +38,7 @@ CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", 
                "key", "frame", "flags", "words", "value", "slope_in", "slope_out", "unit")
 
 
-def value_unit(channel: str, unit: str = "rad") -> str:
+def value_unit(channel: str, unit: RotationUnit = "rad") -> str:
     """The unit of a channel's values: ``"m"`` for positions, ``unit`` for rotations
     (slopes are that unit per second)."""
     return unit if channel == "rot" else "m"
@@ -104,7 +104,7 @@ def _floats(a: np.ndarray) -> list[float | None]:
     return [_num(x) for x in values]
 
 
-def unit_values(table: KeyTable, unit: str = "rad") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def unit_values(table: KeyTable, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Per key of a table, (value, slope_in, slope_out) with rotations in ``unit``, exactly
     as :meth:`Track.values_in` and :meth:`Track.slopes_in` give them track by track."""
     if unit == "rad":
@@ -115,7 +115,7 @@ def unit_values(table: KeyTable, unit: str = "rad") -> tuple[np.ndarray, np.ndar
             half_to_float(s_out) * scale)
 
 
-def track_dicts(record: Record, unit: str = "rad") -> list[dict[str, Any]]:
+def track_dicts(record: Record, unit: RotationUnit = "rad") -> list[dict[str, Any]]:
     """The ``tracks`` list of a keyframed record's sequence objects, built from its key
     table in one pass (plain lists first: per-element numpy access is ten times slower)."""
     if record.kind != "keyframed":
@@ -137,7 +137,7 @@ def track_dicts(record: Record, unit: str = "rad") -> list[dict[str, Any]]:
 
 
 
-def _dashgl_track(track: Track, unit: str = "rad") -> dict[str, Any]:
+def _dashgl_track(track: Track, unit: RotationUnit = "rad") -> dict[str, Any]:
     # DashGL's layout: "easing" holds the stored slope halfwords as plain half
     # floats (one for code 2, in and out for code 3, none otherwise) and a
     # key without data has value 0. Values are in the library's units.
@@ -152,7 +152,7 @@ def _dashgl_track(track: Track, unit: str = "rad") -> dict[str, Any]:
             "frames": frames}
 
 
-def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | dict[str, str]:
+def dashgl_sequence(seq: Sequence, unit: RotationUnit = "rad") -> list[dict[str, Any]] | dict[str, str]:
     """One sequence in DashGL's layout: a list of ``{boneId, type, axis, frames}``,
     or ``{"error": ...}`` when it is damaged."""
     try:
@@ -163,7 +163,7 @@ def dashgl_sequence(seq: Sequence, unit: str = "rad") -> list[dict[str, Any]] | 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
               dashgl: bool = False, sequences: Iterable[Sequence] | None = None, *,
-              unit: str = "rad", source: Source | None = None, encoded: bool = False
+              unit: RotationUnit = "rad", source: Source | None = None, encoded: bool = False
               ) -> dict[str, Any]:
     """The JSON document of ``motn dump`` as a dict (layout: docs/DUMP-JSON.md).
 
@@ -280,7 +280,7 @@ def float_texts(values: np.ndarray) -> list[str]:
     return texts
 
 
-def _csv_lines(record: Record, unit: str = "rad") -> list[str]:
+def _csv_lines(record: Record, unit: RotationUnit = "rad") -> list[str]:
     """The CSV lines of a keyframed record's keys, without the two sequence columns."""
     table = record_table(record)
     hex_words = _hex_words()
@@ -314,7 +314,7 @@ def _csv_row(fields: tuple) -> str:
 
 
 def to_csv(sequences: Iterable[Sequence], errors: list[str] | None = None,
-           unit: str = "rad") -> str:
+           unit: RotationUnit = "rad") -> str:
     """One CSV row per key (columns ``CSV_COLUMNS``); ``words`` is the key's raw
     words as space-separated 4-digit hex; ``unit`` is the row's value unit
     (``m``, or the rotation ``unit``; slopes are per second). Damaged sequences
