@@ -349,8 +349,10 @@ def test_one_unit_option_on_info_sample_dump_and_plot(small, tmp_path):
     for command in ("info", "sample", "dump", "plot"):
         help_text = cli(command, "--help").stdout
         assert "--unit {rad,deg,rev}" in help_text and "default: rad" in help_text
-    rad = json.loads(cli("dump", small, "WALK").stdout)["sequences"][0]["tracks"][1]
-    deg = json.loads(cli("dump", small, "WALK", "--unit", "deg").stdout)["sequences"][0]["tracks"][1]
+    def walk_track(*extra):
+        doc = json.loads(cli("dump", small, "WALK", *extra).stdout)
+        return doc["records"][doc["sequences"][0]["record"]]["tracks"][1]
+    rad, deg = walk_track(), walk_track("--unit", "deg")
     assert rad["channel"] == "rot"
     assert [k["value"] for k in deg["keyframes"]] == pytest.approx(
         [math.degrees(k["value"]) for k in rad["keyframes"]])
