@@ -21,6 +21,7 @@ import numpy as np
 
 from .errors import MotnError
 from .extra import decode_extra
+from .kinds import encode_kind
 from .decode import KeyTable
 from .evaluate import record_table
 from .layout import HALF_EXP_MASK, HEADER_SIZE, TRAILER_LEN, RotationUnit
@@ -109,8 +110,10 @@ def _record_dict(rec: Record, rid: int, orphan: bool, unit: str,
                 out["raw"] = irregular.hex()
         else:
             view = rec.sampled if rec.kind == "sampled" else rec.prop
-            out["raw"] = bytes(rec.raw or b"").hex()
-            out[rec.kind] = view.to_dict()  # provisional, read-only (see docs/DUMP-JSON.md)
+            assert view is not None
+            out["raw"] = encode_kind(view).hex()  # what pack reads (the view, as edited)
+            out[rec.kind] = view.to_dict()  # header fields (see docs/DUMP-JSON.md)
+            out["tracks"] = tracks(rec)  # one key per frame; read-only: pack uses raw
     except MotnError as exc:
         out.pop("tracks", None)
         out["raw"] = bytes(rec.raw or b"").hex()

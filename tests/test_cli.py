@@ -187,7 +187,7 @@ def test_dump_csv_one_row_per_key(small):
     rows = list(csv.DictReader(io.StringIO(r.stdout)))
     assert list(rows[0]) == ["sequence_index", "sequence", "bone_id", "bone_name", "channel",
                              "axis", "key", "frame", "flags", "words", "value", "slope_in",
-                             "slope_out", "unit"]
+                             "slope_out", "unit", "node_index"]
     assert [row["unit"] for row in rows[:5]] == ["m"] * 3 + ["rad"] * 2
     assert len(rows) == 5 + 5 + 2  # WALK, its alias, IDLE
     second = rows[1]
@@ -444,6 +444,7 @@ def test_real_file_list_and_info(real_path):
     assert r.returncode == 0, r.stderr
     assert "entries         1,559" in r.stdout and "1,319 distinct referenced" in r.stdout
     assert "tracks          78,669" in r.stdout
+    assert "per-frame       1,656 tracks" in r.stdout  # sampled 6 x 16 + 3 x 49, prop 157 nodes x 9
 
 
 def test_real_file_walk(real_path, tmp_path):
@@ -529,14 +530,25 @@ def test_dump_sampled_and_prop_records_of_the_sample():
     assert {f[n].kind for n in wanted} == {"sampled", "prop"}
     doc = json.loads(motn("dump", *wanted).stdout)
     for entry in doc["sequences"]:
+        model = f[entry["name"]]
         seq = doc["records"][entry["record"]]
-        assert "tracks" not in seq and bytes.fromhex(seq["raw"])
+        assert bytes.fromhex(seq["raw"]) == bytes(model.record.raw)  # what pack reads
         view = seq[seq["kind"]]
         assert view["kind"] == seq["kind"] and view["frame_count"] == seq["frame_count"]
+        fc = seq["frame_count"]
+        assert len(seq["tracks"]) == len(model.tracks) > 0
+        for t, row in zip(seq["tracks"], model.sample()):
+            assert [k["frame"] for k in t["keyframes"]][:fc] == list(range(fc))
+            assert all(k["flags"] == 1 and len(k["words"]) == 1 and k["slope_in"] == 0
+                       for k in t["keyframes"])
+            assert [k["value"] for k in t["keyframes"]][:fc] == pytest.approx(row.tolist())
         if seq["kind"] == "sampled":
-            assert len(view["root_position"]) == seq["frame_count"]
+            assert {t["encoding"] for t in seq["tracks"]} == {"binary16", "angle16"}
         else:
-            assert all(len(n["rotations"]) == seq["frame_count"] + 1 for n in view["nodes"])
+            assert all(t["bone_id"] is None and isinstance(t["node_index"], int)
+                       for t in seq["tracks"])
+    events = [b["events"] for b in doc["extra_blocks"]]
+    assert all(isinstance(e, list) for e in events)
 
 
 # ------------------------------------------------------------------------- the README's tour is real output
@@ -635,15 +647,25 @@ def test_damaged_entry_sharing_a_good_record(tmp_path):
     assert [line.split()[5] for line in r.stdout.splitlines()] == ["2", "error", "1"]
 
 
-def test_sample_and_plot_refuse_what_they_cannot_draw(tmp_path):
+def test_sample_and_plot_draw_sampled_and_prop_records(tmp_path):
     from motn_kaitai import load, sample_path
     f = load(sample_path())
-    sampled = next(s.name for s in f.sequences if s.kind == "sampled")
-    assert_one_line_error(motn("sample", sampled), "sampled record", "motn dump")
+    sampled = next(s for s in f.sequences if s.kind == "sampled")
+    r = motn("sample", sampled.name, "--csv")
+    assert r.returncode == 0, r.stderr
+    rows = list(csv.reader(io.StringIO(r.stdout)))
+    assert len(rows) == 1 + sampled.frame_count and len(rows[0]) == 1 + len(sampled.tracks)
+    assert float(rows[1][2]) == pytest.approx(sampled.sample()[1, 0], abs=1e-5)  # root py, metres
+    prop = next(s for s in f.sequences if s.kind == "prop")
+    header = next(csv.reader(io.StringIO(motn("sample", prop.name, "--csv").stdout)))
+    assert header[1].startswith("node0.pos.x")
     pytest.importorskip("matplotlib")
-    prop = next(s.name for s in f.sequences if s.kind == "prop")
+    for seq in (sampled, prop):
+        out = tmp_path / f"{seq.name}.png"
+        r = motn("plot", seq.name, "-o", out)
+        assert r.returncode == 0, r.stderr
+        assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     out = tmp_path / "x.png"
-    assert_one_line_error(motn("plot", prop, "-o", out), "prop record")
     empty = next(s.name for s in f.sequences if s.kind == "keyframed" and not s.tracks)
     assert_one_line_error(motn("plot", empty, "-o", out), "no tracks to plot")
     assert not out.exists()

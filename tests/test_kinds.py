@@ -51,9 +51,13 @@ def test_every_real_sequence_samples_and_exports(real_path):
     assert {r["bone_id"] for r in rows if not r["node_index"]} >= {"0", "7", "31", "36"}
     doc = export.dump_dict(f)
     assert len(doc["sequences"]) == 1559 and not export.damaged(doc)
-    assert all(s["tracks"] and s["events"] is not None for s in doc["sequences"])
+    records = {r["id"]: r for r in doc["records"]}
+    assert all(records[s["record"]]["tracks"] for s in doc["sequences"])
+    blocks = {b["id"]: b for b in doc["extra_blocks"]}
+    assert all(b["events"] is not None for b in doc["extra_blocks"])
     walk = next(s for s in doc["sequences"] if s["name"] == "A_WALK_L_02")
-    assert [(e["frame"], e["type"], e["param"]) for e in walk["events"]] == [(0, 4, 5), (18, 4, 5)]
+    assert [(e["frame"], e["type"], e["param"]) for e in blocks[walk["extra"]]["events"]] == [
+        (0, 4, 5), (18, 4, 5)]
 
 
 def test_sampled_values_match_the_keyframed_twin(real_path):
@@ -137,7 +141,7 @@ def test_nonfinite_words_become_null_in_json_and_empty_in_csv():
     f = motn_kaitai.load(motn_file([("S", 0)], [sampled_record(frames)]))
     doc = export.dump_dict(f)
     text = export.to_json(doc)
-    keys = json.loads(text)["sequences"][0]["tracks"][0]["keyframes"]
+    keys = json.loads(text)["records"][0]["tracks"][0]["keyframes"]
     assert keys[0]["value"] is None and keys[0]["words"] == [0x7E00]
     rows = list(csv.DictReader(io.StringIO(export.to_csv(f.sequences))))
     assert rows[0]["value"] == "" and rows[2]["value"] == "" and rows[4]["value"] == "0.0"
@@ -200,7 +204,7 @@ def test_damaged_extra_block_names_offset_and_field():
     with pytest.raises(MotnError) as info:
         f["W"].events
     assert info.value.sequence == "W" and info.value.field == "extra_event.arg"
-    assert export.dump_dict(f)["sequences"][0]["events"] is None
+    assert export.dump_dict(f)["extra_blocks"][0]["events"] is None
 
 
 def test_events_can_be_replaced_and_are_checked():
