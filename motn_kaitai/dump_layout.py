@@ -113,7 +113,7 @@ def _record_dict(rec: Record, rid: int, orphan: bool, unit: str,
             assert view is not None
             out["raw"] = encode_kind(view).hex()  # what pack reads (the view, as edited)
             out[rec.kind] = view.to_dict()  # header fields (see docs/DUMP-JSON.md)
-            out["tracks"] = tracks(rec)  # one key per frame; read-only: pack uses raw
+            out["frame_tracks"] = tracks(rec)  # one key per frame; read-only: pack uses raw
     except MotnError as exc:
         out.pop("tracks", None)
         out["raw"] = bytes(rec.raw or b"").hex()

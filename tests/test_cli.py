@@ -536,6 +536,7 @@ def test_dump_sampled_and_prop_records_of_the_sample():
         view = seq[seq["kind"]]
         assert view["kind"] == seq["kind"] and view["frame_count"] == seq["frame_count"]
         fc = seq["frame_count"]
+        seq["tracks"] = seq["frame_tracks"]
         assert len(seq["tracks"]) == len(model.tracks) > 0
         for t, row in zip(seq["tracks"], model.sample()):
             assert [k["frame"] for k in t["keyframes"]][:fc] == list(range(fc))

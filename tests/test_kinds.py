@@ -52,7 +52,7 @@ def test_every_real_sequence_samples_and_exports(real_path):
     doc = export.dump_dict(f)
     assert len(doc["sequences"]) == 1559 and not export.damaged(doc)
     records = {r["id"]: r for r in doc["records"]}
-    assert all(records[s["record"]]["tracks"] for s in doc["sequences"])
+    assert all(records[s["record"]].get("tracks") or records[s["record"]]["frame_tracks"] for s in doc["sequences"])
     blocks = {b["id"]: b for b in doc["extra_blocks"]}
     assert all(b["events"] is not None for b in doc["extra_blocks"])
     walk = next(s for s in doc["sequences"] if s["name"] == "A_WALK_L_02")
@@ -141,7 +141,7 @@ def test_nonfinite_words_become_null_in_json_and_empty_in_csv():
     f = motn_kaitai.load(motn_file([("S", 0)], [sampled_record(frames)]))
     doc = export.dump_dict(f)
     text = export.to_json(doc)
-    keys = json.loads(text)["records"][0]["tracks"][0]["keyframes"]
+    keys = json.loads(text)["records"][0]["frame_tracks"][0]["keyframes"]
     assert keys[0]["value"] is None and keys[0]["words"] == [0x7E00]
     rows = list(csv.DictReader(io.StringIO(export.to_csv(f.sequences))))
     assert rows[0]["value"] == "" and rows[2]["value"] == "" and rows[4]["value"] == "0.0"
