@@ -23,7 +23,7 @@ import numpy as np
 
 from . import decode
 from .errors import MotnError
-from .layout import RECORD_HEADER
+from .layout import RECORD_HEADER, ranges
 
 #: decode_many splits its batch when the records' headers promise more work (elements)
 #: than max(8 x file size, this).
@@ -60,16 +60,8 @@ def _code_table() -> np.ndarray:
 
 
 def _ranges(starts: np.ndarray, counts: np.ndarray, total: int) -> np.ndarray:
-    """Concatenated ``arange(s, s + c)`` for every (s, c); ``total`` = counts.sum().
-    (A running sum of steps: 1 inside a range, a jump at the start of the next.)"""
-    idx = np.ones(total, dtype=np.int64)
-    if total == 0:
-        return idx
-    used = counts > 0
-    s, c = starts[used], counts[used]
-    idx[0] = s[0]
-    idx[np.cumsum(c[:-1])] = s[1:] - (s[:-1] + c[:-1]) + 1
-    return np.cumsum(idx, out=idx)
+    """Concatenated ``arange(s, s + c)`` for every (s, c); ``total`` = counts.sum()."""
+    return ranges(starts, counts) if total else np.ones(0, dtype=np.int64)
 
 
 def _read_only(a: np.ndarray) -> np.ndarray:

@@ -200,15 +200,24 @@ def prop_nodes_end(start: int, num_nodes: int) -> int:
     return start + RECORD_HEADER["prop"] + PROP_NODE_SIZE * num_nodes
 
 
+#: CODE_SUM as bytes (a gather from it is an eighth of the memory traffic).
+_CODE_SUM_U8 = CODE_SUM.astype(np.uint8)
+
+
 def ranges(starts, counts) -> np.ndarray:
-    """Concatenated ``arange(s, s + c)`` for every (s, c), vectorized."""
+    """Concatenated ``arange(s, s + c)`` for every (s, c), vectorized: a running sum of
+    steps, 1 inside a range and a jump at the start of the next."""
     counts = np.asarray(counts, dtype=np.int64)
-    total = int(counts.sum())
+    used = counts > 0
+    c = counts[used]
+    total = int(c.sum())
     if total == 0:
         return np.zeros(0, dtype=np.int64)
-    seg_start = np.cumsum(counts) - counts
-    return np.arange(total, dtype=np.int64) + np.repeat(
-        np.asarray(starts, dtype=np.int64) - seg_start, counts)
+    s = np.asarray(starts, dtype=np.int64)[used]
+    idx = np.ones(total, dtype=np.int64)
+    idx[0] = s[0]
+    idx[np.cumsum(c[:-1])] = s[1:] - (s[:-1] + c[:-1]) + 1
+    return np.cumsum(idx, out=idx)
 
 
 def record_extent(data: bytes, start: int) -> int | None:
@@ -244,9 +253,9 @@ def record_extents(data: bytes, starts: Sequence[int]
     sums = np.zeros(len(s), dtype=np.int64)  # block-4 code sum = block-5 words
     has = len4 > 0
     if has.any():
-        codes = CODE_SUM[u8[ranges((s + b4)[has], len4[has])]]
+        codes = _CODE_SUM_U8.take(u8.take(ranges((s + b4)[has], len4[has])))
         seg_start = np.cumsum(len4[has]) - len4[has]
-        sums[has] = np.add.reduceat(codes, seg_start)
+        sums[has] = np.add.reduceat(codes, seg_start, dtype=np.int64)
     kf_end = keyframed_end(s, b5, sums)
     sampled = ~keyframed & (ri != PROP_RIG_WORD) & full
     sp_end = sampled_end(s, fi & FRAME_COUNT_MASK, b2)  # b2 is the frame size in a sampled record

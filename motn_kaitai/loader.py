@@ -31,7 +31,7 @@ from .layout import (ENTRY_SIZE, FRAME_COUNT_MASK, NAME_POINTER_SIZE, NOT_KEYFRA
 from .model import MotnFile, Record, Sequence, Track, tracks_from_table
 
 __all__ = ["load", "decode_all", "read_source", "tracks_from_table", "tracks_from_kaitai",
-           "FileSpan", "PARSERS", "Parser", "Source"]
+           "FileSpan", "LoadedMotnFile", "PARSERS", "Parser", "Source"]
 
 Source = str | os.PathLike | bytes | bytearray | memoryview | BinaryIO
 
@@ -82,21 +82,14 @@ def load(src: Source, *, parser: Parser = "numpy") -> MotnFile:
     extra_blocks, extra_by_ofs = _extra_blocks(data, header, extra_ofs, entry_errors)
     ofs_data = header.ofs_data
     abs_ofs = [ofs_data + r for r in rel_ofs]
-    records, by_ofs, trailer = _walk_records(data, ofs_data, set(abs_ofs), parser)
-    _remember_originals(data, ofs_data, by_ofs.values())
-    _remember_originals(data, ofs_data, records)
+    tables = _walk_records(data, ofs_data, set(abs_ofs), parser)
+    tables.names, tables.abs_ofs, tables.entry_errors = names, abs_ofs, entry_errors
     get_extra = extra_by_ofs.get
-    sequences = list(map(Sequence, names, map(by_ofs.__getitem__, abs_ofs),
-                         [get_extra(eo, b"") for eo in extra_ofs], range(len(names))))
-    for i, err in entry_errors.items():
-        sequences[i].error = err
+    tables.extras = [get_extra(eo, b"") for eo in extra_ofs]
     last_name_end = max(name_ends, default=header.ofs_name_table + NAME_POINTER_SIZE * len(names))
     name_padding = data[last_name_end:header.ofs_data] if last_name_end <= header.ofs_data else None
-    motn = MotnFile(sequences, records, extra_blocks, trailer,
-                    attributes_high=header.attributes_high,
-                    header_padding=bytes(header.reserved), name_padding=name_padding)
-    motn._set_origin(data)
-    return motn
+    return LoadedMotnFile(tables, extra_blocks, tables.trailer, header.attributes_high,
+                          bytes(header.reserved), name_padding)
 
 
 # --- tables ------------------------------------------------------------------------------------
@@ -197,12 +190,13 @@ def _extra_blocks(data: bytes, header, extra_ofs: list[int], entry_errors: dict[
 # --- records -----------------------------------------------------------------------------------
 
 
-def _walk_records(data: bytes, ofs_data: int, starts: set[int],
-                  parser: str) -> tuple[list[Record], dict[int, Record], bytes]:
+def _walk_records(data: bytes, ofs_data: int, starts: set[int], parser: str) -> _Tables:
     """Records in data-section order, orphans included, and the trailer.
 
     Gaps between a record's end and the next referenced record are parsed as
-    orphan records; bytes that do not parse become one damaged orphan.
+    orphan records; bytes that do not parse become one damaged orphan. A keyframed
+    record right where the last one ended and inside its span (the common case) gets no
+    object here: :class:`_Tables` makes it when it is first asked for.
     """
     size = len(data)
     inside = sorted(s for s in starts if s + 4 <= size)
@@ -210,9 +204,6 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
     for s in starts - set(inside):
         by_ofs[s] = Record("keyframed", 0, raw=b"", data_ofs=s - ofs_data, error=MotnError(
             "record offset is past the end of the file", offset=s, field="entry.record"))
-    records: list[Record] = []
-    pos = ofs_data
-    end = ofs_data
     keys = FileKeySet(data) if parser == "numpy" else None  # decodes them together
 
     frame_words, rig_words, extents = record_extents(data, inside)
@@ -222,23 +213,192 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         if bogus:
             inside = [st for st in inside if st not in bogus]
             frame_words, rig_words, extents = record_extents(data, inside)
+    tables = _Tables(data, ofs_data, parser, keys, inside, extents, frame_words, rig_words)
     n_inside = len(inside)
-    for i, start in enumerate(inside):
+    # Which records are in the common case given that the one before is too (then it
+    # starts where that one ends); a run of them needs no work here.
+    s_arr = np.asarray(inside, dtype=np.int64)
+    e_arr = np.asarray([-1 if e is None else e for e in extents], dtype=np.int64)
+    limit = np.append(s_arr[1:], size)
+    prev_end = np.insert(e_arr[:-1], 0, ofs_data) if n_inside else e_arr
+    common = ((np.asarray(rig_words, dtype=np.int64) & NOT_KEYFRAMED_BIT) == 0) \
+        & (e_arr >= 0) & (e_arr <= limit)
+    in_run = common & (s_arr == prev_end)
+    run_end = np.append(np.flatnonzero(~in_run), n_inside)  # for i, the next index not in a run
+    order: list[Record | int] = []
+    lazy_at = tables.lazy_at
+    pos = end = ofs_data
+    i = 0
+    while i < n_inside:
+        start = inside[i]
+        if pos == start and common[i]:
+            j = int(run_end[np.searchsorted(run_end, i, side="right")])
+            order.extend(range(i, j))
+            lazy_at.update(zip(inside[i:j], range(i, j)))
+            pos = end = e_arr.item(j - 1)
+            i = j
+            continue
         nxt = inside[i + 1] if i + 1 < n_inside else None
-        frame_info, rig_info, e = frame_words[i], rig_words[i], extents[i]
-        if pos == start and not rig_info & NOT_KEYFRAMED_BIT and e is not None \
-                and e <= (nxt or size):
-            # The common case, inline: a keyframed record right where the last one ended.
-            rec = _loaded_keyframed(data, start, e, frame_info, rig_info, ofs_data,
-                                    FileSpan(data, start, e, parser, keys))
-        else:
-            records += _orphans(data, pos, start, ofs_data, parser, keys)
-            rec, e = _referenced(data, start, nxt, e, frame_info, rig_info, ofs_data, parser,
-                                 keys)
-        records.append(rec)
+        order += _orphans(data, pos, start, ofs_data, parser, keys)
+        rec, e = _referenced(data, start, nxt, extents[i], frame_words[i], rig_words[i],
+                             ofs_data, parser, keys)
+        order.append(rec)
         by_ofs[start] = rec
         pos = end = e
-    return records, by_ofs, data[end:]
+        i += 1
+    if keys is not None:
+        keys.starts += lazy_at
+    tables.order, tables.by_ofs, tables.trailer = order, by_ofs, data[end:]
+    _remember_originals(data, ofs_data, by_ofs.values())
+    _remember_originals(data, ofs_data, [r for r in order if isinstance(r, Record)])
+    return tables
+
+
+class _Tables:
+    """What ``load`` read, from which the loaded file makes its Sequence and Record objects
+    when first asked for (each once; entries that share a record share its object)."""
+
+    def __init__(self, data: bytes, ofs_data: int, parser: str, keys: FileKeySet | None,
+                 inside: list[int], extents: list[int | None], frame_words: list[int],
+                 rig_words: list[int]) -> None:
+        self.data, self.ofs_data, self.parser, self.keys = data, ofs_data, parser, keys
+        self.inside, self.extents = inside, extents
+        self.frame_words, self.rig_words = frame_words, rig_words
+        self.lazy_at: dict[int, int] = {}  # start -> index in inside, for records made lazily
+        self.made: dict[int, Record] = {}  # index in inside -> the record made
+        self.order: list[Record | int] = []  # data-section order; ints index inside
+        self.by_ofs: dict[int, Record] = {}  # records made at load, by start
+        self.trailer = b""
+        self.names: list[str] = []
+        self.abs_ofs: list[int] = []
+        self.extras: list[bytes] = []
+        self.entry_errors: dict[int, MotnError] = {}
+        self.sequences: dict[int, Sequence] = {}  # index -> the sequence made
+
+    def record(self, i: int) -> Record:
+        """The common-case keyframed record ``inside[i]``."""
+        rec = self.made.get(i)
+        if rec is None:
+            start, e = self.inside[i], self.extents[i]
+            assert e is not None  # common-case records have an extent
+            rec = self.made[i] = _loaded_keyframed(
+                self.data, start, e, self.frame_words[i], self.rig_words[i], self.ofs_data,
+                FileSpan(self.data, start, e, self.parser, self.keys))
+        return rec
+
+    def record_at(self, start: int) -> Record:
+        rec = self.by_ofs.get(start)
+        return rec if rec is not None else self.record(self.lazy_at[start])
+
+    def sequence(self, i: int) -> Sequence:
+        seq = self.sequences.get(i)
+        if seq is None:
+            seq = self.sequences[i] = Sequence(self.names[i], self.record_at(self.abs_ofs[i]),
+                                               self.extras[i], i)
+            seq.error = self.entry_errors.get(i)
+        return seq
+
+    def all_sequences(self) -> list[Sequence]:
+        made = self.sequences
+        seqs = list(map(Sequence, self.names, map(self.record_at, self.abs_ofs), self.extras,
+                        range(len(self.names))))
+        for i, err in self.entry_errors.items():
+            seqs[i].error = err
+        for i, seq in made.items():
+            seqs[i] = seq
+        self.sequences = dict(enumerate(seqs))
+        return seqs
+
+    def all_records(self) -> list[Record]:
+        record = self.record
+        return [r if isinstance(r, Record) else record(r) for r in self.order]
+
+    def renamed(self) -> bool:
+        """Whether a sequence made so far has a name other than the one loaded."""
+        names = self.names
+        return any(seq.name != names[i] for i, seq in self.sequences.items())
+
+
+#: MotnFile._origin of a loaded file until its objects exist (then the loaded state).
+_PENDING_ORIGIN = ("pending",)
+
+
+class LoadedMotnFile(MotnFile):
+    """A :class:`MotnFile` read by :func:`load`: its Sequence and Record objects are made
+    when first asked for (``sequences``, ``records``, a lookup by name or index makes
+    only that sequence and its record), so loading costs no object per entry or record.
+    Otherwise it is a MotnFile: every attribute reads and assigns as documented there."""
+
+    def __init__(self, tables: _Tables, extra_blocks: list[bytes], trailer: bytes,
+                 attributes_high: int, header_padding: bytes, name_padding: bytes | None) -> None:
+        self._lazy: _Tables | None = tables
+        self.extra_blocks, self.trailer = extra_blocks, trailer
+        self.attributes_high, self.header_padding = attributes_high, header_padding
+        self.name_padding = name_padding
+        self._origin = _PENDING_ORIGIN
+        self._loaded_state = (list(extra_blocks), trailer, attributes_high, header_padding,
+                              name_padding)
+
+    def _materialize(self) -> None:
+        """Make every Sequence and Record object, and remember the loaded state (from the
+        tables, not the objects: those made already may have been edited since)."""
+        lz = self._lazy
+        if lz is None:
+            return
+        self._lazy = None
+        seqs, records = lz.all_sequences(), lz.all_records()
+        self.__dict__["sequences"], self.__dict__["records"] = seqs, records
+        if self._origin is _PENDING_ORIGIN:
+            extras, *rest = self._loaded_state
+            entries = [(s, name, lz.record_at(o), bytes(x))
+                       for s, name, o, x in zip(seqs, lz.names, lz.abs_ofs, lz.extras)]
+            self._origin = (lz.data, (entries, list(records), [bytes(b) for b in extras],
+                                      *[bytes(r) if isinstance(r, bytes) else r for r in rest]))
+
+    def _get(name: str):  # type: ignore[misc]  # a property factory, not a method
+        def get(self: LoadedMotnFile):
+            if self._lazy is not None:
+                self._materialize()
+            return self.__dict__[name]
+
+        def set_(self: LoadedMotnFile, value) -> None:
+            if self._lazy is not None:
+                self._materialize()
+            self.__dict__[name] = value
+        return property(get, set_)
+
+    sequences = _get("sequences")
+    records = _get("records")
+    del _get
+
+    def __len__(self) -> int:
+        lz = self._lazy
+        return len(lz.names) if lz is not None else len(self.sequences)
+
+    @property
+    def names(self) -> list[str]:
+        lz = self._lazy
+        if lz is not None and not lz.renamed():
+            return list(lz.names)
+        return [s.name for s in self.sequences]
+
+    def __getitem__(self, key: str | int) -> Sequence:
+        lz = self._lazy
+        if lz is None or isinstance(key, bool) or not isinstance(key, (int, str)):
+            return super().__getitem__(key)
+        n = len(lz.names)
+        if isinstance(key, int):
+            return lz.sequence(key % n) if -n <= key < n else super().__getitem__(key)
+        if lz.renamed():
+            return super().__getitem__(key)
+        try:
+            return lz.sequence(lz.names.index(key))
+        except ValueError:
+            return super().__getitem__(key)
+
+    def unchanged_original(self) -> bytes | None:
+        self._materialize()
+        return super().unchanged_original()
 
 
 def _loaded_keyframed(data: bytes, start: int, end: int, frame_info: int, rig_info: int,
@@ -387,11 +547,11 @@ class FileKeySet:
     #: Records decoded one by one before the rest are decoded together.
     ONE_BY_ONE = 4
 
-    __slots__ = ("data", "spans", "singles", "found")
+    __slots__ = ("data", "starts", "singles", "found")
 
     def __init__(self, data: bytes) -> None:
         self.data = data
-        self.spans: list[FileSpan] = []
+        self.starts: list[int] = []  # of the keyframed records (repeats allowed)
         self.singles = 0
         self.found: dict[int, tuple[filekeys.FileKeys, int]] | None = None
 
@@ -401,7 +561,7 @@ class FileKeySet:
         if self.found is not None:
             return self.found
         found: dict[int, tuple[filekeys.FileKeys, int]] = {}
-        starts = sorted({span.start for span in self.spans})
+        starts = sorted(set(self.starts))
         for chunk in filekeys.batches(self.data, starts):
             keys = filekeys.decode_file(self.data, chunk)
             found.update(zip(chunk, zip([keys] * len(chunk), range(len(chunk)))))
@@ -434,7 +594,7 @@ class FileSpan:
         self.data, self.start, self.end, self.parser = data, start, end, parser
         self.keys = keys
         if keys is not None:
-            keys.spans.append(self)
+            keys.starts.append(start)
 
     @property
     def span(self) -> tuple[int, int]:
@@ -478,8 +638,12 @@ def decode_all(motn_file: MotnFile, *, with_values: bool = False) -> None:
     (:mod:`motn_kaitai.filekeys`); each record's table and Track objects are made when
     first asked for, and a damaged record raises its error when touched. With
     ``with_values``, every key's value and slopes are computed in the same pass."""
-    sets = {id(r.source.keys): r.source.keys for r in motn_file.records
-            if isinstance(r.source, FileSpan) and r.source.keys is not None}
+    lazy = getattr(motn_file, "_lazy", None)  # a loaded file whose objects are not made yet
+    if isinstance(lazy, _Tables):
+        sets = {id(lazy.keys): lazy.keys} if lazy.keys is not None else {}
+    else:
+        sets = {id(r.source.keys): r.source.keys for r in motn_file.records
+                if isinstance(r.source, FileSpan) and r.source.keys is not None}
     for keys in sets.values():
         found = keys.decode_rest()
         if with_values:

@@ -144,3 +144,61 @@ def test_loaded_tracks_are_views_that_become_plain_when_edited():
     assert np.array_equal(first.words, words)
     assert rec.key_table is not before  # gathered afresh from the tracks
     assert np.array_equal(rec.key_table.words, before.words)
+
+
+def _shared_record_names(f) -> tuple[str, str]:
+    by_record: dict[int, list[str]] = {}
+    for s in f.sequences:
+        by_record.setdefault(id(s.record), []).append(s.name)
+    return next(tuple(names[:2]) for names in by_record.values() if len(names) > 1)
+
+
+def test_objects_made_on_demand_are_the_ones_the_lists_hold():
+    """A loaded file makes a sequence and its record when first looked up: the same
+    objects the lists hold later, and entries that share a record share its object."""
+    data = writer.to_bytes(generator.generate(3))
+    first, second = _shared_record_names(motn_kaitai.load(data))
+    f = motn_kaitai.load(data)
+    assert len(f) == len(motn_kaitai.load(data).sequences)
+    a, b, last = f[first], f[second], f[-1]
+    assert a.record is b.record and f[first] is a
+    assert f.sequences[a.index] is a and f.sequences[-1] is last
+    assert a.record in f.records
+    assert f.names == [s.name for s in f.sequences]
+    with pytest.raises(KeyError, match="close matches"):
+        f[first.lower()]
+
+
+def test_edits_before_the_lists_exist_are_kept_and_written():
+    """Renaming a sequence or editing its record before ``sequences`` was read: lookups,
+    names and the writer see the edit (the file is no longer its original bytes)."""
+    data = writer.to_bytes(generator.generate(3))
+    f = motn_kaitai.load(data)
+    seq = f[5]
+    old = seq.name
+    new = "Q" * len(old)  # the same length: the name padding stays valid
+    seq.name = new
+    assert f[new] is seq and new in f.names
+    with pytest.raises(KeyError):
+        f[old]
+    assert f.unchanged_original() is None
+    again = motn_kaitai.load(writer.to_bytes(f))
+    assert again.names == f.names
+
+    g = motn_kaitai.load(data)
+    rec = next(g[i].record for i in range(len(g))
+               if g[i].kind == "keyframed" and g[i].frame_count > 2)
+    rec.frame_count -= 1
+    assert g.unchanged_original() is None
+    assert motn_kaitai.load(data).unchanged_original() == data  # untouched: the bytes as read
+
+
+def test_decode_all_before_the_lists_exist():
+    data = writer.to_bytes(generator.generate(4))
+    f = motn_kaitai.load(data)
+    motn_kaitai.loader.decode_all(f, with_values=True)
+    plain = motn_kaitai.load(data, parser="kaitai")
+    for s, p in zip(f.sequences, plain.sequences):
+        if s.kind == "keyframed" and s.record.error is None:
+            for t, u in zip(s.tracks, p.tracks):
+                assert np.array_equal(t.frames, u.frames) and np.array_equal(t.values, u.values)
