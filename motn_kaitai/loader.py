@@ -17,7 +17,6 @@ from __future__ import annotations
 import bisect
 import os
 import struct
-from functools import lru_cache
 from pathlib import Path
 from typing import BinaryIO, Literal, get_args
 
@@ -281,9 +280,9 @@ class _Tables:
         if rec is None:
             start, e = self.inside[i], self.extents[i]
             assert e is not None  # common-case records have an extent
-            rec = self.made[i] = _loaded_keyframed(
-                self.data, start, e, self.frame_words[i], self.rig_words[i], self.ofs_data,
-                FileSpan(self.data, start, e, self.parser, self.keys))
+            rec = self.made[i] = Record.loaded_keyframed(
+                self.data, start, e, self.frame_words[i], self.rig_words[i],
+                start - self.ofs_data, FileSpan(self.data, start, e, self.parser, self.keys))
         return rec
 
     def record_at(self, start: int) -> Record:
@@ -401,27 +400,6 @@ class LoadedMotnFile(MotnFile):
         return super().unchanged_original()
 
 
-def _loaded_keyframed(data: bytes, start: int, end: int, frame_info: int, rig_info: int,
-                      ofs_data: int, source: FileSpan) -> Record:
-    """``Record("keyframed", ...)`` for a record found at ``start``, with its origin: the
-    attributes a new Record starts with, copied, then this record's (a third of the
-    time of ``__init__`` and ``_set_origin``, on the path every loaded record takes)."""
-    rec = Record.__new__(Record)
-    attrs = rec.__dict__
-    attrs.update(_new_keyframed_attributes())
-    fc, wide = frame_info & FRAME_COUNT_MASK, bool(frame_info & WIDE_COUNTS_BIT)
-    attrs.update(frame_count=fc, rig_info=rig_info, wide_key_counts=wide,
-                 data_ofs=start - ofs_data, source=source,
-                 _origin=(data, start, end, ("keyframed", fc, rig_info, wide)))
-    return rec
-
-
-@lru_cache(maxsize=1)
-def _new_keyframed_attributes() -> dict:
-    """The attributes of ``Record("keyframed", 0)``, whatever Record's __init__ sets."""
-    return dict(Record("keyframed", 0).__dict__)
-
-
 def _bogus_starts(data: bytes, inside: list[int], ofs_data: int) -> dict[int, Record]:
     """Records overlap: the damaged records of the entries that point into the middle of
     another record (only in damaged files, so the record-by-record checks are affordable)."""
@@ -499,12 +477,10 @@ def _referenced(data: bytes, start: int, nxt: int | None, e: int | None, frame_i
 def _remember_originals(data: bytes, ofs_data: int, records) -> None:
     """Give each record the span of the file it came from (Record.original), so the
     writer can write an unedited record back byte for byte."""
-    for rec in records:
-        if rec._origin is None:
-            start = ofs_data + rec.data_ofs
-            span = rec.span
-            end = span[1] if span is not None else start + len(rec.raw or b"")
-            rec._set_origin(data, start, end)
+    for rec in records:  # a record already remembered keeps its origin
+        start = ofs_data + rec.data_ofs
+        span = rec.span
+        rec.remember_origin(data, start, span[1] if span is not None else start + len(rec.raw or b""))
 
 
 def _header_error(data: bytes, ofs: int) -> MotnError:
