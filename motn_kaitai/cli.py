@@ -10,6 +10,7 @@ and exit status 1. See docs/CLI.md.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import os
 import re
 import select
@@ -115,6 +116,14 @@ def read_bytes(file: str | None) -> tuple[str, bytes]:
         return label, path.read_bytes()
     except OSError as exc:
         raise CliError(f"cannot read {path}: {exc.strerror or exc}") from None
+
+
+def source_name(file: str | None) -> str:
+    """The file name a dump records as its source: FILE's base name, ``stdin`` for ``-``,
+    or the bundled sample's name."""
+    if file == "-":
+        return "stdin"
+    return Path(file).name if file is not None else _sample_path().name
 
 
 def load_input(file: str | None) -> Input:
@@ -399,8 +408,9 @@ def cmd_dump(args: argparse.Namespace) -> int:
     if layout == "csv":
         text: str | bytes = export.to_csv(bar, errors, unit=args.unit)
     else:
+        source = export.Source(source_name(file), inp.data)
         doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit,
-                               encoded=args.indent is None)
+                               source=source, encoded=args.indent is None)
         errors = export.damaged(doc)
         text = export.encode_json(doc, indent=args.indent)
         del doc  # (its objects are freed before the output is written)
@@ -617,6 +627,49 @@ def cmd_audit(args: argparse.Namespace) -> int:
     return EXIT_OK if report.ok else EXIT_DAMAGED
 
 
+#: Largest dump `motn pack` reads (the real file's whole dump is about 50 MB).
+MAX_DUMP = 2 << 30
+
+
+def cmd_pack(args: argparse.Namespace) -> int:
+    from .pack import DumpError, pack_dict, parse_json
+    out = _out_arg(args)
+    if args.input == "-":
+        label, text = "stdin", sys.stdin.buffer.read(MAX_DUMP + 1)
+    else:
+        label, path = args.input, Path(args.input)
+        try:
+            if not path.is_file():
+                raise CliError(f"cannot read {path}: " + ("it is a directory" if path.is_dir()
+                               else "no such file" if not path.exists() else "not a regular file"))
+            text = path.read_bytes()
+        except OSError as exc:
+            raise CliError(f"cannot read {path}: {exc.strerror or exc}") from None
+    if len(text) > MAX_DUMP:
+        raise CliError(f"{label}: more than {MAX_DUMP >> 30} GiB; not a motn dump")
+    try:
+        doc = parse_json(text)
+        data = pack_dict(doc, strict=args.strict)
+    except DumpError as exc:
+        raise CliError(f"{label}: {exc}") from None
+    emit(data, out)
+    if out not in (None, "-"):
+        source = doc.get("source") if isinstance(doc, dict) else None
+        how = ""
+        if isinstance(source, dict) and doc.get("complete") and "sha256" in source:
+            same = hashlib.sha256(data).hexdigest() == source["sha256"]
+            how = (", identical to " if same else ", edited from ") + f"the dumped {source.get('file')}"
+        print(f"wrote {out} ({len(data):,} bytes{how})", file=sys.stderr)
+    return EXIT_OK
+
+
+def cmd_schema(args: argparse.Namespace) -> int:
+    from .schema import schema_json
+    out = _out_arg(args)
+    emit(schema_json(), out)
+    return EXIT_OK
+
+
 # --------------------------------------------------------------------------- parser
 
 class _Formatter(argparse.RawDescriptionHelpFormatter):
@@ -735,6 +788,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--indent", type=int_in(0, 16), metavar="N",
                    help="pretty-print JSON with N spaces (0-16)")
     _add_unit(p)
+
+    p = _add(sub, "pack", cmd_pack, "write the MOTN file a JSON dump describes",
+             "Read a `motn dump` document (docs/DUMP-JSON.md) and write the MOTN file: an\n"
+             "unedited whole-file dump gives back the dumped file byte for byte. An edited\n"
+             "value or slope wins over the key's words and is re-encoded to binary16\n"
+             "(--strict refuses instead). Errors name the JSON path; nothing is written then.",
+             "  motn dump motion.bin -o d.json && motn pack d.json -o motion2.bin\n"
+             "  motn pack edited.json --strict -o out.bin\n",
+             usage="motn pack [-h] IN -o OUT [--strict]")
+    p.add_argument("input", metavar="IN", help="the JSON dump (- for stdin)")
+    p.add_argument("-o", "--output", required=True, metavar="OUT",
+                   help="MOTN file to write (atomically), - for stdout")
+    p.add_argument("--strict", action="store_true",
+                   help="refuse keys whose value/slopes disagree with their words")
+
+    p = _add(sub, "schema", cmd_schema, "print the JSON Schema of the dump",
+             "Print the JSON Schema (draft 2020-12) of the document `motn dump` writes\n"
+             "and `motn pack` reads (docs/DUMP-JSON.md).",
+             "  motn schema -o motn-dump.schema.json\n")
+    _add_output(p)
 
     p = _add(sub, "sample", cmd_sample, "per-frame values of the channels of a sequence",
              "Evaluate the channels of SEQ at every frame (positions in metres, rotations\n"

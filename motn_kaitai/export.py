@@ -3,7 +3,7 @@ the JSON layout of the original DashGL tool. See docs/DUMP-JSON.md.
 
 >>> from motn_kaitai import load, export, sample_path
 >>> d = export.dump_dict(load(sample_path()), names=["GEN_CODES"])
->>> d["sequences"][0]["tracks"][0]["keyframes"][0]
+>>> d["records"][d["sequences"][0]["record"]]["tracks"][0]["keyframes"][0]
 {'frame': 0, 'flags': 0, 'words': [], 'value': 0.0, 'slope_in': 0.0, 'slope_out': 0.0}
 """
 from __future__ import annotations
@@ -22,18 +22,17 @@ from typing import Any
 import numpy as np
 import orjson
 
+from . import dump_layout
 from .bones import bone_name
 from .decode import KeyTable, key_slope_words
+from .dump_layout import DUMP_FORMAT_VERSION, Source
 from .errors import MotnError
 from .evaluate import record_table
 from .layout import SLOTS, RotationUnit, half_to_float
 from .model import MotnFile, Record, Sequence, Track, rotation_scale
 
 __all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
-           "CSV_COLUMNS", "DUMP_FORMAT_VERSION"]
-
-#: Bumped only if the JSON layout changes incompatibly (it is documented as stable).
-DUMP_FORMAT_VERSION = 1
+           "CSV_COLUMNS", "DUMP_FORMAT_VERSION", "Source"]
 
 CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", "axis",
                "key", "frame", "flags", "words", "value", "slope_in", "slope_out", "unit")
@@ -153,38 +152,6 @@ def _dashgl_track(track: Track, unit: RotationUnit = "rad") -> dict[str, Any]:
             "frames": frames}
 
 
-def sequence_header(seq: Sequence) -> dict[str, Any]:
-    """The fields every sequence object has, damaged or not."""
-    return {"index": seq.index, "name": seq.name, "kind": seq.kind, "rig": seq.rig,
-            "frame_count": seq.frame_count, "data_ofs": seq.data_ofs}
-
-
-def sequence_dict(seq: Sequence, cache: dict[int, Any] | None = None, unit: RotationUnit = "rad",
-                  encoded: bool = False) -> dict[str, Any]:
-    """One entry of ``dump_dict(...)["sequences"]``; a damaged sequence gets
-    ``"error"`` (the MotnError message) instead of ``"tracks"``. ``cache``
-    (by record id) lets entries that share a record share the work. With
-    ``encoded``, ``"tracks"`` is the list already encoded (see :func:`dump_dict`)."""
-    out = sequence_header(seq)
-    try:
-        if seq.error is not None:  # a damaged entry; record_table raises for a damaged record
-            raise seq.error
-        key = id(seq.record)  # entries that share a record share its dicts
-        if cache is not None and key in cache:
-            out["tracks"] = cache[key]
-        else:
-            tracks = track_dicts(seq.record, unit)
-            out["tracks"] = orjson.Fragment(orjson.dumps(tracks)) if encoded else tracks
-            if cache is not None:
-                cache[key] = out["tracks"]
-        view = seq.sampled if seq.kind == "sampled" else seq.prop if seq.kind == "prop" else None
-        if view is not None:
-            out[seq.kind] = view.to_dict()  # provisional layout, see docs/DUMP-JSON.md
-    except MotnError as exc:
-        out["error"] = str(exc.with_context(sequence=seq.name))
-    return out
-
-
 def dashgl_sequence(seq: Sequence, unit: RotationUnit = "rad") -> list[dict[str, Any]] | dict[str, str]:
     """One sequence in DashGL's layout: a list of ``{boneId, type, axis, frames}``,
     or ``{"error": ...}`` when it is damaged."""
@@ -195,15 +162,19 @@ def dashgl_sequence(seq: Sequence, unit: RotationUnit = "rad") -> list[dict[str,
 
 
 def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
-              dashgl: bool = False, sequences: Iterable[Sequence] | None = None,
-              unit: RotationUnit = "rad", encoded: bool = False) -> dict[str, Any]:
-    """The JSON document of ``motn dump`` as a dict (see docs/DUMP-JSON.md).
+              dashgl: bool = False, sequences: Iterable[Sequence] | None = None, *,
+              unit: RotationUnit = "rad", source: Source | None = None, encoded: bool = False
+              ) -> dict[str, Any]:
+    """The JSON document of ``motn dump`` as a dict (layout: docs/DUMP-JSON.md).
 
-    ``names`` picks sequences by name or index (all when None). With
-    ``dashgl=True`` the result maps each sequence name to its DashGL-layout
-    track list instead. ``sequences`` may pass the Sequence objects directly
-    (e.g. wrapped in a progress bar); it overrides ``names``. ``unit`` is the
-    rotation unit of values and slopes ("rad", "deg" or "rev"; positions are metres).
+    ``names`` picks sequences by name or index (all when None); ``sequences``
+    may pass the Sequence objects directly (e.g. wrapped in a progress bar)
+    and overrides ``names``. A selection dumps only the records and extra
+    blocks its entries use (``"complete": false`` unless it is every entry in
+    table order). With ``dashgl=True`` the result maps each sequence name to
+    its DashGL-layout track list instead. ``unit`` is the rotation unit of
+    values and slopes ("rad", "deg" or "rev"; positions are metres);
+    ``source`` (a :class:`Source`) fills the ``"source"`` header.
 
     With ``encoded``, each record's ``"tracks"`` list is held already encoded
     (an ``orjson.Fragment``, made as soon as the record is done): the document
@@ -214,15 +185,23 @@ def dump_dict(motn_file: MotnFile, names: Iterable[str | int] | None = None,
     seqs = list(sequences) if sequences is not None else select(motn_file, names)
     if dashgl:
         return {seq.name: dashgl_sequence(seq, unit) for seq in seqs}
-    cache: dict[int, Any] = {}
+    complete = len(seqs) == len(motn_file.sequences) and all(
+        a is b for a, b in zip(seqs, motn_file.sequences))
+
+    def tracks(record: Record) -> Any:
+        dicts = track_dicts(record, unit)
+        return orjson.Fragment(orjson.dumps(dicts)) if encoded else dicts
+
     with bulk_objects():
-        return {"sequences": [sequence_dict(seq, cache, unit, encoded) for seq in seqs]}
+        return dump_layout.build(motn_file, seqs, complete=complete, unit=unit, source=source,
+                                 tracks=tracks)
 
 
 def damaged(doc: dict[str, Any]) -> list[str]:
-    """The error messages of the damaged sequences in a ``dump_dict`` result."""
-    if "sequences" in doc:
-        return [s["error"] for s in doc["sequences"] if "error" in s]
+    """The error messages of the damaged sequences in a ``dump_dict`` result: one per
+    entry that is damaged itself or whose record is damaged."""
+    if "sequences" in doc and "records" in doc:
+        return dump_layout.damaged_messages(doc)
     return [v["error"] for v in doc.values() if isinstance(v, dict) and "error" in v]
 
 

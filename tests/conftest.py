@@ -1,3 +1,4 @@
+import json
 import os
 from pathlib import Path
 
@@ -42,3 +43,21 @@ def damaged(tmp_path_factory) -> Path:
     path = tmp_path_factory.mktemp("damaged") / "damaged.motn"
     path.write_bytes(damaged_file())
     return path
+
+
+@pytest.fixture(autouse=True)
+def _dumps_are_validated(monkeypatch):
+    """Every dump a test makes in-process is validated against `motn schema` (tests/dump_check.py)."""
+    from motn_kaitai import export
+    from dump_check import validate
+
+    made = export.dump_dict
+
+    def checked(*args, **kwargs):
+        doc = made(*args, **kwargs)
+        if not kwargs.get("dashgl", args[2] if len(args) > 2 else False):
+            # an encoded document holds pre-encoded parts: check what it writes
+            validate(json.loads(export.encode_json(doc)) if kwargs.get("encoded") else doc)
+        return doc
+
+    monkeypatch.setattr(export, "dump_dict", checked)

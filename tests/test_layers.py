@@ -14,7 +14,8 @@ LAYERS: list[set[str]] = [
     {"evaluate"},
     {"model"},
     {"loader", "writer", "authoring"},
-    {"export", "audit", "generator", "plot", "stats", "realistic", "conformance"},
+    {"export", "audit", "generator", "plot", "dump_layout", "schema", "pack", "stats", "realistic",
+     "conformance"},
     {"cli", "__init__", "__main__"},
 ]
 LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
@@ -84,5 +85,5 @@ def test_no_import_circle():
 def test_the_model_layer_does_not_reach_up():
     # model.py is what every layer above shares: it must not know the loader, writer,
     # authoring or exports (the import circle this rule replaced).
-    assert _graph()["model"] <= {"errors", "layout", "bones", "decode", "encode", "kinds",
-                                 "evaluate"}
+    assert _graph()["model"] <= {"errors", "layout", "bones", "decode", "encode", "validate",
+                                 "kinds", "evaluate"}
