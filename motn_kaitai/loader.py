@@ -17,6 +17,7 @@ from __future__ import annotations
 import bisect
 import os
 import struct
+import weakref
 from pathlib import Path
 from typing import BinaryIO, Literal, get_args
 
@@ -273,6 +274,7 @@ class _Tables:
         self.extras: list[bytes] = []
         self.entry_errors: dict[int, MotnError] = {}
         self.sequences: dict[int, Sequence] = {}  # index -> the sequence made
+        self.owner: weakref.ref[MotnFile] | None = None  # the file they belong to
 
     def record(self, i: int) -> Record:
         """The common-case keyframed record ``inside[i]``."""
@@ -295,6 +297,7 @@ class _Tables:
             seq = self.sequences[i] = Sequence(self.names[i], self.record_at(self.abs_ofs[i]),
                                                self.extras[i], i)
             seq.error = self.entry_errors.get(i)
+            seq._owner = self.owner  # so `seq.record = ...` keeps the file in step
         return seq
 
     def all_sequences(self) -> list[Sequence]:
@@ -303,6 +306,8 @@ class _Tables:
                         range(len(self.names))))
         for i, err in self.entry_errors.items():
             seqs[i].error = err
+        for seq in seqs:
+            seq._owner = self.owner  # as MotnFile.__post_init__ does
         for i, seq in made.items():
             seqs[i] = seq
         self.sequences = dict(enumerate(seqs))
@@ -331,6 +336,7 @@ class LoadedMotnFile(MotnFile):
     def __init__(self, tables: _Tables, extra_blocks: list[bytes], trailer: bytes,
                  attributes_high: int, header_padding: bytes, name_padding: bytes | None) -> None:
         self._lazy: _Tables | None = tables
+        tables.owner = weakref.ref(self)
         self.extra_blocks, self.trailer = extra_blocks, trailer
         self.attributes_high, self.header_padding = attributes_high, header_padding
         self.name_padding = name_padding
