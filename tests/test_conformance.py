@@ -92,6 +92,15 @@ def test_every_file_round_trips(suite):
             assert to_bytes(model_from_spec(data)) == data, f["file"]
 
 
+def test_every_dump_packs_back_to_its_file(suite):
+    """`motn pack` of each expected dump gives the file's bytes (dump -> writer round trip)."""
+    from motn_kaitai.pack import pack_text
+    root, manifest = suite
+    for f in manifest["files"]:
+        assert pack_text((root / f["dump"]).read_bytes()) == (root / f["file"]).read_bytes(), \
+            f["file"]
+
+
 def test_javascript_parser_passes_the_suite(node, suite):
     root, manifest = suite
     for f in manifest["files"]:
