@@ -369,6 +369,13 @@ def _data_section(root: Motn, b: _Builder, report: AuditReport, end: int) -> Non
             report.orphan_records.append(pos - base)
 
     _walk(base, end, refs, parse_at, on_record, "record", b)
+    # An entry pointing at or into the trailer: the walk stops at the trailer, but the
+    # loader still reads a record there (damaged), so the audit judges it too.
+    for ref in refs:
+        if ref >= end:
+            b.damaged.append(Damage(ref, min(ref + 4, len(b.data)), "record",
+                                    f"entry {names.get(ref)!r} points at 0x{ref:x}, inside the "
+                                    f"{len(b.data) - end}-byte trailer at 0x{end:x}"))
 
 
 def _sweep(size: int, b: _Builder, report: AuditReport) -> None:

@@ -71,7 +71,7 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
     header = root.header
     entry_errors: dict[int, MotnError] = {}
     if parser == "kaitai":
-        rel_ofs, extra_ofs, names, name_ends = _tables_kaitai(root, len(data))
+        rel_ofs, extra_ofs, names, name_ends = _tables_kaitai(root, data, layout, entry_errors)
     else:
         rel_ofs, extra_ofs, names, name_ends = _tables_numpy(data, layout, entry_errors)
 
@@ -156,15 +156,35 @@ def _names_checked(data: bytes, layout: checks.Layout, entry_errors: dict[int, M
     return names, ends
 
 
-def _tables_kaitai(root, size: int) -> tuple[list[int], list[int], list[str], list[int]]:
+def _tables_kaitai(root, data: bytes, layout: checks.Layout, entry_errors: dict[int, MotnError]
+                   ) -> tuple[list[int], list[int], list[str], list[int]]:
+    """The tables through the generated parser's objects. A name is held to the same
+    rule as on the numpy path (:func:`checks.check_name`, before the parser reads it):
+    a damaged one damages only its entry, which gets the name ``#<index>``, so both
+    parsers accept and reject the same files and give the same names."""
     try:
         entries = root.entries
-        names = [e.name for e in entries]
         pointers = root.ofs_names
+        rel_ofs = [e.ofs_record_rel for e in entries]
+        extra_ofs = [e.ofs_extra for e in entries]
     except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
-        raise spec.wrap_kaitai_error(exc, io_size=size) from exc
-    ends = [p + len(nm) + 1 for p, nm in zip(pointers, names)]
-    return ([e.ofs_record_rel for e in entries], [e.ofs_extra for e in entries], names, ends)
+        raise spec.wrap_kaitai_error(exc, io_size=len(data)) from exc
+    names, ends = [], []
+    for i, entry in enumerate(entries):
+        try:
+            checks.check_name(data, layout, i)
+            name = entry.name
+        except MotnError as exc:
+            entry_errors[i] = exc
+            names.append(f"#{i}")
+            continue
+        except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+            entry_errors[i] = spec.wrap_kaitai_error(exc, sequence=i)
+            names.append(f"#{i}")
+            continue
+        names.append(name)
+        ends.append(pointers[i] + len(name) + 1)
+    return rel_ofs, extra_ofs, names, ends
 
 
 def _extra_blocks(data: bytes, header, extra_ofs: list[int], entry_errors: dict[int, MotnError]

@@ -11,6 +11,7 @@ are derived from the words.
 from __future__ import annotations
 
 import difflib
+import hashlib
 from dataclasses import dataclass, field
 from typing import Iterator, Protocol
 
@@ -22,7 +23,7 @@ from .decode import KeyTable, table_from_tracks
 from .encode import track_arrays
 from .errors import MotnError
 from .layout import (AXES, CHANNEL_BITS, CHANNELS, FIRST_ROTATION_SLOT, KINDS, RIG_ID_MASK,
-                     ROTATION_UNITS, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
+                     ROTATION_UNITS, SLOT_INDEX, SLOTS, TRAILER_LEN, half_to_float, rotation_scale)
 
 __all__ = ["Track", "Record", "Sequence", "MotnFile", "KeySource", "tracks_from_table",
            "BUILD_STAMP", "KINDS", "CHANNELS", "AXES", "CHANNEL_BITS", "ROTATION_UNITS",
@@ -196,19 +197,38 @@ def _unchanged(tracks: list[Track], snapshot: _Snapshot) -> bool:
         for t, s in zip(tracks, snapshot))
 
 
-def _same_tracks(a: list[Track], b: list[Track]) -> bool:
-    """Whether two track lists hold the same keys, field by field."""
-    if not isinstance(a, list) or len(a) != len(b):
-        return False
-    for x, y in zip(a, b):
-        if not isinstance(x, Track) or (x.bone_id, x.channel, x.axis, x.rig) != \
-                (y.bone_id, y.channel, y.axis, y.rig):
-            return False
-        for name in ("frames", "flags", "words", "word_offsets"):
-            u, v = np.asarray(getattr(x, name)), np.asarray(getattr(y, name))
-            if u.shape != v.shape or not np.array_equal(u, v):
-                return False
-    return True
+def _key_digest(bone, slot, rigs, key_offsets, frames, flags, words) -> bytes:
+    """A digest of a record's key fields, each as int64 (no wrapping, so an out-of-range
+    edit never looks unchanged)."""
+    h = hashlib.blake2b(digest_size=20)
+    for arr in (bone, slot, rigs, key_offsets, frames, flags, words):
+        a = np.asarray(arr)
+        if a.size and a.dtype.kind not in "iub":
+            raise TypeError("key fields must hold integers")
+        h.update(a.astype(np.int64).tobytes())
+        h.update(b"|")
+    return h.digest()
+
+
+def _table_digest(table: KeyTable, rig: int) -> bytes:
+    """:func:`_tracks_digest` of the tracks :func:`tracks_from_table` makes, from the table."""
+    return _key_digest(table.bone, table.slot, np.full(len(table.bone), rig), table.key_offsets,
+                       table.frames, table.flags, table.words)
+
+
+def _tracks_digest(tracks: list[Track]) -> bytes:
+    """A digest of every key field of ``tracks`` (bones, channels and axes, rigs, frames,
+    codes, words), so an edit made in place in any array is seen. (``word_offsets``
+    follow from the codes and are checked by the writer when it lays a record out.)"""
+    cat = (lambda arrs: np.concatenate(arrs) if arrs else np.zeros(0, np.int64))
+    key_offsets = np.zeros(len(tracks) + 1, dtype=np.int64)
+    np.cumsum([len(t.frames) for t in tracks], out=key_offsets[1:])
+    return _key_digest([t.bone_id for t in tracks],
+                       [SLOT_INDEX.get((t.channel, t.axis), -1) for t in tracks],
+                       [t.rig for t in tracks], key_offsets,
+                       cat([np.asarray(t.frames) for t in tracks]),
+                       cat([np.asarray(t.flags) for t in tracks]),
+                       cat([np.asarray(t.words) for t in tracks]))
 
 
 class Record:
@@ -284,13 +304,14 @@ class Record:
             return original if self.raw is not None and bytes(self.raw) == original else None
         if self._tracks is None:
             return original  # no Track objects yet, so nothing was edited
-        if self.source is None:
+        pristine = getattr(self, "_pristine", None)
+        if pristine is None:
             return None
         try:
-            fresh = tracks_from_table(self.source.key_table(), header[2] & RIG_ID_MASK)
-        except MotnError:
-            return None
-        return original if _same_tracks(self._tracks, fresh) else None
+            now = _tracks_digest(self._tracks)
+        except (TypeError, ValueError, KeyError, AttributeError):
+            return None  # not even a track list: certainly edited (the writer says how)
+        return original if now == pristine else None
 
     @property
     def rig(self) -> int:
@@ -366,6 +387,8 @@ class Record:
                 table = self.key_table
                 self._tracks = tracks_from_table(table, self.rig)
                 self._table_made_of = _snapshot(self._tracks)
+                if self._origin is not None:  # what the file says, to tell edits apart later
+                    self._pristine = _table_digest(table, self.rig)
         return self._tracks
 
     @property

@@ -50,6 +50,7 @@ class Outcome:
     signature: str | None = None
     seconds: float = 0.0
     peak_bytes: int | None = None
+    rebuild_difference: str | None = None   # how to_bytes(load(data), strict=False) differs
 
     @property
     def ok(self) -> bool:
@@ -114,6 +115,17 @@ def _run_load(data: bytes, wanted: Iterable[int] | None, out: Outcome,
             out.digests[i] = _touch_loaded(mf, i)
         except MotnError as exc:
             out.damaged[i] = exc
+    # Writing back what was loaded (and touched) must give the input, byte for byte.
+    to_bytes = getattr(motn_kaitai, "to_bytes", None)
+    if to_bytes is not None:
+        try:
+            rebuilt = to_bytes(mf, strict=False)
+        except MotnError as exc:
+            out.rebuild_difference = f"refused: {exc}"
+        else:
+            if rebuilt != data:
+                from motn_kaitai.writer import difference
+                out.rebuild_difference = difference(data, rebuilt)
 
 
 def _walk_record(record) -> tuple:

@@ -15,6 +15,9 @@ from typing import Callable, Protocol, Sequence
 
 from motn_kaitai import checks
 
+#: The build stamp that ends every base file.
+TRAILER_LEN = 32
+
 #: Values that tend to break parsers: sign and width boundaries.
 INTERESTING = (0, 0x7F, 0x80, 0xFF, 0x7FFF, 0x8000, 0xFFFF, 0xFFFFFFFF)
 
@@ -249,9 +252,15 @@ def overlap_offsets(fm: FileMap, chooser: Chooser) -> Mutation:
             return Mutation(bytes(buf), f"set ofs_block{k + 3} = ofs_block{k + 2} in record 0x{r:x}",
                             records={r})
         kind = "record"
-    target = chooser.choice(fm.record_starts if kind == "record" else
-                            [f.start for f in fm.fields if f.name == "name"])
-    delta = chooser.choice((1, 2, 4, 6, 12, 14, 16))
+    size = fm.layout.size
+    if kind == "record" and chooser.randint(0, 7) == 0:
+        # The trailer and the file's last bytes: where no record can start, yet an entry
+        # may point (audit once never judged such an entry).
+        target, delta = chooser.choice((size - TRAILER_LEN, size - 4, size - 2)), 0
+    else:
+        target = chooser.choice(fm.record_starts if kind == "record" else
+                                [f.start for f in fm.fields if f.name == "name"])
+        delta = chooser.choice((1, 2, 4, 6, 12, 14, 16))
     if kind == "record":
         struct.pack_into("<I", buf, fm.layout.ofs_table + 8 * i, target + delta - fm.layout.ofs_data)
     else:

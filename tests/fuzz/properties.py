@@ -53,21 +53,35 @@ def witnesses(fm: mutators.FileMap, m: mutators.Mutation, reached: set[int]) -> 
     return near - reached
 
 
-def check(label: str, m: mutators.Mutation, **exercise_args) -> tuple[harness.Outcome, list[str]]:
+def check(label: str, m: mutators.Mutation, *, differential: bool = False,
+          **exercise_args) -> tuple[harness.Outcome, list[str]]:
     """Run the case; return its outcome and the properties it broke, as
     signature-like strings (empty when all hold):
 
     - ``escape: <Type at file:function:line>``: something other than MotnError;
     - ``local damage stopped the load: <field>``;
     - ``untouched entry broke: <field>`` / ``untouched entry changed``;
-    - ``error names no sequence: <field>``.
+    - ``error names no sequence: <field>``;
+    - ``rebuild not byte-identical`` / ``rebuild refused a loaded file``;
+    - ``audit says ok but a sequence is damaged`` (small files);
+    - with ``differential``, ``parsers disagree: ...`` (see :func:`disagreement`) when
+      load(parser="kaitai") on the same entries differs from the numpy path.
     """
     fm = file_map(label)
     reached = reached_entries(fm, m)
-    out = harness.exercise(m.data, sorted(reached | witnesses(fm, m, reached)), **exercise_args)
+    wanted = sorted(reached | witnesses(fm, m, reached))
+    out = harness.exercise(m.data, wanted, **exercise_args)
     if not out.ok:
         return out, [f"escape: {out.signature}"]
     broken = []
+    if differential:
+        other = harness.exercise(m.data, wanted, parser="kaitai", **exercise_args)
+        broken += disagreement(out, other)
+    if out.loaded and out.damaged and label != "real":
+        # audit must judge every entry: a damaged sequence means a damaged file
+        from motn_kaitai.audit import audit
+        if audit(m.data).ok:
+            broken.append("audit says ok but a sequence is damaged")
     if m.local and not out.loaded:
         broken.append(f"local damage stopped the load: {out.load_error.field}")
     if out.loaded:
@@ -82,15 +96,38 @@ def check(label: str, m: mutators.Mutation, **exercise_args) -> tuple[harness.Ou
         for i, err in out.damaged.items():
             if err.sequence is None:
                 broken.append(f"error names no sequence: {err.field}")
+        if out.rebuild_difference is not None:
+            broken.append("rebuild not byte-identical" if not out.rebuild_difference.startswith(
+                "refused") else "rebuild refused a loaded file")
     return out, sorted(set(broken))
 
 
-def explain(m: mutators.Mutation, out: harness.Outcome, broken: list[str]) -> str:
-    """A readable account of a failing case."""
-    lines = [m.description] + broken
-    if out.escape is not None:
-        lines.append(repr(out.escape))
-    if out.load_error is not None:
-        lines.append(f"load error: {out.load_error}")
-    lines += [f"entry {i}: {e}" for i, e in sorted(out.damaged.items())]
-    return "\n".join(lines)
+def disagreement(a: harness.Outcome, b: harness.Outcome) -> list[str]:
+    """How two parsers' outcomes on one input differ (empty when they agree): accept or
+    reject, names, which entries are damaged, decoded content, rebuilt bytes."""
+    if not a.ok or not b.ok:
+        return [f"escape: {(a if not a.ok else b).signature}"]
+    if a.loaded != b.loaded:
+        return [f"parsers disagree: accept/reject ({a.load_error or b.load_error})"]
+    out = []
+    if a.names != b.names:
+        out.append("parsers disagree: names")
+    if a.damaged.keys() != b.damaged.keys():
+        out.append("parsers disagree: damaged entries")
+    if any(a.digests[i] != b.digests[i] for i in a.digests.keys() & b.digests.keys()):
+        out.append("parsers disagree: decoded content")
+    if a.rebuild_difference != b.rebuild_difference:
+        out.append("parsers disagree: rebuilt bytes")
+    out += [f"error names no sequence: {e.field}" for e in b.damaged.values() if e.sequence is None]
+    return out
+
+
+def differential(label: str, m: mutators.Mutation, **exercise_args) -> tuple[harness.Outcome, list[str]]:
+    """Run the case through load() with the numpy path and with parser="kaitai"; return
+    the numpy outcome and the disagreements."""
+    fm = file_map(label)
+    reached = reached_entries(fm, m)
+    wanted = sorted(reached | witnesses(fm, m, reached))
+    a = harness.exercise(m.data, wanted, **exercise_args)
+    b = harness.exercise(m.data, wanted, parser="kaitai", **exercise_args)
+    return a, disagreement(a, b)

@@ -7,7 +7,9 @@ damaged sequences. Properties:
 - only MotnError comes out, and every case ends (the harness watchdog);
 - damage confined to records or entries never stops the file loading;
 - sequences the damage cannot reach decode exactly as in the intact file;
-- a damaged sequence's error names the sequence.
+- a damaged sequence's error names the sequence;
+- what loads is written back byte for byte (to_bytes(strict=False));
+- load() with the numpy path and with parser="kaitai" agree (the differential).
 """
 from __future__ import annotations
 
@@ -70,11 +72,23 @@ def test_generated_parser_layers_only_raise_motn_error(data):
     label = data.draw(st.sampled_from([label for label, _ in SMALL]), label="base")
     name = data.draw(st.sampled_from(sorted(mutators.MUTATORS)), label="mutator")
     m = mutators.MUTATORS[name](properties.file_map(label), DrawChooser(data))
-    for layer, parser in (("load", "kaitai"), ("spec", "")):
-        out = harness.exercise(m.data, layer=layer, parser=parser)
-        assert out.ok, f"{layer}/{parser}: {m.description}: escape {out.signature}: {out.escape!r}"
-        for i, err in out.damaged.items():
-            assert err.sequence is not None, f"{layer}: {m.description}: {err}"
+    # The differential: the numpy path and parser="kaitai" accept and reject the same
+    # files and give the same names, damaged entries, decoded content and rebuilt bytes.
+    out, disagree = properties.differential(label, m)
+    assert not disagree, properties.explain(m, out, disagree)
+    out = harness.exercise(m.data, layer="spec")
+    assert out.ok, f"spec: {m.description}: escape {out.signature}: {out.escape!r}"
+    for i, err in out.damaged.items():
+        assert err.sequence is not None, f"spec: {m.description}: {err}"
+
+
+@fuzz_settings(16)
+@given(st.data())
+def test_parsers_agree_on_the_mutated_real_file(real_path, data):
+    name = data.draw(st.sampled_from(sorted(mutators.MUTATORS)), label="mutator")
+    m = mutators.MUTATORS[name](properties.file_map("real"), DrawChooser(data))
+    out, disagree = properties.differential("real", m)
+    assert not disagree, properties.explain(m, out, disagree)
 
 
 @fuzz_settings(60)

@@ -216,3 +216,60 @@ def test_writing_does_not_depend_on_what_was_touched_first():
     again = motn_kaitai.load(out)
     assert again["A"].tracks[0].words[0] == 9
     assert again["B"].record.original == motn_kaitai.load(data)["B"].record.original
+
+
+# --- issue 15: one format, one answer (point 9) ------------------------------------------------
+
+def _name_cases() -> dict[str, bytes]:
+    base = _three()
+    ofs_table, ofs_names, ofs_data = _tables(base)
+    first = struct.unpack_from("<I", base, ofs_names)[0]
+    out = {}
+    d = bytearray(base)
+    d[first] = 0xC1                                              # a non-ASCII byte in A's name
+    out["non-ASCII byte"] = bytes(d)
+    for label, ptr in [("pointer past EOF", len(base) + 100), ("pointer into a name", first + 1),
+                       ("pointer into the table", ofs_table + 2), ("pointer into data", ofs_data + 4)]:
+        d = bytearray(base)
+        struct.pack_into("<I", d, ofs_names + 4, ptr)
+        out[label] = bytes(d)
+    d = bytearray(base)
+    last = struct.unpack_from("<I", base, ofs_names + 8)[0]
+    d[last:ofs_data] = b"Z" * (ofs_data - last)                  # no NUL before the data section
+    out["no NUL before the data"] = bytes(d)
+    return out
+
+
+@pytest.mark.parametrize("case", list(_name_cases()))
+def test_both_parsers_judge_damaged_names_alike(case):
+    # Issue 15 point 9: the numpy path marked such an entry damaged while parser="kaitai"
+    # rejected the file or read whatever bytes it found. Both now apply checks.check_name.
+    import harness
+    import properties
+    data = _name_cases()[case]
+    a = harness.exercise(data)
+    b = harness.exercise(data, parser="kaitai")
+    assert a.loaded and not properties.disagreement(a, b)
+    damaged = sorted(a.damaged)
+    assert len(damaged) == 1 and a.names[damaged[0]] == f"#{damaged[0]}"
+    assert a.damaged[damaged[0]].field in ("motn.ofs_names", "entry.name")
+    assert a.rebuild_difference is None and b.rebuild_difference is None
+
+
+# --- issue 15: audit judges every entry (point 11) ---------------------------------------------
+
+@pytest.mark.parametrize("back", [32, 4, 2])
+def test_audit_judges_an_entry_pointing_into_the_trailer(back):
+    # Issue 15 point 11: audit said ok (it never parsed that entry) while list said damaged.
+    from motn_kaitai.audit import audit
+    good = motn_file([("A", 0), ("B", 1)], [_rec(4), _rec(5)], extra=bytes(16))
+    assert audit(good).ok
+    data = bytearray(good)
+    ofs_table, _, ofs_data = _tables(data)
+    struct.pack_into("<I", data, ofs_table + 8, len(data) - back - ofs_data)
+    data = bytes(data)
+    with pytest.raises(MotnError):
+        motn_kaitai.load(data)["B"].tracks
+    report = audit(data)
+    assert not report.ok
+    assert any(d.start == len(data) - back and "trailer" in d.reason for d in report.damaged)
