@@ -17,7 +17,6 @@ from __future__ import annotations
 import bisect
 import sys
 from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Any, Callable
 
 from kaitaistruct import KaitaiStruct
@@ -468,28 +467,8 @@ def audit(data: bytes) -> AuditReport:
     return report
 
 
-def main(argv: list[str] | None = None) -> int:
-    """``motn audit FILE``: print the coverage report; 0 if ok, 1 if not, 2 on error."""
-    import argparse
-
-    parser = argparse.ArgumentParser(prog="motn audit", description=__doc__.split("\n\n")[0])
-    parser.add_argument("file", help="MOTN file")
-    parser.add_argument("--json", action="store_true", help="print the report as JSON")
-    args = parser.parse_args(argv)
-    path = Path(args.file)
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        print(f"motn: error: cannot read {path}: {exc.strerror or exc}", file=sys.stderr)
-        return 2
-    report = audit(data)
-    if args.json:
-        import json
-        print(json.dumps(report.to_dict(), indent=2))
-    else:
-        print(f"{path}: " + report.format())
-    return 0 if report.ok else 1
-
-
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    # `python -m motn_kaitai.audit` is `motn audit`: one command, one behaviour. Run as a
+    # script this module sits above every layer, so it may call the command line.
+    from motn_kaitai.cli import main
+    sys.exit(main(["audit", *sys.argv[1:]]))

@@ -132,8 +132,7 @@ def track_arrays(bone_id: int, channel: str, axis: str, frames, values, slope_in
     """
     label = f"track (bone {bone_id} {channel}.{axis})"
     if (channel, axis) not in SLOT_INDEX:
-        raise MotnError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'",
-                        field="channel_set.raw")
+        raise ValueError(f"{label}: channel must be 'pos' or 'rot' and axis 'x', 'y' or 'z'")
     if not isinstance(bone_id, (int, np.integer)) or not 0 <= bone_id <= MAX_BONE_ID:
         raise _fail(label, f"bone id {bone_id!r} is outside 0..{MAX_BONE_ID}", "channel_set.bone_id")
     frame_arr = _frames(label, frames)
