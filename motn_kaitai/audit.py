@@ -21,6 +21,7 @@ from typing import Any, Callable
 
 from kaitaistruct import KaitaiStruct
 
+from . import checks
 from .errors import MotnError
 from .layout import ENTRY_SIZE, HEADER_SIZE, TRAILER_LEN
 from .spec import Motn, parse, parse_record, wrap_kaitai_error
@@ -35,6 +36,8 @@ STRUCTURES = (
     "keyframed records", "sampled records", "prop records", "alignment bytes",
     "trailer",
 )
+#: Bytes of overlapping records the audit parses, as a multiple of the file's size.
+OVERLAP_BUDGET_FACTOR = 4
 _KIND_STRUCTURE = {"keyframed": "keyframed records", "sampled": "sampled records",
                    "prop": "prop records"}
 
@@ -337,7 +340,26 @@ def _data_section(root: Motn, b: _Builder, report: AuditReport, end: int) -> Non
     for e in root.entries:
         names.setdefault(e.ofs_record, _entry_name(e))
 
+    # Records that overlap the next referenced one are parsed (and reported as conflicts)
+    # until they have cost this many bytes of reading; after that, as in a hostile file
+    # of thousands of entries inside one run of overlapping records, they are reported
+    # damaged without parsing, so the audit's work stays linear in the file's size.
+    budget = [OVERLAP_BUDGET_FACTOR * len(b.data)]
+
     def parse_at(pos: int) -> tuple[Any, int]:
+        i = bisect.bisect_right(refs, pos)
+        if i < len(refs):
+            try:
+                shape_end = checks.check_record(b.data, pos).end
+            except MotnError:
+                shape_end = pos
+            if shape_end > refs[i]:
+                budget[0] -= shape_end - pos
+                if budget[0] < 0:
+                    raise MotnError(f"record at 0x{pos:x} runs to 0x{shape_end:x}, over the record "
+                                    f"at 0x{refs[i]:x} (not parsed: overlapping records used up "
+                                    f"the audit's reading budget of {OVERLAP_BUDGET_FACTOR} x the "
+                                    f"file)", offset=pos, field="record")
         try:
             return parse_record(root, pos)
         except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError

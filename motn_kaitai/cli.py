@@ -15,6 +15,7 @@ import re
 import select
 import shlex
 import shutil
+import signal
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -167,16 +168,36 @@ def _file_and_seq(items: list[str], command: str) -> tuple[str | None, str]:
     raise CliError(f"{command}: give a sequence name or index (usage: motn {command} [FILE] SEQ)")
 
 
+def shown(name: str) -> str:
+    """A name from a file as printed: control characters (ANSI escapes...) escaped."""
+    return name if name.isprintable() else name.encode("unicode_escape").decode("ascii")
+
+
 def _warn(message: str) -> None:
     print(f"{PROG}: warning: {message}", file=sys.stderr)
 
 
-def _out_arg(args: argparse.Namespace) -> str | None:
-    """The -o argument (None or ``-`` for stdout), checked writable before any work."""
+def _out_arg(args: argparse.Namespace, file: str | None = None) -> str | None:
+    """The -o argument (None or ``-`` for stdout), checked writable before any work and
+    never the input ``file``."""
     out = getattr(args, "output", None)
     if out is not None and out != "-":
         check_writable(out, probe=True)
+        not_the_input(out, file)
     return out
+
+
+def not_the_input(out: str, file: str | None) -> None:
+    """Refuse an output that is the input file: only ``rebuild`` writes MOTN back."""
+    if file is None or file == "-":
+        return
+    try:
+        same = os.path.samefile(out, file)
+    except OSError:
+        same = False  # the output does not exist yet
+    if same:
+        raise CliError(f"refusing to overwrite the input {file} with this command's output; "
+                       "give another -o")
 
 
 def _wrote(out: str | None, what: str) -> None:
@@ -194,7 +215,8 @@ def _track_summary(seq) -> tuple[int, int]:
 
 def _json_text(obj) -> str:
     import json
-    return json.dumps(obj, indent=2, allow_nan=False) + "\n"
+    from .export import finite
+    return json.dumps(finite(obj), indent=2, allow_nan=False) + "\n"
 
 
 def _grep(pattern: str | None, seqs: list, inp: Input) -> list:
@@ -228,7 +250,7 @@ def cmd_list(args: argparse.Namespace) -> int:
         emit(_json_text(rows), None)
         return EXIT_DAMAGED if bad else EXIT_OK
     # long names (up to 255 characters are legal) stick out rather than widen every line
-    width = min(max([len(s.name) for s in seqs] + [4]), NAME_WIDTH)
+    width = min(max([len(shown(s.name)) for s in seqs] + [4]), NAME_WIDTH)
     lines = []
     if not args.no_header:
         lines.append(f"{'#':>5}  {'name':<{width}}  {'kind':<9}  {'rig':>3}  {'frames':>6}  "
@@ -236,7 +258,7 @@ def cmd_list(args: argparse.Namespace) -> int:
     for row in rows:
         n_tracks, n_keys = ("error", "-") if "error" in row else (row["tracks"], row["keys"])
         ofs = f"data+0x{row['data_ofs']:06x}" if row["data_ofs"] is not None else "-"
-        lines.append(f"{row['index']:>5}  {row['name']:<{width}}  {row['kind']:<9}  "
+        lines.append(f"{row['index']:>5}  {shown(row['name']):<{width}}  {row['kind']:<9}  "
                      f"{row['rig']:>3}  {row['frame_count']:>6}  {n_tracks:>6}  {n_keys:>6}  {ofs}")
     emit("\n".join(lines) + ("\n" if lines else ""), None)
     return EXIT_DAMAGED if bad else EXIT_OK
@@ -322,7 +344,7 @@ def _info_sequence(inp: Input, key: str, unit: str, as_json: bool) -> int:
     doc = {"index": seq.index, "name": seq.name, "kind": seq.kind, "rig": seq.rig,
            "frame_count": seq.frame_count, "seconds": seq.frame_count / 30,
            "data_ofs": seq.data_ofs, "shares_record_with": shared}
-    lines = [f"sequence #{seq.index} {seq.name}: {seq.kind}, rig {seq.rig}, "
+    lines = [f"sequence #{seq.index} {shown(seq.name)}: {seq.kind}, rig {seq.rig}, "
              f"{seq.frame_count} frames ({seq.frame_count / 30:.2f} s at 30 fps), record at {ofs}"]
     if shared:
         lines.append("shares its record with " + ", ".join(shared))
@@ -388,13 +410,15 @@ def cmd_info(args: argparse.Namespace) -> int:
 
 def cmd_dump(args: argparse.Namespace) -> int:
     from . import export
-    out = _out_arg(args)
     if args.format == "csv" and args.dashgl:
         raise CliError("dump: --dashgl is a JSON layout; it cannot be combined with --format csv")
     file, keys = _split_file(list(args.items))
+    out = _out_arg(args, file)
     inp = load_input(file)
     seqs = [_find(inp, k) for k in keys] if keys else list(inp.motn.sequences)
     seqs = _grep(args.grep, seqs, inp)
+    from .limits import check_export
+    check_export(seqs, json=args.format != "csv" and not args.dashgl)
     bar = progress(seqs, "dump", total=len(seqs)) if len(seqs) > 1 else seqs
     errors: list[str] = []
     layout = "csv" if args.format == "csv" else "dashgl" if args.dashgl else "json"
@@ -467,19 +491,25 @@ def _table_blocks(labels: list[str], columns: list[list[str]], frames, width: in
 
 
 def cmd_sample(args: argparse.Namespace) -> int:
+    from . import limits
     from .export import value_unit
-    out = _out_arg(args)
     file, key = _file_and_seq(list(args.items), "sample")
+    out = _out_arg(args, file)
     inp = load_input(file)
     seq = _find(inp, key)
     if seq.kind != "keyframed":
-        raise CliError(f"{seq.name} is a {seq.kind} record; motn sample evaluates keyframed "
+        raise CliError(f"{shown(seq.name)} is a {seq.kind} record; motn sample evaluates keyframed "
                        f"tracks (`{inp.command('dump', seq.name)}` writes its per-frame data)")
-    table = seq.sample_table(unit=args.unit)
     chosen = _select_tracks(seq, args)
+    limits.check(f"{len(chosen)} tracks x {seq.frame_count} frames: values to print",
+                 len(chosen) * seq.frame_count, limits.MAX_PRINTED_VALUES, "MAX_PRINTED_VALUES",
+                 "select tracks with --bone/--channel/--axis, or use Sequence.sample() in Python",
+                 sequence=seq.name)
+    table = seq.sample_table(unit=args.unit)
     labels = [f"{table.labels[i]} ({value_unit(table.tracks[i].channel, args.unit)})"
               for i in chosen]
     values = table.values[chosen]
+    _warn_non_finite(seq, values)
     if args.csv:
         import csv
         import io
@@ -491,7 +521,7 @@ def cmd_sample(args: argparse.Namespace) -> int:
         text = buf.getvalue()
     else:
         width = args.width or shutil.get_terminal_size((DEFAULT_WIDTH, 24)).columns
-        lines = [f"# {seq.name}: {len(table.frames)} frames x {len(chosen)} channels; "
+        lines = [f"# {shown(seq.name)}: {len(table.frames)} frames x {len(chosen)} channels; "
                  f"positions in metres, rotations in {UNIT_NAMES[args.unit]}"]
         columns = [[f"{v:.5f}" for v in row] for row in values.tolist()]
         lines += _table_blocks(labels, columns, table.frames, width)
@@ -509,10 +539,16 @@ def cmd_plot(args: argparse.Namespace) -> int:
     file, key = _file_and_seq(list(args.items), "plot")
     inp = load_input(file)
     seq = _find(inp, key)
-    target = out or f"{seq.name}.png"
+    target = out or default_plot_name(seq)
     fmt = "png" if target == "-" else _plot_format(target)
     if target != "-":
         check_writable(target, probe=True)
+        not_the_input(target, file)
+    if seq.kind == "keyframed":
+        try:
+            _warn_non_finite(seq, seq.sample(unit=args.unit))
+        except MotnError:
+            pass  # render reports it
     try:
         image = plot.render(seq, fmt, bone=args.bone, dpi=args.dpi, unit=args.unit)
     except (KeyError, ValueError) as exc:
@@ -522,6 +558,23 @@ def cmd_plot(args: argparse.Namespace) -> int:
     emit(image, target)
     _wrote(target, "")
     return EXIT_OK
+
+
+def default_plot_name(seq) -> str:
+    """``NAME.png`` in the current folder for ``motn plot`` without ``-o``. The name comes
+    from the file, so anything but letters, digits, ``_``, ``-`` and inner dots becomes
+    ``_`` (``../x`` gives ``_x.png``, ``/abs/path`` gives ``_abs_path.png``): never a path."""
+    safe = re.sub(r"[^A-Za-z0-9_.-]", "_", seq.name).lstrip(".")[:200]
+    return f"{safe or f'sequence-{seq.index}'}.png"
+
+
+def _warn_non_finite(seq, values) -> None:
+    """One warning when evaluated values hold NaN or infinity (damaged key words)."""
+    import numpy as np
+    bad = int(np.count_nonzero(~np.isfinite(values)))
+    if bad:
+        _warn(f"sequence {shown(seq.name)!r}: {bad:,} of {np.size(values):,} values are not "
+              "finite (NaN or infinity from damaged key words)")
 
 
 def _plot_format(path: str) -> str:
@@ -578,7 +631,7 @@ def cmd_rebuild(args: argparse.Namespace) -> int:
 
 def cmd_audit(args: argparse.Namespace) -> int:
     from . import audit as audit_mod
-    out = _out_arg(args)
+    out = _out_arg(args, args.file)
     label, data = read_bytes(args.file)
     report = audit_mod.audit(data)
     text = _json_text(report.to_dict()) if args.json else f"{label}: {report.format()}"
@@ -789,8 +842,13 @@ def _stdout_gone() -> None:
 def _run(argv: Seq[str] | None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
+    _terminate_cleanly()
     try:
-        return args.func(args)
+        import numpy as np
+        # A damaged binary16 word gives NaN or infinity: the commands say so once
+        # (_warn_non_finite) rather than letting numpy print a warning per operation.
+        with np.errstate(invalid="ignore", over="ignore", divide="ignore"):
+            return args.func(args)
     except (MotnError, CliError, OutputError) as exc:
         _error(str(exc))
     except re.error as exc:
@@ -805,12 +863,33 @@ def _run(argv: Seq[str] | None) -> int:
     except KeyboardInterrupt:
         print(file=sys.stderr)
         return 130
+    except Terminated:
+        return 128 + signal.SIGTERM
+    except OSError as exc:  # e.g. no space left on the device behind stdout
+        _error(f"cannot write the output: {exc.strerror or exc}")
     except Exception as exc:  # noqa: BLE001 - a user never gets a traceback
         if os.environ.get("MOTN_DEBUG"):
             raise
         _error(f"internal error ({type(exc).__name__}: {exc}); "
                "rerun with MOTN_DEBUG=1 for the traceback and please report it")
     return EXIT_ERROR
+
+
+class Terminated(BaseException):
+    """SIGTERM arrived (e.g. from ``timeout``): unwind so temporary files are removed."""
+
+
+def _on_sigterm(signum, frame) -> None:
+    raise Terminated()
+
+
+def _terminate_cleanly() -> None:
+    """Turn SIGTERM into an exception, as Ctrl-C is, so output.write_atomic's cleanup runs
+    (SIGKILL cannot be caught: it can leave a ``.NAME.motn-*.tmp`` file next to the output)."""
+    try:
+        signal.signal(signal.SIGTERM, _on_sigterm)
+    except ValueError:
+        pass  # not the main thread: keep the default
 
 
 def _error(message: str) -> None:

@@ -217,9 +217,29 @@ def _pretty(obj: Any, indent: int, level: int, out: list[str]) -> None:
     out.append("\n" + pad + ("}" if isinstance(obj, dict) else "]"))
 
 
+def finite(obj: Any) -> Any:
+    """``obj`` with every non-finite float (NaN, infinity: only damaged binary16 words
+    give them) replaced by None, so JSON gets ``null`` wherever a layout puts one."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [finite(v) for v in obj]
+    return obj
+
+
 def to_json(doc: dict[str, Any], indent: int | None = None) -> str:
     """Serialise a ``dump_dict`` result: compact, or with ``indent`` spaces per
-    level and each keyframe (any object of plain values) kept on one line."""
+    level and each keyframe (any object of plain values) kept on one line.
+    Non-finite numbers anywhere in it are written as ``null``."""
+    try:
+        return _to_json(doc, indent)
+    except ValueError:  # a NaN or infinity that no layout function turned into None
+        return _to_json(finite(doc), indent)
+
+
+def _to_json(doc: dict[str, Any], indent: int | None) -> str:
     if indent is None:
         return json.dumps(doc, separators=(",", ":"), allow_nan=False) + "\n"
     out: list[str] = []

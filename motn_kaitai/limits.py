@@ -18,7 +18,7 @@ MAX_EXPORT_KEYS = 2_000_000
 #: Numbers one ``motn dump`` writes for sampled frames and prop node arrays (JSON).
 MAX_EXPORT_VALUES = 8_000_000
 #: Values ``motn sample`` prints (tracks x frames). The retail file's largest: 25,830.
-MAX_PRINTED_VALUES = 1 << 21
+MAX_PRINTED_VALUES = 1 << 19
 #: Panels (bone x channel) in one ``motn plot``; more needs ``--bone``. Retail: 27.
 MAX_PLOT_PANELS = 64
 #: Points drawn per curve; longer curves are drawn at every n-th frame (keys are all marked).

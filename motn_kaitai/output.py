@@ -18,6 +18,22 @@ class OutputError(OSError):
     """The output cannot be written (missing directory, permissions...)."""
 
 
+#: mkstemp's random part and the ".tmp" suffix, plus the "." and ".motn-" around the name.
+_TEMP_EXTRA = 8 + 4 + 1 + 6
+
+
+def temp_prefix(target: Path) -> str:
+    """``.NAME.motn-`` for the temporary file next to ``target``, NAME cut so the whole
+    temporary name fits the file system's name limit (a 255-character target stays
+    writable). A leftover one (after SIGKILL) is recognisable by ``.motn-*.tmp``."""
+    parent = target.parent if str(target.parent) else Path(".")
+    try:
+        name_max = os.pathconf(parent, "PC_NAME_MAX")
+    except (OSError, ValueError, AttributeError):
+        name_max = 255
+    return f".{target.name[:max(1, name_max - _TEMP_EXTRA)]}.motn-"
+
+
 def check_writable(path: str | os.PathLike, *, probe: bool = False) -> Path:
     """The target as a Path; raises OutputError if its directory is missing.
 
@@ -38,7 +54,7 @@ def check_writable(path: str | os.PathLike, *, probe: bool = False) -> Path:
         else:
             real = Path(os.path.realpath(target)) if target.is_symlink() else target
             try:
-                fd, tmp = tempfile.mkstemp(prefix=f".{real.name}.", suffix=".tmp",
+                fd, tmp = tempfile.mkstemp(prefix=temp_prefix(real), suffix=".tmp",
                                            dir=real.parent if str(real.parent) else ".")
                 os.close(fd)
                 os.unlink(tmp)
@@ -75,7 +91,7 @@ def write_atomic(path: str | os.PathLike, data: bytes | str) -> Path:
         target = Path(os.path.realpath(target))
         check_writable(target)
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+        fd, tmp = tempfile.mkstemp(prefix=temp_prefix(target), suffix=".tmp", dir=target.parent)
     except OSError as exc:
         raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from None
     try:

@@ -13,6 +13,7 @@ import math
 
 import numpy as np
 
+from . import limits
 from .model import UNIT_NAMES, resolve_bone, rotation_scale
 
 AXIS_COLOURS = {"x": "tab:red", "y": "tab:green", "z": "tab:blue"}
@@ -83,10 +84,14 @@ def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 1
         bones = sorted({t.bone_id for t in tracks})
         raise ValueError(f"{seq.name}: no tracks for bone {bone}; this sequence animates bones "
                          + ", ".join(map(str, bones)))
+    limits.check("panels to plot (bone x channel)", len(groups), limits.MAX_PLOT_PANELS,
+                 "MAX_PLOT_PANELS", "plot one bone with --bone", sequence=seq.name)
     plt = _require_matplotlib()
-    # sample() is (n_tracks, frame_count)
+    # sample() is (n_tracks, frame_count); a long curve is drawn at every step-th frame
+    step = max(1, math.ceil(seq.frame_count / limits.MAX_PLOT_POINTS))
     curves = np.asarray(seq.sample(unit=unit), dtype=float).reshape(len(tracks), seq.frame_count).T
-    frames = np.arange(curves.shape[0])
+    curves = curves[::step]
+    frames = np.arange(0, seq.frame_count, step)
     cols = min(columns, len(groups))
     rows = math.ceil(len(groups) / cols)
     size = (max(5.2 * cols, 7.5), 3.0 * rows + 0.9)
@@ -126,7 +131,7 @@ def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 1
     for ax in list(axes.flat)[len(groups):]:
         ax.set_visible(False)
     which = f", bone {bone}" if bone is not None else ""
-    fig.suptitle(f"{seq.name}: {seq.frame_count} frames ({seq.frame_count / 30:.2f} s), "
+    fig.suptitle(f"{limits.short_name(seq.name)}: {seq.frame_count} frames ({seq.frame_count / 30:.2f} s), "
                  f"rig {seq.rig}{which}\n"
                  "curves: Hermite evaluation per frame; dots: stored keys; "
                  "crosses: keys without data (value 0)", fontsize=11)

@@ -81,3 +81,96 @@ def test_rebuild_never_claims_an_inexact_copy(tmp_path, capsys, monkeypatch):
     else:
         raise AssertionError("rebuild claimed an inexact copy")
     assert not (tmp_path / "never.motn").exists()
+
+
+# --- issue 15: what a file may make the tool do (points 12-15) ---------------------------------
+
+def _named(names: list[str]) -> bytes:
+    from motn_struct import keyframed_record, motn_file
+    rec = keyframed_record(4, [(0, 0x08)], [([1], [1, 1, 1], [[1], [2], [3]])])
+    return motn_file([(n, 0) for n in names], [rec], extra=bytes(16))
+
+
+def test_plot_never_writes_outside_the_current_folder(tmp_path, capsys, monkeypatch):
+    # Issue 15 point 12: names such as ../escaped or /abs/path chose where plot wrote.
+    work = tmp_path / "work"
+    work.mkdir()
+    path = tmp_path / "names.motn"
+    victim = tmp_path / "abs"
+    path.write_bytes(_named(["../escaped", str(victim / "path"), "\x1b[31mRED"]))
+    monkeypatch.chdir(work)
+    for i, expected in enumerate(["_escaped.png", str(victim / "path").replace("/", "_") + ".png",
+                                  "__31mRED.png"]):
+        assert cli.main(["plot", str(path), str(i)]) == 0, capsys.readouterr().err
+        assert (work / expected).is_file()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["names.motn", "work"]
+    capsys.readouterr()
+    assert cli.main(["list", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "\x1b" not in out and "\\x1b[31mRED" in out
+
+
+def test_commands_that_do_not_write_motn_refuse_to_overwrite_the_input(tmp_path, capsys):
+    # Issue 15 point 13: `motn dump F -o F` silently replaced the input with JSON.
+    data = dict(seeds.small_files())["struct_built"]
+    path = tmp_path / "in.motn"
+    path.write_bytes(data)
+    for argv in (["dump", str(path), "-o", str(path)], ["audit", str(path), "-o", str(path)],
+                 ["sample", str(path), "WALK_L", "-o", str(path)],
+                 ["plot", str(path), "WALK_L", "-o", str(path)]):
+        assert cli.main(argv) == 2
+        err = capsys.readouterr().err
+        assert len(err.splitlines()) == 1 and ("overwrite the input" in err or "format" in err), err
+        assert path.read_bytes() == data
+    assert cli.main(["rebuild", str(path), "-o", str(path)]) == 0  # identical, so allowed
+    assert path.read_bytes() == data
+
+
+def test_sigterm_during_a_write_leaves_no_temporary_file(tmp_path, capsys, monkeypatch):
+    # Issue 15 point 14: SIGTERM (e.g. from `timeout`) left a partial hidden temporary file.
+    import signal
+    from motn_kaitai import output
+    data = dict(seeds.small_files())["struct_built"]
+    src, out = tmp_path / "in.motn", tmp_path / "out.motn"
+    src.write_bytes(data)
+    real_fsync = os.fsync
+
+    def fsync_then_terminated(fd):
+        real_fsync(fd)
+        os.kill(os.getpid(), signal.SIGTERM)  # arrives mid-write, before the rename
+
+    before = signal.getsignal(signal.SIGTERM)
+    monkeypatch.setattr(output.os, "fsync", fsync_then_terminated)
+    try:
+        assert cli.main(["rebuild", str(src), "-o", str(out)]) == 128 + signal.SIGTERM
+    finally:
+        signal.signal(signal.SIGTERM, before)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["in.motn"]
+
+
+def test_long_output_names_and_a_full_disk(tmp_path, capsys, monkeypatch):
+    # Issue 15 point 15: a 245-character name failed (the temporary name added 14), and a
+    # full disk on stdout was an "internal error".
+    import errno
+    import sys
+    from motn_kaitai import output
+    data = dict(seeds.small_files())["struct_built"]
+    src = tmp_path / "in.motn"
+    src.write_bytes(data)
+    out = tmp_path / ("L" * 250 + ".motn")
+    assert cli.main(["rebuild", str(src), "-o", str(out)]) == 0
+    assert out.read_bytes() == data
+    assert len(output.temp_prefix(out)) + 8 + 4 <= 255 and ".motn-" in output.temp_prefix(out)
+    capsys.readouterr()
+
+    class Full:
+        def write(self, text):
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+        def flush(self):
+            pass
+
+    monkeypatch.setattr(sys, "stdout", Full())
+    assert cli.main(["list", str(src)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["motn: error: cannot write the output: No space left on device"]

@@ -62,3 +62,99 @@ def test_tailed_extra_blocks_are_audited_without_a_table_scan_per_block(monkeypa
     for i in (0, 1, hostile.MAX_ENTRIES - 1):
         block = root.entries[i].extra
         assert block.ofs_end == block.ofs_block + 16
+
+
+def test_audit_of_an_overlapping_run_reads_a_bounded_number_of_bytes(monkeypatch):
+    # The same file made audit parse every overlapping 1.1 MB record in full (a minute+).
+    from motn_kaitai import audit as audit_mod
+    data = hostile.overlapping_sampled_run()
+    parsed = 0
+    real = audit_mod.parse_record
+
+    def counting(root, pos):
+        nonlocal parsed
+        rec, end = real(root, pos)
+        parsed += end - pos
+        return rec, end
+
+    monkeypatch.setattr(audit_mod, "parse_record", counting)
+    report = audit(data)
+    assert not report.ok
+    assert parsed <= (audit_mod.OVERLAP_BUDGET_FACTOR + 1) * len(data)
+    assert any("reading budget" in d.reason for d in report.damaged)
+
+
+def _cli(argv, tmp_path, capsys):
+    from motn_kaitai import cli
+    rc = cli.main(argv)
+    err = capsys.readouterr().err
+    return rc, err
+
+
+def test_dumping_thousands_of_aliases_of_a_heavy_record_is_refused_up_front(tmp_path, capsys):
+    # Issue 15 point 1: 4,094 entries on one heavy record: dump reached 8 GB (JSON) or ran
+    # past 300 s (CSV, --dashgl). Refused, naming the limit, before any output.
+    from motn_kaitai import limits
+    path = tmp_path / "aliases.motn"
+    path.write_bytes(hostile.aliased_heavy_record())
+    assert path.stat().st_size < 2 << 20
+    for extra in ([], ["--format", "csv"], ["--dashgl"]):
+        out = tmp_path / "out"
+        rc, err = _cli(["dump", str(path), "-o", str(out)] + extra, tmp_path, capsys)
+        assert rc == 2 and "MAX_EXPORT_KEYS" in err and f"{limits.MAX_EXPORT_KEYS:,}" in err
+        assert not out.exists()
+    # One of them is fine.
+    rc, err = _cli(["dump", str(path), "A7", "--format", "csv", "-o", str(tmp_path / "one.csv")],
+                   tmp_path, capsys)
+    assert rc == 0 and (tmp_path / "one.csv").read_text().count("\n") == 1 + 36 * 602
+
+
+def test_a_prop_record_that_expands_to_millions_of_values_is_refused(tmp_path, capsys):
+    # Issue 15 point 2: 100 constant nodes x (0x7fff + 1) frames from a 3,308-byte file.
+    path = tmp_path / "prop.motn"
+    path.write_bytes(hostile.wide_prop_record())
+    assert path.stat().st_size == 3308
+    rc, err = _cli(["dump", str(path), "-o", str(tmp_path / "p.json")], tmp_path, capsys)
+    assert rc == 2 and "MAX_EXPORT_VALUES" in err and "19,660,800" in err
+
+
+def test_sample_and_plot_refuse_what_the_frame_count_claims(tmp_path, capsys):
+    # Issue 15 point 5: 254 tracks x 32,767 frames in 1.7 KB: sample printed 241.6 MB.
+    path = tmp_path / "long.motn"
+    path.write_bytes(hostile.many_long_tracks())
+    rc, err = _cli(["sample", str(path), "LONG", "-o", str(tmp_path / "s.txt")], tmp_path, capsys)
+    assert rc == 2 and "MAX_PRINTED_VALUES" in err and "8,322,818" in err
+    rc, err = _cli(["sample", str(path), "LONG", "--bone", "0", "-o", str(tmp_path / "s.txt")],
+                   tmp_path, capsys)
+    assert rc == 0 and len((tmp_path / "s.txt").read_text().splitlines()) > 32767
+    rc, err = _cli(["plot", str(path), "LONG", "-o", str(tmp_path / "p.png")], tmp_path, capsys)
+    assert rc == 2 and "MAX_PLOT_PANELS" in err and "--bone" in err
+
+
+def test_plot_titles_and_curves_stay_small():
+    # A 1 MiB name made plot take 76.5 s; 32,767 frames are drawn at every n-th frame.
+    from motn_kaitai import limits
+    name = limits.short_name("N" * (1 << 20))
+    assert len(name) == limits.MAX_TITLE_NAME and name.endswith("...")
+    assert limits.short_name("A\x1b[31mB") == "A\\x1b[31mB"
+
+
+def test_non_finite_values_are_json_null_and_one_warning(tmp_path, capsys):
+    # Issue 15 point 10: NaN/inf in a sampled root position made dump print "internal
+    # error"; NaN keys made sample print numpy's warnings.
+    import json
+    path = tmp_path / "nan.motn"
+    path.write_bytes(hostile.non_finite_values())
+    out = tmp_path / "d.json"
+    rc, err = _cli(["dump", str(path), "-o", str(out)], tmp_path, capsys)
+    assert rc == 0, err
+    doc = json.loads(out.read_text())
+    s = next(x for x in doc["sequences"] if x["name"] == "S")
+    assert s["sampled"]["root_position"][0] == [None, None, None]
+    k = next(x for x in doc["sequences"] if x["name"] == "K")
+    assert k["tracks"][0]["keyframes"][1]["value"] is None
+    rc, err = _cli(["sample", str(path), "K", "-o", str(tmp_path / "k.txt")], tmp_path, capsys)
+    assert rc == 0 and err.count("\n") == 1 and "not finite" in err
+    from motn_kaitai.export import finite, to_json
+    assert to_json({"x": [float("nan"), {"y": float("inf")}, 1.5]}) == '{"x":[null,{"y":null},1.5]}\n'
+    assert finite((1.0, float("-inf"))) == [1.0, None]
