@@ -17,7 +17,8 @@ from __future__ import annotations
 import bisect
 import sys
 from dataclasses import dataclass, field
-from typing import Any, Callable
+from collections.abc import Callable
+from typing import Any
 
 from kaitaistruct import KaitaiStruct
 
@@ -257,7 +258,7 @@ def _parse_extra_block(root: Motn, ofs: int, next_block: int) -> tuple[Any, int]
         block._m_ofs_next_block = next_block
         block._read()
         return block, block.ofs_end
-    except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+    except Exception as exc:
         err = wrap_kaitai_error(exc)
         raise MotnError(f"extra block at 0x{ofs:x}: {err}", offset=ofs, field=err.field) from exc
     finally:
@@ -362,7 +363,7 @@ def _data_section(root: Motn, b: _Builder, report: AuditReport, end: int) -> Non
                                     f"file)", offset=pos, field="record")
         try:
             return parse_record(root, pos)
-        except Exception as exc:  # noqa: BLE001 - every parser failure becomes MotnError
+        except Exception as exc:
             err = wrap_kaitai_error(exc, sequence=names.get(pos))
             where = f"record at 0x{pos:x} (data+0x{pos - base:x})"
             raise MotnError(f"{where}: {err}", offset=pos, field=err.field, sequence=err.sequence) from exc
@@ -428,7 +429,7 @@ def _sweep(size: int, b: _Builder, report: AuditReport) -> None:
 
 def _subtract_damage(gaps: list[tuple[int, int, str]], damaged: list[Damage]) -> list[tuple[int, int, str]]:
     """Gaps minus the damaged ranges, which are reported with their own reason."""
-    out = []
+    out: list[tuple[int, int, str]] = []
     for s, e, why in gaps:
         pieces = [(s, e)]
         for d in damaged:
@@ -455,7 +456,8 @@ def audit(data: bytes) -> AuditReport:
             raise MotnError("the sequence or name table overruns the next region",
                             offset=h.ofs_sequence_table, field="file_header")
         for e in entries:
-            if not h.ofs_data <= e.ofs_record < len(data) or not root.ofs_extra_region <= e.ofs_extra < h.ofs_name_table:
+            if not h.ofs_data <= e.ofs_record < len(data) \
+                    or not root.ofs_extra_region <= e.ofs_extra < h.ofs_name_table:
                 raise MotnError(f"entry #{e.index} points outside its regions (record 0x{e.ofs_record:x}, "
                                 f"extra 0x{e.ofs_extra:x})", offset=h.ofs_sequence_table + 8 * e.index,
                                 field="entry")

@@ -78,7 +78,7 @@ def test_generated_parser_layers_only_raise_motn_error(data):
     assert not disagree, properties.explain(m, out, disagree)
     out = harness.exercise(m.data, layer="spec")
     assert out.ok, f"spec: {m.description}: escape {out.signature}: {out.escape!r}"
-    for i, err in out.damaged.items():
+    for err in out.damaged.values():
         assert err.sequence is not None, f"spec: {m.description}: {err}"
 
 
