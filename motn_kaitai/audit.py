@@ -391,8 +391,12 @@ def _data_section(root: Motn, b: _Builder, report: AuditReport, end: int) -> Non
             report.orphan_records.append(pos - base)
 
     _walk(base, end, refs, parse_at, on_record, "record", b)
-    # An entry pointing at or into the trailer: the walk stops at the trailer, but the
-    # loader still reads a record there (damaged), so the audit judges it too.
+    _entries_in_trailer(refs, names, end, b)
+
+
+def _entries_in_trailer(refs: list[int], names: dict, end: int, b: _Builder) -> None:
+    """An entry pointing at or into the trailer: the walk stops at the trailer, but the
+    loader still reads a record there (damaged), so the audit judges it too."""
     for ref in refs:
         if ref >= end:
             b.damaged.append(Damage(ref, min(ref + 4, len(b.data)), "record",

@@ -178,7 +178,7 @@ def _tables_kaitai(root, data: bytes, layout: checks.Layout, entry_errors: dict[
             entry_errors[i] = exc
             names.append(f"#{i}")
             continue
-        except Exception as exc:
+        except Exception as exc:  # noqa: BLE001 - a parser failure damages this entry alone
             entry_errors[i] = spec.wrap_kaitai_error(exc, sequence=i)
             names.append(f"#{i}")
             continue
