@@ -541,17 +541,13 @@ def cmd_plot(args: argparse.Namespace) -> int:
     if target != "-":
         check_writable(target, probe=True)
         not_the_input(target, file)
-    if seq.kind == "keyframed":
-        try:
-            _warn_non_finite(seq, seq.sample(unit=args.unit))
-        except MotnError:
-            pass  # render reports it
     try:
         image = plot.render(seq, fmt, bone=args.bone, dpi=args.dpi, unit=args.unit)
     except (KeyError, ValueError) as exc:
         if isinstance(exc, MotnError):
             raise
         raise CliError(str(exc.args[0])) from None
+    _warn_non_finite(seq, seq.sample(unit=args.unit))  # render's limits held: affordable
     emit(image, target)
     _wrote(target, "")
     return EXIT_OK
