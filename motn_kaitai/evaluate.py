@@ -23,7 +23,7 @@ import numpy as np
 
 from .decode import KeyTable, key_slope_words, key_value_words
 from .errors import MotnError
-from .layout import FIRST_ROTATION_SLOT, FPS, half_to_float, rotation_scale
+from .layout import FIRST_ROTATION_SLOT, FPS, TWO_PI, half_to_float, rotation_scale
 
 __all__ = ["sample_record", "sample_many", "sample_table", "sample_tables", "record_table",
            "CODE0_RULES", "METHODS", "MAX_SAMPLE_VALUES", "FPS"]
@@ -160,6 +160,9 @@ class _Segments:
     @classmethod
     def of(cls, tables: list[KeyTable], frame_counts: list[int]) -> _Segments:
         keys_per_table = np.array([len(t.frames) for t in tables])
+        if len(tables) == 1:  # one table (Sequence.sample): its arrays as they are
+            return cls(tables[0].frames.astype(np.int64, copy=False),
+                       np.diff(tables[0].key_offsets), keys_per_table, np.int64(frame_counts[0]))
         return cls(np.concatenate([t.frames for t in tables]).astype(np.int64),
                    np.concatenate([np.diff(t.key_offsets) for t in tables]), keys_per_table,
                    np.repeat(np.array(frame_counts), keys_per_table))
@@ -176,23 +179,27 @@ class _Segments:
     def cubics(self, tables: list[KeyTable], scale: float, method: str
                ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Per segment the cubic's coefficients (v0, c1, c2, c3) in u = (t - f0) / d."""
-        cat = np.concatenate
+        cat = np.concatenate if len(tables) > 1 else (lambda arrays: arrays[0])
         n = len(self.frames)
-        flags = cat([t.flags for t in tables])
-        words = cat([t.words for t in tables])
-        word_offsets = np.zeros(n + 1, dtype=np.int64)
-        np.cumsum(flags, out=word_offsets[1:])
-        rot_track = cat([t.slot >= FIRST_ROTATION_SLOT for t in tables])
-        key_scale = np.repeat(np.where(rot_track, scale, 1.0), self.n_keys)
-        values = half_to_float(key_value_words(flags, word_offsets, words)) * key_scale
+        if scale == TWO_PI:  # radians: the tables' own values and slopes (the same arithmetic)
+            values = cat([t.values() for t in tables])
+            s_in, s_out = (cat([t.slopes()[side] for t in tables]) for side in (0, 1))
+        else:
+            flags = cat([t.flags for t in tables])
+            words = cat([t.words for t in tables])
+            word_offsets = np.zeros(n + 1, dtype=np.int64)
+            np.cumsum(flags, out=word_offsets[1:])
+            rot_track = cat([t.slot >= FIRST_ROTATION_SLOT for t in tables])
+            key_scale = np.repeat(np.where(rot_track, scale, 1.0), self.n_keys)
+            values = half_to_float(key_value_words(flags, word_offsets, words)) * key_scale
+            s_in_w, s_out_w = key_slope_words(flags, word_offsets, words)
+            s_in = half_to_float(s_in_w) * key_scale
+            s_out = half_to_float(s_out_w) * key_scale
         d, nxt = self.d, self.nxt
         seg = ~self.is_last & (d > 0)
         dv = np.where(seg, values[nxt] - values, 0.0)
         if method == "linear":
             return values, dv, np.zeros(n), np.zeros(n)
-        s_in_w, s_out_w = key_slope_words(flags, word_offsets, words)
-        s_in = half_to_float(s_in_w) * key_scale
-        s_out = half_to_float(s_out_w) * key_scale
         m0 = np.where(seg, s_out * d / FPS, 0.0)
         m1 = np.where(seg, s_in[nxt] * d / FPS, 0.0)
         return values, m0, 3 * dv - 2 * m0 - m1, m0 + m1 - 2 * dv

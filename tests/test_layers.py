@@ -10,11 +10,11 @@ PACKAGE = Path(__file__).resolve().parent.parent / "motn_kaitai"
 #: Bottom to top. Keep in step with docs/ARCHITECTURE.md.
 LAYERS: list[set[str]] = [
     {"errors", "layout", "limits", "output", "progress", "bones", "_generated", "_spec"},
-    {"spec", "checks", "decode", "encode", "validate", "kinds"},
+    {"spec", "checks", "decode", "filekeys", "encode", "validate", "kinds"},
     {"evaluate"},
     {"model"},
     {"loader", "writer", "authoring"},
-    {"export", "audit", "generator", "plot"},
+    {"export", "audit", "generator", "plot", "stats", "realistic", "conformance"},
     {"cli", "__init__", "__main__"},
 ]
 LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
