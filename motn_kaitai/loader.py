@@ -17,24 +17,26 @@ from __future__ import annotations
 import bisect
 import os
 import struct
-from functools import lru_cache
 from pathlib import Path
-from typing import BinaryIO
+from typing import BinaryIO, Literal, get_args
 
 import numpy as np
 
 from . import checks, decode, filekeys, spec
 from .errors import MotnError
 from .layout import (ENTRY_SIZE, FRAME_COUNT_MASK, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
-                     TRAILER_LEN, WIDE_COUNTS_BIT, record_extent, record_extents, record_kind)
+                     TRAILER_LEN, WIDE_COUNTS_BIT, RecordKind, record_extent, record_extents,
+                     record_kind)
 from .model import MotnFile, Record, Sequence, Track, tracks_from_table
 
 __all__ = ["load", "decode_all", "read_source", "tracks_from_table", "tracks_from_kaitai",
-           "FileSpan", "PARSERS", "Source"]
+           "FileSpan", "PARSERS", "Parser", "Source"]
 
 Source = str | os.PathLike | bytes | bytearray | memoryview | BinaryIO
 
-PARSERS = ("numpy", "kaitai")
+#: The two implementations that read keys: vectorized numpy, or the generated parser's objects.
+Parser = Literal["numpy", "kaitai"]
+PARSERS: tuple[Parser, ...] = get_args(Parser)
 
 
 def read_source(src: Source) -> bytes:
@@ -51,7 +53,7 @@ def read_source(src: Source) -> bytes:
     raise TypeError(f"load() takes a path, bytes or a binary file object, not {type(src).__name__}")
 
 
-def load(src: Source, *, parser: str = "numpy") -> MotnFile:
+def load(src: Source, *, parser: Parser = "numpy") -> MotnFile:
     """Load a MOTN file (path, bytes, or binary file object) into a :class:`MotnFile`.
 
     Nothing is decoded beyond the tables: each keyframed record decodes its
@@ -92,7 +94,7 @@ def load(src: Source, *, parser: str = "numpy") -> MotnFile:
     motn = MotnFile(sequences, records, extra_blocks, trailer,
                     attributes_high=header.attributes_high,
                     header_padding=bytes(header.reserved), name_padding=name_padding)
-    motn._set_origin(data)
+    motn.remember_origin(data)
     return motn
 
 
@@ -246,8 +248,8 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         if pos == start and not rig_info & NOT_KEYFRAMED_BIT and e is not None \
                 and e <= (nxt or size):
             # The common case, inline: a keyframed record right where the last one ended.
-            rec = _loaded_keyframed(data, start, e, frame_info, rig_info, ofs_data,
-                                    FileSpan(data, start, e, parser, keys))
+            rec = Record.loaded_keyframed(data, start, e, frame_info, rig_info, start - ofs_data,
+                                          FileSpan(data, start, e, parser, keys))
         else:
             records += _orphans(data, pos, start, ofs_data, parser, keys)
             rec, e = _referenced(data, start, nxt, e, frame_info, rig_info, ofs_data, parser,
@@ -256,27 +258,6 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int],
         by_ofs[start] = rec
         pos = end = e
     return records, by_ofs, data[end:]
-
-
-def _loaded_keyframed(data: bytes, start: int, end: int, frame_info: int, rig_info: int,
-                      ofs_data: int, source: FileSpan) -> Record:
-    """``Record("keyframed", ...)`` for a record found at ``start``, with its origin: the
-    attributes a new Record starts with, copied, then this record's (a third of the
-    time of ``__init__`` and ``_set_origin``, on the path every loaded record takes)."""
-    rec = Record.__new__(Record)
-    attrs = rec.__dict__
-    attrs.update(_new_keyframed_attributes())
-    fc, wide = frame_info & FRAME_COUNT_MASK, bool(frame_info & WIDE_COUNTS_BIT)
-    attrs.update(frame_count=fc, rig_info=rig_info, wide_key_counts=wide,
-                 data_ofs=start - ofs_data, source=source,
-                 _origin=(data, start, end, ("keyframed", fc, rig_info, wide)))
-    return rec
-
-
-@lru_cache(maxsize=1)
-def _new_keyframed_attributes() -> dict:
-    """The attributes of ``Record("keyframed", 0)``, whatever Record's __init__ sets."""
-    return dict(Record("keyframed", 0).__dict__)
 
 
 def _bogus_starts(data: bytes, inside: list[int], ofs_data: int) -> dict[int, Record]:
@@ -356,12 +337,10 @@ def _referenced(data: bytes, start: int, nxt: int | None, e: int | None, frame_i
 def _remember_originals(data: bytes, ofs_data: int, records) -> None:
     """Give each record the span of the file it came from (Record.original), so the
     writer can write an unedited record back byte for byte."""
-    for rec in records:
-        if rec._origin is None:
-            start = ofs_data + rec.data_ofs
-            span = rec.span
-            end = span[1] if span is not None else start + len(rec.raw or b"")
-            rec._set_origin(data, start, end)
+    for rec in records:  # a record already remembered keeps its origin
+        start = ofs_data + rec.data_ofs
+        span = rec.span
+        rec.remember_origin(data, start, span[1] if span is not None else start + len(rec.raw or b""))
 
 
 def _header_error(data: bytes, ofs: int) -> MotnError:
@@ -379,7 +358,7 @@ def _damaged(data: bytes, start: int, end: int, ofs_data: int, error: MotnError)
                   raw=data[start:end], data_ofs=start - ofs_data, error=error)
 
 
-def _make_record(data: bytes, start: int, end: int, kind: str, ofs_data: int, parser: str,
+def _make_record(data: bytes, start: int, end: int, kind: RecordKind, ofs_data: int, parser: str,
                  frame_info: int | None = None, rig_info: int | None = None, *,
                  keys: FileKeySet | None = None) -> Record:
     if frame_info is None or rig_info is None:
