@@ -131,3 +131,16 @@ def differential(label: str, m: mutators.Mutation, **exercise_args) -> tuple[har
     a = harness.exercise(m.data, wanted, **exercise_args)
     b = harness.exercise(m.data, wanted, parser="kaitai", **exercise_args)
     return a, disagreement(a, b)
+
+
+def explain(m: mutators.Mutation, out: harness.Outcome, broken: list[str]) -> str:
+    """A readable account of a failing case."""
+    lines = [m.description] + broken
+    if out.escape is not None:
+        lines.append(repr(out.escape))
+    if out.load_error is not None:
+        lines.append(f"load error: {out.load_error}")
+    if out.rebuild_difference is not None:
+        lines.append(f"rebuild: {out.rebuild_difference}")
+    lines += [f"entry {i}: {e}" for i, e in sorted(out.damaged.items())]
+    return "\n".join(lines)

@@ -273,3 +273,17 @@ def test_audit_judges_an_entry_pointing_into_the_trailer(back):
     report = audit(data)
     assert not report.ok
     assert any(d.start == len(data) - back and "trailer" in d.reason for d in report.damaged)
+
+
+def test_a_failing_case_can_be_explained():
+    # A campaign found a failing case and then crashed saving it: properties.explain was
+    # lost. Every property's failure text must be printable.
+    import harness
+    import mutators
+    import properties
+    m = mutators.Mutation(_three(), "intact", set(), set(), False)
+    out = harness.exercise(m.data)
+    out.rebuild_difference = "1 of the first 3 bytes differ"
+    text = properties.explain(m, out, ["rebuild not byte-identical"])
+    assert text.splitlines()[:2] == ["intact", "rebuild not byte-identical"]
+    assert "rebuild: 1 of the first 3 bytes differ" in text
