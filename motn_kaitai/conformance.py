@@ -22,9 +22,9 @@ from typing import Any
 
 import numpy as np
 
-from .errors import MotnError
 from .layout import MAX_U1_FRAME_COUNT, MAX_U1_INNER_KEYS, Axis, Channel
 from .model import MotnFile
+from .output import OutputError
 
 __all__ = ["write_suite", "suite_files", "exercises", "SUITE_VERSION", "SuiteFile"]
 
@@ -245,15 +245,21 @@ def _sha256(data: bytes) -> str:
 def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[str, Any]:
     """Write the conformance suite into ``directory`` (created if missing) and return its
     manifest. A directory that is not empty is refused unless ``force``; every file is
-    written atomically, so an interrupted run leaves no half-written file."""
+    written atomically, so an interrupted run leaves no half-written file. A directory
+    that cannot be written raises :class:`motn_kaitai.output.OutputError` (an OSError)."""
     from .export import DUMP_FORMAT_VERSION, dump_dict, to_json
     from .output import write_atomic
     root = Path(directory)
     if root.exists() and not root.is_dir():
-        raise MotnError(f"{root} exists and is not a directory")
+        raise OutputError(f"cannot write the suite into {root}: it exists and is not a directory")
     if root.is_dir() and any(root.iterdir()) and not force:
-        raise MotnError(f"{root} is not empty; give --force to write the suite into it")
-    root.mkdir(parents=True, exist_ok=True)
+        raise OutputError(f"{root} is not empty; give --force to write the suite into it")
+    if not root.parent.is_dir():  # as for -o files: a typo in a path makes no directories
+        raise OutputError(f"cannot write {root}: directory {root.parent} does not exist")
+    try:
+        root.mkdir(exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"cannot write {root}: {exc.strerror or exc}") from None
     entries = []
     from .loader import load
     for f in suite_files():
@@ -297,12 +303,14 @@ format (`motion.bin`), in any language, against the reference reader.
   position, orphans, sampled and prop records, extra-data blocks); `realistic-*` look like
   the game's data (rigs, bone sets, smooth curves, loops, mirrored and aliased entries);
   `damaged-*` each break one rule of the spec in one record named `DAMAGED`.
-- `*.dump.json`: for each file, what `motn dump FILE` prints: per sequence its index, name,
-  kind, rig, frame count and record offset, then per track the bone id, channel, axis and
-  keyframes (`frame`, `flags` = the 2-bit code, `words` = the raw block-5 words, and the
-  decoded `value`, `slope_in`, `slope_out` in metres, radians and per second). A damaged
-  sequence has `"error"` instead of `"tracks"`. The layout is described in the project's
-  docs/DUMP-JSON.md.
+- `*.dump.json`: for each file, what `motn dump FILE` prints (dump format version 2): the
+  entries (index, name, and the ids of their record and extra block), then each record once
+  (kind, frame count, rig word, data offset) with, for keyframed records, per track the bone
+  id, channel, axis and keyframes (`frame`, `flags` = the 2-bit code, `words` = the raw
+  block-5 words, and the decoded `value`, `slope_in`, `slope_out` in metres, radians and per
+  second). A damaged record has `"error"` (and its `"raw"` bytes) instead of `"tracks"`.
+  The layout is described in the project's docs/DUMP-JSON.md; `motn schema` prints its
+  JSON Schema.
 - `*.samples.json` (some files): every track of a few sequences evaluated at every frame
   (cubic Hermite with the stored slopes, code-0 keys read as 0, radians).
 - `manifest.json`: per file its size, sha256, profile, seed and generator arguments, what it
@@ -314,7 +322,7 @@ format (`motion.bin`), in any language, against the reference reader.
 1. Check each file's sha256 against the manifest (the suite is reproducible: the same
    motn-kaitai version writes the same bytes).
 2. Parse each file with your reader. For every sequence of the dump, compare the table
-   entry (index, name, kind, frame count) and for keyframed records every track's bone id,
+   entry (index, name) and its record (kind, frame count), and for keyframed records every track's bone id,
    channel, axis and keyframes field by field. `frame`, `flags` and `words` must be equal;
    `value` and the slopes are binary16 decoded exactly, so they must be equal too (rotations:
    revolutions times 2 pi).

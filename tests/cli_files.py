@@ -50,10 +50,25 @@ def motn(*args: str, env: dict | None = None, stdin: str | None = None,
     """Run the command line from this checkout, stdout and stderr piped."""
     full_env = {**os.environ, "PYTHONPATH": str(ROOT), **(env or {})}
     full_env.pop("MOTN_PROGRESS", None)
-    return subprocess.run([sys.executable, "-m", "motn_kaitai", *map(str, args)], cwd=ROOT,
-                          env=full_env, input=stdin, stdout=subprocess.PIPE, stderr=stderr,
-                          stdin=subprocess.DEVNULL if stdin is None else None,
-                          text=True, timeout=120)
+    r = subprocess.run([sys.executable, "-m", "motn_kaitai", *map(str, args)], cwd=ROOT,
+                       env=full_env, input=stdin, stdout=subprocess.PIPE, stderr=stderr,
+                       stdin=subprocess.DEVNULL if stdin is None else None,
+                       text=True, timeout=120)
+    _validate_dump_output(list(map(str, args)), r)
+    return r
+
+
+def _validate_dump_output(args: list[str], r: subprocess.CompletedProcess) -> None:
+    """Every JSON dump `motn dump` makes in these tests fits `motn schema` (tests/dump_check.py)."""
+    from dump_check import validate_text
+    if not args or args[0] != "dump" or r.returncode not in (0, 1) or "--dashgl" in args \
+            or "csv" in args or "-h" in args or "--help" in args:
+        return
+    out = next((args[i + 1] for i, a in enumerate(args[:-1]) if a in ("-o", "--output")), "-")
+    if out == "-":
+        validate_text(r.stdout)
+    elif Path(out).is_file():
+        validate_text(Path(out).read_text())
 
 
 def assert_one_line_error(r: subprocess.CompletedProcess, *needles: str) -> None:

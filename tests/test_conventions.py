@@ -161,6 +161,13 @@ def test_rebuild_of_a_damaged_table_keeps_it_or_says_what_was_lost(tmp_path, mon
 
 # ----------------------------------------------------------------- 5. output checked before work
 
+def test_corpus_into_an_unwritable_place_is_one_line(tmp_path):
+    for target in (tmp_path / "missing" / "suite", Path("/proc/motn-suite")):
+        r = cli("corpus", target)
+        assert_one_line_error(r, f"cannot write {target}")
+    assert not (tmp_path / "missing").exists()
+
+
 def test_unwritable_output_fails_before_reading_the_input(tmp_path):
     garbage = tmp_path / "garbage.bin"
     garbage.write_bytes(b"not a motn file at all" * 10)
@@ -270,6 +277,8 @@ def test_names_get_case_insensitive_hints_and_negative_indexes():
     (("dump", "--indent", "-3"), "--indent"), (("sample", "0", "--width", "3"), "--width"),
     (("sample", "0", "--bone", "500"), "--bone"), (("plot", "0", "--bone", "Tail"), "--bone"),
     (("generate", "--seed", "-1", "-o", "x.motn"), "--seed"),
+    (("generate", "--seed", "1", "--sequences", "4095", "-o", "x.motn"), "--sequences"),
+    (("generate", "--seed", "1", "--target-size", "5M", "-o", "x.motn"), "--target-size"),
     (("info", "0", "--unit", "grad"), "--unit"), (("sample", "0", "--axis", "w"), "--axis")])
 def test_bad_option_values_are_usage_errors(args, needle, tmp_path):
     r = cli(*args, cwd=tmp_path)
@@ -340,8 +349,10 @@ def test_one_unit_option_on_info_sample_dump_and_plot(small, tmp_path):
     for command in ("info", "sample", "dump", "plot"):
         help_text = cli(command, "--help").stdout
         assert "--unit {rad,deg,rev}" in help_text and "default: rad" in help_text
-    rad = json.loads(cli("dump", small, "WALK").stdout)["sequences"][0]["tracks"][1]
-    deg = json.loads(cli("dump", small, "WALK", "--unit", "deg").stdout)["sequences"][0]["tracks"][1]
+    def walk_track(*extra):
+        doc = json.loads(cli("dump", small, "WALK", *extra).stdout)
+        return doc["records"][doc["sequences"][0]["record"]]["tracks"][1]
+    rad, deg = walk_track(), walk_track("--unit", "deg")
     assert rad["channel"] == "rot"
     assert [k["value"] for k in deg["keyframes"]] == pytest.approx(
         [math.degrees(k["value"]) for k in rad["keyframes"]])
