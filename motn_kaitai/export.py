@@ -228,19 +228,37 @@ def _pretty(obj: Any, indent: int, level: int, out: list[str]) -> None:
     out.append("\n" + pad + ("}" if isinstance(obj, dict) else "]"))
 
 
+def finite(obj: Any) -> Any:
+    """``obj`` with every non-finite float (NaN, infinity: only damaged binary16 words
+    give them) replaced by None, so JSON gets ``null`` wherever a layout puts one."""
+    if isinstance(obj, float):
+        return obj if math.isfinite(obj) else None
+    if isinstance(obj, dict):
+        return {k: finite(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [finite(v) for v in obj]
+    return obj
+
+
 def encode_json(doc: dict[str, Any], indent: int | None = None) -> bytes:
     """:func:`to_json` as UTF-8 bytes: compact output is encoded by orjson (ten times
-    faster than the standard library on a whole-file dump; the same document)."""
+    faster than the standard library on a whole-file dump; the same document).
+    Non-finite numbers anywhere are written as ``null`` (orjson does so itself)."""
     if indent is None:
         return orjson.dumps(doc, option=orjson.OPT_APPEND_NEWLINE)
     out: list[str] = []
-    _pretty(doc, indent, 0, out)
+    try:
+        _pretty(doc, indent, 0, out)
+    except ValueError:  # a NaN or infinity that no layout function turned into None
+        out = []
+        _pretty(finite(doc), indent, 0, out)
     return ("".join(out) + "\n").encode("utf-8")
 
 
 def to_json(doc: dict[str, Any], indent: int | None = None) -> str:
     """Serialise a ``dump_dict`` result: compact, or with ``indent`` spaces per
-    level and each keyframe (any object of plain values) kept on one line."""
+    level and each keyframe (any object of plain values) kept on one line.
+    Non-finite numbers anywhere in it are written as ``null``."""
     return encode_json(doc, indent).decode("utf-8")
 
 
