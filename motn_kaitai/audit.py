@@ -22,6 +22,7 @@ from typing import Any
 
 from kaitaistruct import KaitaiStruct
 
+from . import checks
 from .errors import MotnError
 from .layout import ENTRY_SIZE, HEADER_SIZE, TRAILER_LEN
 from .spec import Motn, parse, parse_record, wrap_kaitai_error
@@ -36,6 +37,8 @@ STRUCTURES = (
     "keyframed records", "sampled records", "prop records", "alignment bytes",
     "trailer",
 )
+#: Bytes of overlapping records the audit parses, as a multiple of the file's size.
+OVERLAP_BUDGET_FACTOR = 4
 _KIND_STRUCTURE = {"keyframed": "keyframed records", "sampled": "sampled records",
                    "prop": "prop records"}
 
@@ -338,7 +341,26 @@ def _data_section(root: Motn, b: _Builder, report: AuditReport, end: int) -> Non
     for e in root.entries:
         names.setdefault(e.ofs_record, _entry_name(e))
 
+    # Records that overlap the next referenced one are parsed (and reported as conflicts)
+    # until they have cost this many bytes of reading; after that, as in a hostile file
+    # of thousands of entries inside one run of overlapping records, they are reported
+    # damaged without parsing, so the audit's work stays linear in the file's size.
+    budget = [OVERLAP_BUDGET_FACTOR * len(b.data)]
+
     def parse_at(pos: int) -> tuple[Any, int]:
+        i = bisect.bisect_right(refs, pos)
+        if i < len(refs):
+            try:
+                shape_end = checks.check_record(b.data, pos).end
+            except MotnError:
+                shape_end = pos
+            if shape_end > refs[i]:
+                budget[0] -= shape_end - pos
+                if budget[0] < 0:
+                    raise MotnError(f"record at 0x{pos:x} runs to 0x{shape_end:x}, over the record "
+                                    f"at 0x{refs[i]:x} (not parsed: overlapping records used up "
+                                    f"the audit's reading budget of {OVERLAP_BUDGET_FACTOR} x the "
+                                    f"file)", offset=pos, field="record")
         try:
             return parse_record(root, pos)
         except Exception as exc:
@@ -369,6 +391,17 @@ def _data_section(root: Motn, b: _Builder, report: AuditReport, end: int) -> Non
             report.orphan_records.append(pos - base)
 
     _walk(base, end, refs, parse_at, on_record, "record", b)
+    _entries_in_trailer(refs, names, end, b)
+
+
+def _entries_in_trailer(refs: list[int], names: dict, end: int, b: _Builder) -> None:
+    """An entry pointing at or into the trailer: the walk stops at the trailer, but the
+    loader still reads a record there (damaged), so the audit judges it too."""
+    for ref in refs:
+        if ref >= end:
+            b.damaged.append(Damage(ref, min(ref + 4, len(b.data)), "record",
+                                    f"entry {names.get(ref)!r} points at 0x{ref:x}, inside the "
+                                    f"{len(b.data) - end}-byte trailer at 0x{end:x}"))
 
 
 def _sweep(size: int, b: _Builder, report: AuditReport) -> None:
