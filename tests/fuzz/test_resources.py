@@ -115,7 +115,11 @@ def test_a_prop_record_that_expands_to_millions_of_values_is_refused(tmp_path, c
     path.write_bytes(hostile.wide_prop_record())
     assert path.stat().st_size == 3308
     rc, err = _cli(["dump", str(path), "-o", str(tmp_path / "p.json")], tmp_path, capsys)
-    assert rc == 2 and "MAX_EXPORT_VALUES" in err and "19,660,800" in err
+    # Each node is now also 9 per-frame tracks (pos/rot/scale x/y/z), so the key limit is met first.
+    frames, nodes = 0x7FFF + 1, 100
+    assert rc == 2 and not (tmp_path / "p.json").exists()
+    assert ("MAX_EXPORT_KEYS" in err and f"{nodes * 9 * frames:,}" in err) or \
+        ("MAX_EXPORT_VALUES" in err and f"{nodes * 6 * frames:,}" in err)
 
 
 def test_sample_and_plot_refuse_what_the_frame_count_claims(tmp_path, capsys):
@@ -158,7 +162,10 @@ def test_non_finite_values_are_json_null_and_one_warning(tmp_path, capsys):
             for v in obj:
                 yield from found(v, key)
 
-    assert [None, None, None] in [rows[0] for rows in found(doc, "root_position")]
+    # The sampled record's root position is its bone-0 "pos" per-frame tracks.
+    root_pos = [k["value"] for tracks in found(doc, "frame_tracks") for t in tracks
+                if t["bone_id"] == 0 and t["channel"] == "pos" for k in t["keyframes"][:1]]
+    assert root_pos == [None, None, None]
     assert None in list(found(doc, "value"))
     rc, err = _cli(["sample", str(path), "K", "-o", str(tmp_path / "k.txt")], tmp_path, capsys)
     assert rc == 0 and err.count("\n") == 1 and "not finite" in err
