@@ -181,7 +181,8 @@ def per_entry(doc: dict[str, Any]) -> dict[str, Any]:
         if error is not None:
             item["error"] = error
         else:
-            item["tracks"] = rec.get("tracks", [])
+            # sampled and prop records hold their per-frame tracks under frame_tracks
+            item["tracks"] = rec.get("tracks", rec.get("frame_tracks", []))
         sequences.append(item)
     return {"sequences": sequences}
 
