@@ -40,7 +40,18 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import MotnError
-from .layout import half_to_float, record_kind, rotation_scale
+from .layout import (
+    FRAME_COUNT_MASK,
+    NOT_KEYFRAMED_BIT,
+    PROP_RIG_WORD,
+    RIG_ID_MASK,
+    U2_MAX,
+    U4_MAX,
+    WIDE_COUNTS_BIT,
+    half_to_float,
+    record_kind,
+    rotation_scale,
+)
 
 __all__ = ["SampledRecord", "PropNode", "PropRecord", "Channel", "Column", "decode_sampled",
            "decode_prop", "decode_kind", "encode_sampled", "encode_prop", "encode_kind",
@@ -240,6 +251,19 @@ class SampledRecord:
                 f"bones={self.bone_ids}, len_frame={self.len_frame})")
 
 
+def _checked_frame_count(frame_word: int, rig_word: int, kind: str, frame_count: int | None,
+                         base: int) -> int:
+    """The record's frame count, after checking its kind and the expected count."""
+    if record_kind(rig_word) != kind:
+        raise MotnError(f"record is {record_kind(rig_word)}, not {kind} (rig word 0x{rig_word:04x})",
+                        offset=base + 2, field="record.rig_info")
+    fc = frame_word & FRAME_COUNT_MASK
+    if frame_count is not None and frame_count != fc:
+        raise MotnError(f"record has {fc} frames, expected {frame_count}", offset=base,
+                        field="record.frame_info")
+    return fc
+
+
 def decode_sampled(raw: bytes, frame_count: int | None = None, *, base: int = 0) -> SampledRecord:
     """Decode a sampled record from its bytes.
 
@@ -251,13 +275,7 @@ def decode_sampled(raw: bytes, frame_count: int | None = None, *, base: int = 0)
         raise MotnError(f"a sampled record needs a 14-byte header, got {len(raw)} bytes",
                         offset=base, field="sampled_body.unknown_0c")
     fi, ri, stride, m_lo, m_hi, w0c = struct.unpack_from("<3HI2H", raw)
-    if record_kind(ri) != "sampled":
-        raise MotnError(f"record is {record_kind(ri)}, not sampled (rig word 0x{ri:04x})",
-                        offset=base + 2, field="record.rig_info")
-    fc = fi & 0x7FFF
-    if frame_count is not None and frame_count != fc:
-        raise MotnError(f"record has {fc} frames, expected {frame_count}", offset=base,
-                        field="record.frame_info")
+    fc = _checked_frame_count(fi, ri, "sampled", frame_count, base)
     mask = m_lo | m_hi << 32
     n_cols = len(sampled_columns(mask))
     if stride != 2 * n_cols:
@@ -270,8 +288,8 @@ def decode_sampled(raw: bytes, frame_count: int | None = None, *, base: int = 0)
                         f"{len(raw)}", offset=base + len(raw), field="sampled_body.frames")
     words = np.frombuffer(raw, dtype="<u2", count=fc * n_cols, offset=0x0E) \
         .astype(np.uint16).reshape(fc, n_cols)
-    return SampledRecord(frame_count=fc, rig=ri & 0x7FFF, mask=mask, unknown_0c=w0c,
-                         words=words, trailing=raw[end:], frame_info_high=fi & 0x8000)
+    return SampledRecord(frame_count=fc, rig=ri & RIG_ID_MASK, mask=mask, unknown_0c=w0c,
+                         words=words, trailing=raw[end:], frame_info_high=fi & WIDE_COUNTS_BIT)
 
 
 def encode_sampled(view: SampledRecord) -> bytes:
@@ -281,12 +299,13 @@ def encode_sampled(view: SampledRecord) -> bytes:
     if words.ndim != 2 or words.shape != (view.frame_count, n_cols):
         raise MotnError(f"words must be ({view.frame_count}, {n_cols}) for mask "
                         f"0x{view.mask:012x}, got {words.shape}", field="sampled_body.frames")
-    if not 0 <= view.mask < 1 << MASK_BONES or not 0 <= view.frame_count <= 0x7FFF:
+    if not 0 <= view.mask < 1 << MASK_BONES or not 0 <= view.frame_count <= FRAME_COUNT_MASK:
         raise MotnError("mask or frame count out of range", field="sampled_body.mask_bones_0_31")
-    if 2 * n_cols > 0xFFFF:
+    if 2 * n_cols > U2_MAX:
         raise MotnError("frame too long", field="sampled_body.len_frame")
-    head = struct.pack("<3HI2H", view.frame_count | view.frame_info_high, 0x8000 | view.rig, 2 * n_cols,
-                       view.mask & 0xFFFFFFFF, view.mask >> 32, view.unknown_0c)
+    head = struct.pack("<3HI2H", view.frame_count | view.frame_info_high,
+                       NOT_KEYFRAMED_BIT | view.rig, 2 * n_cols,
+                       view.mask & U4_MAX, view.mask >> 32, view.unknown_0c)
     return head + words.astype("<u2").tobytes() + bytes(view.trailing)
 
 
@@ -474,13 +493,7 @@ def decode_prop(raw: bytes, frame_count: int | None = None, *, base: int = 0) ->
         raise MotnError(f"a prop record needs a 12-byte header, got {len(raw)} bytes",
                         offset=base, field="prop_body.num_nodes")
     fi, ri, u04, u06, n_nodes, u0a = struct.unpack_from("<6H", raw)
-    if record_kind(ri) != "prop":
-        raise MotnError(f"record is {record_kind(ri)}, not prop (rig word 0x{ri:04x})",
-                        offset=base + 2, field="record.rig_info")
-    fc = fi & 0x7FFF
-    if frame_count is not None and frame_count != fc:
-        raise MotnError(f"record has {fc} frames, expected {frame_count}", offset=base,
-                        field="record.frame_info")
+    fc = _checked_frame_count(fi, ri, "prop", frame_count, base)
     ns = fc + 1
     if len(raw) < 12 + 32 * n_nodes:
         raise MotnError(f"{n_nodes} node records need {12 + 32 * n_nodes} bytes, the record has "
@@ -523,14 +536,14 @@ def decode_prop(raw: bytes, frame_count: int | None = None, *, base: int = 0) ->
             angle_array_words=arrays,
             position_words=np.array(w[11:16:2], dtype=np.uint16), num_samples=ns))
     return PropRecord(frame_count=fc, unknown_04=u04, nodes=nodes, unknown_06=u06, unknown_0a=u0a,
-                      trailing=raw[pos:], frame_info_high=fi & 0x8000)
+                      trailing=raw[pos:], frame_info_high=fi & WIDE_COUNTS_BIT)
 
 
 def encode_prop(view: PropRecord) -> bytes:
     """The bytes of a prop record (the inverse of :func:`decode_prop`): node records,
     then each node's arrays in node order (scales, then x, y, z angles)."""
     ns = view.num_samples
-    if not 0 <= view.frame_count <= 0x7FFF:
+    if not 0 <= view.frame_count <= FRAME_COUNT_MASK:
         raise MotnError(f"frame count {view.frame_count} is outside 0..32767", field="record.frame_info")
     pos = 12 + 32 * len(view.nodes)
     heads, arrays = [], []
@@ -557,11 +570,11 @@ def encode_prop(view: PropRecord) -> bytes:
                 arrays.append(a.astype("<i2").tobytes())
                 pos += 2 * ns
         fields[11:16:2] = [int(x) for x in node.position_words]
-        if pos > 0xFFFF and k < len(view.nodes) - 1:
+        if pos > U2_MAX and k < len(view.nodes) - 1:
             raise MotnError("prop arrays past offset 0xffff cannot be addressed",
                             field="prop_node.ofs_scales")
         heads.append(struct.pack("<16H", *fields))
-    head = struct.pack("<6H", view.frame_count | view.frame_info_high, 0xFFFF, view.unknown_04,
+    head = struct.pack("<6H", view.frame_count | view.frame_info_high, PROP_RIG_WORD, view.unknown_04,
                        view.unknown_06,
                        len(view.nodes), view.unknown_0a)
     return head + b"".join(heads) + b"".join(arrays) + bytes(view.trailing)
