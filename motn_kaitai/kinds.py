@@ -363,15 +363,17 @@ class PropNode:
     def channel_words(self, channel: str, axis: int) -> tuple[np.ndarray, bool]:
         """The per-sample uint16 words of one channel and whether it is a constant."""
         n = self.num_samples
+        # A constant is one word seen n times (a read-only broadcast: no memory per sample).
         if channel == "pos":
-            return np.full(n, self.position_words[axis], dtype=np.uint16), True
+            return np.broadcast_to(np.uint16(self.position_words[axis]), (n,)), True
         if channel == "rot":
             a = self.angle_array_words[axis]
             if a is None:
-                return np.full(n, np.uint16(np.int16(self.angle_words[axis]).view(np.uint16))), True
+                word = np.int16(self.angle_words[axis]).view(np.uint16)
+                return np.broadcast_to(word, (n,)), True
             return np.asarray(a, dtype=np.int16).view(np.uint16), False
         if self.scale_array_words is None:
-            return np.full(n, self.scale_words[axis], dtype=np.uint16), True
+            return np.broadcast_to(np.uint16(self.scale_words[axis]), (n,)), True
         return np.asarray(self.scale_array_words[:, axis], dtype=np.uint16), False
 
     def to_dict(self) -> dict:

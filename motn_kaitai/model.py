@@ -454,12 +454,21 @@ class FrameTrack(Track):
 def frame_tracks(view: kinds.SampledRecord | kinds.PropRecord, rig: int = 0) -> list[FrameTrack]:
     """The :class:`FrameTrack` objects of a sampled or prop view, one per channel."""
     out = []
+    shared: dict[int, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
     for c in view.channels():
         n = len(c.words)
+        if n not in shared:
+            # One read-only set of frames/flags/offsets for every track of the view: a hostile
+            # frame count times hundreds of channels must not cost memory per track.
+            arrays = (np.arange(n, dtype=np.int64), np.ones(n, dtype=np.uint8),
+                      np.arange(n + 1, dtype=np.int64))
+            for a in arrays:
+                a.flags.writeable = False
+            shared[n] = arrays
+        frames, flags, offsets = shared[n]
         # "scale" (prop nodes) is outside keyframed Track's channel set: FrameTrack allows it.
         out.append(FrameTrack(c.bone_id, cast(Channel, c.channel), cast(Axis, c.axis),
-                              np.arange(n, dtype=np.int64),
-                              np.ones(n, dtype=np.uint8), c.words, np.arange(n + 1, dtype=np.int64),
+                              frames, flags, c.words, offsets,
                               rig, encoding=c.encoding, hinge=c.hinge, node_index=c.node_index,
                               constant=c.constant))
     return out

@@ -172,3 +172,20 @@ def test_non_finite_values_are_json_null_and_one_warning(tmp_path, capsys):
     from motn_kaitai.export import finite, to_json
     assert to_json({"x": [float("nan"), {"y": float("inf")}, 1.5]}) == '{"x":[null,{"y":null},1.5]}\n'
     assert finite((1.0, float("-inf"))) == [1.0, None]
+
+
+def test_prop_tracks_of_a_hostile_frame_count_cost_no_memory_per_frame():
+    # 900 per-frame tracks x 32,768 samples from 3,308 bytes: constants are broadcasts and
+    # the tracks share their frame arrays (535 MiB before), so making them is cheap.
+    import tracemalloc
+    seq = motn_kaitai.load(hostile.wide_prop_record()).sequences[0]
+    tracemalloc.start()
+    try:
+        tracks = seq.tracks
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert len(tracks) == 900 and len(tracks[0].frames) == 0x7FFF + 1
+    assert peak < 16 * 2**20, f"{peak / 2**20:.1f} MiB"
+    assert all(t.constant for t in tracks)
+    assert not tracks[0].words.flags.writeable and not tracks[0].frames.flags.writeable
