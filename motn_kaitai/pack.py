@@ -53,7 +53,7 @@ class DumpError(MotnError):
 
 
 @contextlib.contextmanager
-def _no_gc() -> Iterator[None]:
+def no_gc() -> Iterator[None]:
     """A dump is millions of small acyclic dicts and lists: the cyclic collector would
     only rescan them over and over (it doubles the time of parsing the real file's dump)."""
     was = gc.isenabled()
@@ -70,7 +70,7 @@ def parse_json(text: str | bytes) -> Any:
     library on a whole-file dump); malformed JSON, NaN and Infinity included, raises
     DumpError naming the line and column."""
     try:
-        with _no_gc():
+        with no_gc():
             return orjson.loads(text)
     except orjson.JSONDecodeError as exc:
         data = text.encode("utf-8", "replace") if isinstance(text, str) else bytes(text)
@@ -554,7 +554,7 @@ def _writer_error(exc: MotnError, model: MotnFile, paths: dict[int, str]) -> Dum
 def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
     """The MOTN bytes a dump document describes (see :func:`model_from_dump`)."""
     from .writer import to_bytes
-    with _no_gc():
+    with no_gc():
         model, paths, conventions = _build(doc, strict)
     model, paths = _keeping_raw(model, paths)
     try:
@@ -601,4 +601,8 @@ def _tracks_of(raw: bytes, rig: int, tracks: list[Track]) -> bool:
 
 def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:
     """The MOTN bytes of a dump given as JSON text."""
-    return pack_dict(parse_json(text), strict=strict)
+    with no_gc():  # one pause: each re-enabling between steps cost a full collection
+        doc = parse_json(text)
+        data = pack_dict(doc, strict=strict)
+        del doc  # freed by reference counting before the collector is back
+    return data
