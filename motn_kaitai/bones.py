@@ -9,6 +9,12 @@ but 35 is the id with position channels in the records of the human rig
 named ``LeftHandIKTarget`` and 33 is left unnamed. ``tools/evidence`` prints
 the record counts behind this (docs/SEMANTICS.md quotes them).
 
+The hinge bones 7/14/28/34, which only sampled records carry (one angle each), are
+named from the file: 7/14 sit between upper leg and foot and bend one way only
+(-68..-20 and -65..-17 degrees), 28/34 between arm and hand-IK target and bend the
+other way (+32..+102, +23..+132): knees and elbows (docs/SEMANTICS.md, "Bone names").
+Ids 4, 10, 11 and 17 stay unnamed: see docs/SEMANTICS.md for why.
+
 Ids are per rig: the rig ids 0-0xD use this id set, other rigs (cat, dog, ...)
 use different ids that no public source names, so :func:`bone_name` returns
 None for them, as for any id not in the list.
@@ -20,9 +26,11 @@ HUMAN_BONES: dict[int, str] = {
     0: "Root",
     1: "Hip",
     5: "RightUpperLeg",
+    7: "RightKnee",
     8: "RightFootIKTarget",
     9: "RightFoot",
     12: "LeftUpperLeg",
+    14: "LeftKnee",
     15: "LeftFootIKTarget",
     16: "LeftFoot",
     18: "Torso",
@@ -31,10 +39,12 @@ HUMAN_BONES: dict[int, str] = {
     23: "HeadLookAtTarget",
     25: "RightShoulder",
     26: "RightArm",
+    28: "RightElbow",
     29: "RightHandIKTarget",
     30: "RightHand",
     31: "LeftShoulder",
     32: "LeftArm",
+    34: "LeftElbow",
     35: "LeftHandIKTarget",
     36: "LeftHand",
 }

@@ -396,3 +396,16 @@ def test_decode_many_bounds_its_batch_on_overlapping_records(monkeypatch):
     assert len(many) == 200 and all(isinstance(t, decode.KeyTable) for t in many)
     assert all(np.array_equal(t.words, many[0].words) for t in many)
     assert len(calls) > 2 and max(calls) < 200 and sum(calls) == 200  # smaller batches
+
+
+def test_hinge_bones_bend_one_way(real):
+    # The names of 7/14/28/34 rest on this: knees bend one way, elbows the other
+    # (docs/SEMANTICS.md, "Bone names").
+    seen: dict[str, list[float]] = {}
+    for s in real.sequences:
+        if s.kind == "sampled" and s.record.error is None:
+            for t in s.tracks:
+                if t.hinge:
+                    seen.setdefault(t.bone_name, []).extend(t.values_in("deg").tolist())
+    assert set(seen) == {"RightKnee", "LeftKnee", "RightElbow", "LeftElbow"}
+    assert max(seen["RightKnee"] + seen["LeftKnee"]) < 0 < min(seen["RightElbow"] + seen["LeftElbow"])
