@@ -714,7 +714,7 @@ MAX_DUMP = 2 << 30
 
 
 def cmd_pack(args: argparse.Namespace) -> int:
-    from .pack import DumpError, no_gc, pack_dict, parse_json
+    from .pack import DumpError, pack_text_with_source
     out = _out_arg(args)
     if args.input == "-":
         label, text = "stdin", sys.stdin.buffer.read(MAX_DUMP + 1)
@@ -730,18 +730,13 @@ def cmd_pack(args: argparse.Namespace) -> int:
     if len(text) > MAX_DUMP:
         raise CliError(f"{label}: more than {MAX_DUMP >> 30} GiB; not a motn dump")
     try:
-        with no_gc():  # one pause for parse and pack (see pack.no_gc)
-            doc = parse_json(text)
-            data = pack_dict(doc, strict=args.strict)
-            source = doc.get("source") if isinstance(doc, dict) else None
-            complete = isinstance(doc, dict) and doc.get("complete")
-            del doc
+        data, source = pack_text_with_source(text, strict=args.strict)
     except DumpError as exc:
         raise CliError(f"{label}: {exc}") from None
     emit(data, out)
     if out not in (None, "-"):
         how = ""
-        if isinstance(source, dict) and complete and "sha256" in source:
+        if source is not None and "sha256" in source:
             same = hashlib.sha256(data).hexdigest() == source["sha256"]
             how = (", identical to " if same else ", edited from ") + f"the dumped {source.get('file')}"
         print(f"wrote {out} ({len(data):,} bytes{how})", file=sys.stderr)

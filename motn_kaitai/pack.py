@@ -601,8 +601,15 @@ def _tracks_of(raw: bytes, rig: int, tracks: list[Track]) -> bool:
 
 def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:
     """The MOTN bytes of a dump given as JSON text."""
+    return pack_text_with_source(text, strict=strict)[0]
+
+
+def pack_text_with_source(text: str | bytes, *, strict: bool = False) -> tuple[bytes, dict | None]:
+    """The MOTN bytes of a dump given as JSON text, and the dump's ``source`` header
+    (file, size, sha256) when the dump is of a whole file, else None."""
     with no_gc():  # one pause: each re-enabling between steps cost a full collection
         doc = parse_json(text)
         data = pack_dict(doc, strict=strict)
+        source = doc.get("source") if isinstance(doc, dict) and doc.get("complete") else None
         del doc  # freed by reference counting before the collector is back
-    return data
+    return data, source if isinstance(source, dict) else None
