@@ -25,7 +25,7 @@ from collections.abc import Callable, Sequence as Seq
 from .errors import MotnError
 from .layout import MAX_ENTRIES, RotationUnit
 from .model import UNIT_NAMES, MotnFile
-from .output import OutputError, check_writable, emit
+from .output import OutputError, check_writable, emit, emit_chunks
 from .progress import progress
 
 PROG = "motn"
@@ -462,19 +462,22 @@ def cmd_dump(args: argparse.Namespace) -> int:
     seqs = _grep(args.grep, seqs, inp)
     from .limits import check_export
     check_export(seqs, json=args.format != "csv" and not args.dashgl)
-    bar = progress(seqs, "dump", total=len(seqs)) if len(seqs) > 1 else seqs
     errors: list[str] = []
     layout = "csv" if args.format == "csv" else "dashgl" if args.dashgl else "json"
     if layout == "csv":
-        text: str | bytes = export.to_csv(bar, errors, unit=args.unit)
+        # written as it is made: the whole-file CSV is never held in memory at once
+        chunks = export.csv_chunks(seqs, errors, unit=args.unit)  # the header, then per sequence
+        emit_chunks(progress(chunks, "dump", total=len(seqs) + 1) if len(seqs) > 1 else chunks,
+                    out)
     else:
+        bar = progress(seqs, "dump", total=len(seqs)) if len(seqs) > 1 else seqs
         source = export.Source(source_name(file), inp.data)
         doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit,
                                source=source, encoded=args.indent is None)
         errors = export.damaged(doc)
         text = export.encode_json(doc, indent=args.indent)
         del doc  # (its objects are freed before the output is written)
-    emit(text, out)
+        emit(text, out)
     for msg in errors:
         _warn(msg)
     if errors:

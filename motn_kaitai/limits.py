@@ -51,11 +51,15 @@ def check_export(sequences, *, json: bool = True) -> None:
 
     keys = values = 0
     for seq in sequences:
+        if seq.error is not None:
+            continue
         try:
-            tracks = seq.tracks
+            if seq.kind == "keyframed":  # the key table, not the tracks: no object per track
+                keys += len(seq.record.key_table.frames)
+            else:
+                keys += sum(t.num_keys for t in seq.tracks)
         except MotnError:
             continue
-        keys += sum(t.num_keys for t in tracks)
         raw = seq.record.raw
         if json and raw is not None and len(raw) >= 12 and seq.kind in ("sampled", "prop"):
             frames = seq.frame_count

@@ -11,6 +11,7 @@ from __future__ import annotations
 import os
 import sys
 import tempfile
+from collections.abc import Iterable
 from pathlib import Path
 
 
@@ -78,12 +79,21 @@ def write_atomic(path: str | os.PathLike, data: bytes | str) -> Path:
     FIFO such as ``/dev/null`` is written to directly: renaming over it would
     replace the device node itself.
     """
+    return write_chunks_atomic(path, [data])
+
+
+def write_chunks_atomic(path: str | os.PathLike, chunks: Iterable[bytes | str]) -> Path:
+    """:func:`write_atomic` of the concatenated ``chunks``, each written to the temporary
+    file as soon as it is made (a large output is never held whole). If making a chunk
+    raises, the temporary file is removed and the target is left as it was. A device or
+    FIFO gets the chunks only once all are made, as stdout does (see :func:`emit_chunks`)."""
     target = check_writable(path)
-    payload = data.encode("utf-8") if isinstance(data, str) else data
     if _is_special(target):
+        payload = [_encoded(chunk) for chunk in chunks]
         try:
             with open(target, "wb") as fh:
-                fh.write(payload)
+                for data in payload:
+                    fh.write(data)
         except OSError as exc:
             raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from None
         return target
@@ -96,7 +106,8 @@ def write_atomic(path: str | os.PathLike, data: bytes | str) -> Path:
         raise OutputError(f"cannot write {target}: {exc.strerror or exc}") from None
     try:
         with os.fdopen(fd, "wb") as fh:
-            fh.write(payload)
+            for chunk in chunks:
+                fh.write(_encoded(chunk))
             fh.flush()
             os.fsync(fh.fileno())
         try:
@@ -118,6 +129,10 @@ def write_atomic(path: str | os.PathLike, data: bytes | str) -> Path:
     return target
 
 
+def _encoded(chunk: bytes | str) -> bytes:
+    return chunk.encode("utf-8") if isinstance(chunk, str) else chunk
+
+
 def emit(data: bytes | str, out: str | os.PathLike | None) -> None:
     """Write ``data`` to ``out``, or to stdout when ``out`` is None or ``-``."""
     if out is None or str(out) == "-":
@@ -130,3 +145,14 @@ def emit(data: bytes | str, out: str | os.PathLike | None) -> None:
             sys.stdout.flush()
     else:
         write_atomic(out, data)
+
+
+def emit_chunks(chunks: Iterable[bytes | str], out: str | os.PathLike | None) -> None:
+    """:func:`emit` of the concatenated ``chunks``: a file gets each as it is made (through
+    the temporary file); stdout gets them once all are made, so a run that fails midway
+    writes nothing there, as with :func:`emit`."""
+    if out is None or str(out) == "-":
+        for chunk in list(chunks):
+            emit(chunk, None)
+    else:
+        write_chunks_atomic(out, chunks)

@@ -318,6 +318,40 @@ def test_failed_run_leaves_existing_output_intact(small, tmp_path):
     assert [p.name for p in tmp_path.iterdir()] == ["keep.json"]  # no temp files left
 
 
+
+def test_csv_to_a_file_is_what_stdout_gets(small, tmp_path):
+    """The file is written piece by piece as the rows are made, stdout all at once."""
+    out = tmp_path / "all.csv"
+    assert motn("dump", small, "--format", "csv", "-o", out).returncode == 0
+    assert out.read_text() == motn("dump", small, "--format", "csv").stdout
+    assert [p.name for p in tmp_path.iterdir()] == ["all.csv"]
+
+
+@pytest.mark.parametrize("failure", [RuntimeError, KeyboardInterrupt])
+def test_csv_dump_failing_midway_leaves_existing_output_intact(small, tmp_path, monkeypatch,
+                                                               capsys, failure):
+    """Streaming CSV fails after the temporary file got rows: it is removed, the old output
+    stays, and stdout gets nothing."""
+    from motn_kaitai import cli as cli_module, export
+    made = []
+    real = export._csv_text
+
+    def second_record_fails(record, unit="rad"):
+        if made:
+            raise failure("boom")
+        made.append(record)
+        return real(record, unit)
+    monkeypatch.setattr(export, "_csv_text", second_record_fails)
+    out = tmp_path / "keep.csv"
+    out.write_text("old")
+    assert cli_module.main(["dump", str(small), "--format", "csv", "-o", str(out)]) in (2, 130)
+    assert made and out.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["keep.csv"]  # no temp file left
+    made.clear()
+    capsys.readouterr()
+    assert cli_module.main(["dump", str(small), "--format", "csv"]) in (2, 130)
+    assert capsys.readouterr().out == ""
+
 # ------------------------------------------------------------------------- progress
 
 def test_no_progress_bar_when_piped(small, tmp_path):

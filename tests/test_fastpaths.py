@@ -121,6 +121,38 @@ def test_csv_rows_are_the_tracks_keys(unit):
     assert lines[1:] == want
 
 
+
+def test_csv_chunks_are_the_rows_of_each_sequence_in_turn():
+    """One piece per sequence after the header; entries sharing a record get its rows under
+    their own index and name, quoted as the csv module quotes them (a name with a newline,
+    a comma and quotes), and a record without keys gives no rows."""
+    import csv
+    import io
+    words = [[0x3C00, 0x3800, 0x3400], [0x4000]]
+    rec = keyframed_record(10, [(0, 0b111000), (3, 0b111000000)],
+                           [([4], [0, 3, 1], words), ([], [0, 1], [[0x3555]])] * 3)
+    odd = 'A\nB, "x"'
+    data = motn_file([(odd, 0), ("EMPTY", 1), ("D", 0)], [rec, keyframed_record(1, [], [])])
+    f = motn_kaitai.load(data)
+    chunks = list(export.csv_chunks(f.sequences))
+    assert len(chunks) == 1 + len(f.sequences) and chunks[2] == ""
+    assert "".join(chunks) == export.to_csv(f.sequences)
+    rows = [list(csv.reader(io.StringIO(c))) for c in chunks]
+    assert rows[0] == [list(export.CSV_COLUMNS)]
+    tracks = f[odd].tracks
+    assert len(rows[1]) == len(rows[3]) == sum(t.num_keys for t in tracks) == 15
+    for index, name, got in ((0, odd, rows[1]), (2, "D", rows[3])):
+        want = []
+        for t in tracks:
+            for j in range(t.num_keys):
+                s_in, s_out = t.slopes_in("rad")
+                want.append([str(index), name, str(t.bone_id), t.bone_name or "", t.channel,
+                             t.axis, str(j), str(int(t.frames[j])), str(int(t.flags[j])),
+                             " ".join(f"{int(w):04x}" for w in t.key_words(j)),
+                             repr(float(t.values[j])), repr(float(s_in[j])),
+                             repr(float(s_out[j])), export.value_unit(t.channel), ""])
+        assert got == want
+
 def test_loaded_tracks_are_views_that_become_plain_when_edited():
     from motn_kaitai.model import Track, TrackView
     data = writer.to_bytes(generator.generate(2))
