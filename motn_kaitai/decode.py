@@ -64,7 +64,7 @@ class KeyTable:
     #: with_values=True)`` computed them in its pass; else None (computed on demand).
     cached_values: tuple[np.ndarray, np.ndarray, np.ndarray] | None = field(default=None,
                                                                              repr=False)
-    #: (batch, k0, k1) when these keys are rows k0:k1 of a whole-file decode
+    #: (batch, k0, k1, t0) when these keys are rows k0:k1 (tracks from t0) of a whole-file decode
     #: (:class:`motn_kaitai.filekeys.FileKeys`), whose values and slopes are computed
     #: for all its keys at once; else None.
     batch: tuple | None = field(default=None, repr=False)
@@ -97,7 +97,7 @@ class KeyTable:
 
     def _compute_values(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         if self.batch is not None:
-            keys, k0, k1 = self.batch
+            keys, k0, k1, _ = self.batch
             s_in, s_out = keys.slopes()
             self.cached_values = (keys.values()[k0:k1], s_in[k0:k1], s_out[k0:k1])
             return self.cached_values

@@ -59,6 +59,10 @@ def _code_table() -> np.ndarray:
     return codes.reshape(-1).view("<u4")
 
 
+#: Per track: key bounds, word start, word end, bone, slot (FileKeys.track_lists).
+_TrackLists = tuple[list[int], list[int], list[int], list[int], list[int]]
+
+
 def _ranges(starts: np.ndarray, counts: np.ndarray, total: int) -> np.ndarray:
     """Concatenated ``arange(s, s + c)`` for every (s, c); ``total`` = counts.sum()."""
     return ranges(starts, counts) if total else np.ones(0, dtype=np.int64)
@@ -107,6 +111,7 @@ class FileKeys:
         self._values: np.ndarray | None = None
         self._slopes: tuple[np.ndarray, np.ndarray] | None = None
         self._rotation_offset: np.ndarray | None = None
+        self._track_lists: _TrackLists | None = None
 
     def __len__(self) -> int:
         return len(self.starts)
@@ -139,6 +144,21 @@ class FileKeys:
                             _read_only(self._units(first + (self.flags == 3))))
         return self._slopes
 
+    def track_lists(self) -> _TrackLists:
+        """Per track of the batch, as plain lists made once (what the track views read):
+        key bounds (``T + 1``), first word and end of words in ``file_words``, bone, slot."""
+        if self._track_lists is None:
+            kb, flags = self.key_bounds, self.flags
+            first, last = kb[:-1], kb[1:] - 1  # every track has a first and a last key
+            if len(first):
+                word_start = self.word_at[first]
+                word_end = self.word_at[last] + flags[last]
+            else:
+                word_start = word_end = np.zeros(0, np.int64)
+            self._track_lists = (kb.tolist(), word_start.tolist(), word_end.tolist(),
+                                 self.bone.tolist(), self.slot.tolist())
+        return self._track_lists
+
     def table(self, r: int, with_values: bool = False) -> decode.KeyTable | MotnError:
         """Record ``r``'s KeyTable (views into the batch arrays), or its MotnError; with
         ``with_values``, the batch's values and slopes are computed now (else when first
@@ -157,7 +177,7 @@ class FileKeys:
         table = decode.KeyTable(int(self.frame_counts[r]), self.bone[t0:t1], self.slot[t0:t1],
                                 ko - k0, self.frames[k0:k1], self.flags[k0:k1], word_offsets,
                                 self.file_words[w0:w1], int(self.ends[r]), int(self.starts[r]))
-        table.batch = (self, k0, k1)
+        table.batch = (self, k0, k1, t0)
         if with_values:
             table.values()
         return table

@@ -553,26 +553,43 @@ class FileKeySet:
     #: Records decoded one by one before the rest are decoded together.
     ONE_BY_ONE = 4
 
-    __slots__ = ("data", "starts", "singles", "found")
+    __slots__ = ("data", "starts", "singles", "found", "fresh")
 
     def __init__(self, data: bytes) -> None:
         self.data = data
         self.starts: list[int] = []  # of the keyframed records (repeats allowed)
         self.singles = 0
         self.found: dict[int, tuple[filekeys.FileKeys, int]] | None = None
+        self.fresh: dict[int, tuple[filekeys.FileKeys, int]] | None = None
 
-    def decode_rest(self) -> dict[int, tuple[filekeys.FileKeys, int]]:
-        """Decode every record of the file in one pass (the work bounded per batch);
-        returns, by record start, its batch and index in it."""
-        if self.found is not None:
-            return self.found
+    def _decode_every(self) -> dict[int, tuple[filekeys.FileKeys, int]]:
+        """Every record of the file decoded in one pass (the work bounded per batch), by
+        record start: its batch and index in it."""
         found: dict[int, tuple[filekeys.FileKeys, int]] = {}
         starts = sorted(set(self.starts))
         for chunk in filekeys.batches(self.data, starts):
             keys = filekeys.decode_file(self.data, chunk)
             found.update(zip(chunk, zip([keys] * len(chunk), range(len(chunk)))))
-        self.found = found
         return found
+
+    def decode_rest(self) -> dict[int, tuple[filekeys.FileKeys, int]]:
+        """Decode every record of the file in one pass; returns, by record start, its
+        batch and index in it (the tables and tracks handed out view these arrays)."""
+        if self.found is None:
+            self.found = self._decode_every()
+        return self.found
+
+    def fresh_table(self, start: int) -> decode.KeyTable:
+        """The record's keys decoded afresh from the file's bytes, in a second one-pass
+        decode of the file made once (what the writer compares edits against: the arrays
+        the tracks view may have been edited in place)."""
+        if self.fresh is None:
+            self.fresh = self._decode_every()
+        keys, i = self.fresh[start]
+        result = keys.table(i)
+        if isinstance(result, MotnError):
+            raise result
+        return result
 
     def table(self, start: int) -> decode.KeyTable:
         if self.found is None and self.singles < self.ONE_BY_ONE:
@@ -613,6 +630,12 @@ class FileSpan:
 
     def raw(self) -> bytes:
         return self.data[self.start:self.end]
+
+    def pristine_key_table(self) -> decode.KeyTable:
+        """The keys the record's bytes hold, decoded afresh (see :meth:`FileKeySet.fresh_table`)."""
+        if self.keys is not None:
+            return self.keys.fresh_table(self.start)
+        return decode.decode_keyframed(self.data, self.start)
 
     def key_table(self) -> decode.KeyTable:
         if self.parser == "numpy":

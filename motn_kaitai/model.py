@@ -22,7 +22,7 @@ import numpy as np
 
 from . import evaluate, kinds
 from .bones import bone_name
-from .decode import KeyTable, table_from_tracks
+from .decode import KeyTable, decode_keyframed, table_from_tracks
 from .encode import encode_key, track_arrays
 from .errors import MotnError
 from .evaluate import Code0Rule
@@ -245,29 +245,50 @@ class Track:
 
 
 class _Rows:
-    """What the views on one key table share: the table, its arrays, and its per-track
-    offsets and ids as plain lists (a list item is much cheaper to read than a numpy
-    element); values and slopes once first read."""
+    """What the views on one key table share: the table, the key arrays they slice, and
+    per track its key and word bounds, bone and slot as plain lists (a list item is much
+    cheaper to read than a numpy element); values and slopes once first read.
 
-    __slots__ = ("table", "keys", "words", "bones", "slots", "rig", "frames", "flags",
-                 "all_words", "values", "slope_in", "slope_out")
+    A table that is rows of a whole-file decode (``table.batch``) is viewed through the
+    file-wide arrays and lists, made once for the whole file: the views of a record then
+    cost no per-record arrays or lists, and view ``i`` is track ``i`` of the file."""
+
+    __slots__ = ("table", "rig", "keys", "word_start", "word_end", "bones", "slots", "frames",
+                 "flags", "all_words", "word_at", "_values_of", "values", "slope_in",
+                 "slope_out")
 
     def __init__(self, table: KeyTable, rig: int) -> None:
         self.table, self.rig = table, rig
-        self.keys = table.key_offsets.tolist()
-        self.words = table.word_offsets[table.key_offsets].tolist()
-        self.bones, self.slots = table.bone.tolist(), table.slot.tolist()
-        self.frames, self.flags, self.all_words = table.frames, table.flags, table.words
+        batch = table.batch
+        if batch is not None:
+            keys = batch[0]
+            (self.keys, self.word_start, self.word_end, self.bones, self.slots) = keys.track_lists()
+            self.frames, self.flags, self.all_words = keys.frames, keys.flags, keys.file_words
+            self.word_at = keys.word_at
+            self._values_of = keys
+        else:
+            ko, wo = table.key_offsets, table.word_offsets
+            self.keys = ko.tolist()
+            self.word_start, self.word_end = wo[ko[:-1]].tolist(), wo[ko[1:]].tolist()
+            self.bones, self.slots = table.bone.tolist(), table.slot.tolist()
+            self.frames, self.flags, self.all_words = table.frames, table.flags, table.words
+            self.word_at = wo
+            self._values_of = table
         self.values: np.ndarray | None = None
         self.slope_in: np.ndarray | None = None
         self.slope_out: np.ndarray | None = None
 
+    def first_track(self) -> int:
+        """Index, in the lists, of the table's first track."""
+        batch = self.table.batch
+        return batch[3] if batch is not None else 0
+
     def read_values(self) -> np.ndarray:
-        self.values = self.table.values()
+        self.values = self._values_of.values()
         return self.values
 
     def read_slopes(self) -> tuple[np.ndarray, np.ndarray]:
-        self.slope_in, self.slope_out = self.table.slopes()
+        self.slope_in, self.slope_out = self._values_of.slopes()
         return self.slope_in, self.slope_out
 
 
@@ -294,7 +315,7 @@ def _flags(self: TrackView) -> np.ndarray:
 
 def _words(self: TrackView) -> np.ndarray:
     r, i = self._rows, self._i
-    return r.all_words[r.words[i]:r.words[i + 1]]
+    return r.all_words[r.word_start[i]:r.word_end[i]]
 
 
 class TrackView(Track):
@@ -320,8 +341,11 @@ class TrackView(Track):
                                    lambda self: self._local_word_offsets())
 
     def _local_word_offsets(self) -> np.ndarray:
-        rows, i = self._rows, self._i
-        offsets = rows.table.word_offsets[rows.keys[i]:rows.keys[i + 1] + 1] - rows.words[i]
+        r, i = self._rows, self._i
+        k0, k1, w0 = r.keys[i], r.keys[i + 1], r.word_start[i]
+        offsets = np.empty(k1 - k0 + 1, dtype=np.int64)
+        np.subtract(r.word_at[k0:k1], w0, out=offsets[:-1])
+        offsets[-1] = r.word_end[i] - w0
         offsets.flags.writeable = False
         return offsets
 
@@ -375,8 +399,10 @@ def tracks_from_table(table: KeyTable, rig: int) -> list[Track]:
     :class:`TrackView` of rows ``key_offsets[i]:key_offsets[i+1]`` of the table's key
     arrays, made without copying or slicing anything."""
     rows = _Rows(table, rig)
-    out: list[Track] = [TrackView.__new__(TrackView) for _ in rows.bones]
-    for i, view in enumerate(out):
+    t0 = rows.first_track()
+    new = TrackView.__new__
+    out: list[Track] = [new(TrackView) for _ in range(table.n_tracks)]
+    for i, view in enumerate(out, t0):
         view._rows, view._i = rows, i
     return out
 
@@ -506,6 +532,11 @@ def _unchanged(tracks: list[Track], snapshot: _Snapshot, table: KeyTable) -> boo
     return len(snapshot) == len(tracks) and all(
         t is s[0] and t.frames is s[1] and t.flags is s[2] and t.words is s[3]
         for t, s in zip(tracks, snapshot))
+
+
+#: Record._pristine of a record whose tracks were made from its loaded bytes: the digest of
+#: what those bytes say is taken when the writer first asks (not on the hot path of reading).
+_FROM_ORIGIN = b"from-origin"
 
 
 def _key_digest(bone, slot, rigs, key_offsets, frames, flags, words) -> bytes:
@@ -645,6 +676,8 @@ class Record:
         if self._tracks is None:
             return original  # no Track objects yet, so nothing was edited
         pristine = getattr(self, "_pristine", None)
+        if pristine is _FROM_ORIGIN:
+            pristine = self._pristine = self._origin_digest()
         if pristine is None:
             return None
         try:
@@ -652,6 +685,19 @@ class Record:
         except (TypeError, ValueError, KeyError, AttributeError):
             return None  # not even a track list: certainly edited (the writer says how)
         return original if now == pristine else None
+
+    def _origin_digest(self) -> bytes | None:
+        """:func:`_table_digest` of the keys the original bytes hold, decoded afresh from
+        them (the loaded arrays may have been edited in place since; the file's bytes are
+        immutable), through the source's own one-pass decode where it has one."""
+        assert self._origin is not None
+        data, start, _, _ = self._origin
+        fresh = getattr(self.source, "pristine_key_table", None)
+        try:
+            table = fresh() if fresh is not None else decode_keyframed(data, start)
+        except MotnError:
+            return None  # cannot happen for bytes that decoded once; never call it unchanged
+        return _table_digest(table, self.rig)
 
     @property
     def rig(self) -> int:
@@ -734,7 +780,7 @@ class Record:
                 self._tracks = tracks_from_table(table, self.rig)
                 self._table_made_of = tuple(self._tracks)
                 if self._origin is not None:  # what the file says, to tell edits apart later
-                    self._pristine = _table_digest(table, self.rig)
+                    self._pristine = _FROM_ORIGIN  # its digest is taken when asked for
         return self._tracks
 
     @tracks.setter

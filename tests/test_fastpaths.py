@@ -203,3 +203,27 @@ def test_decode_all_before_the_lists_exist():
         if s.kind == "keyframed" and s.record.error is None:
             for t, u in zip(s.tracks, p.tracks):
                 assert np.array_equal(t.frames, u.frames) and np.array_equal(t.values, u.values)
+
+
+def test_in_place_edits_of_file_wide_views_are_written_and_untouched_walks_are_not():
+    """After the one-pass decode, tracks view the file-wide arrays; what the writer compares
+    them against is decoded afresh from the file's bytes, so an edit made in place in a
+    viewed array is written, and a walk that edits nothing writes the file byte for byte."""
+    data = writer.to_bytes(generator.generate(12))
+    f = motn_kaitai.load(data)
+    motn_kaitai.loader.decode_all(f)
+    for s in f.sequences:  # every record's tracks made, nothing edited
+        for t in s.tracks:
+            t.frames, t.words, t.values
+    assert motn_kaitai.to_bytes(f) == data
+    rec = next(r for r in reversed(f.records) if r.kind == "keyframed" and r.tracks)
+    assert rec.key_table.batch is not None  # rows of the one-pass decode
+    track = rec.tracks[-1]
+    old = int(track.words[-1])
+    track.words[-1] = old ^ 0x0001  # in place, in the file-wide array
+    assert rec.unchanged_original() is None
+    out = motn_kaitai.to_bytes(f)
+    assert out != data
+    again = motn_kaitai.load(out)
+    edited = next(r for r in reversed(again.records) if r.kind == "keyframed" and r.tracks)
+    assert int(edited.tracks[-1].words[-1]) == old ^ 0x0001
