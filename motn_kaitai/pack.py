@@ -17,6 +17,7 @@ import contextlib
 import gc
 import hashlib
 import math
+from itertools import chain
 from operator import itemgetter
 from typing import Any
 from collections.abc import Iterator
@@ -27,9 +28,9 @@ import orjson
 from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
 from .encode import encode_key
 from .errors import MotnError
-from .decode import decode_keyframed
-from .model import (AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, Track, _same_tracks,
-                    rotation_scale, tracks_from_table)
+from .decode import KeyTable, decode_keyframed
+from .layout import SLOT_INDEX
+from .model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
 
 __all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
 
@@ -290,10 +291,10 @@ def _track_meta(track_items: list, paths: _Paths) -> list[tuple[int, str, str, l
     """(bone, channel, axis, keyframes) per track, all checked at once; on any problem
     the track-by-track pass names it."""
     try:
-        bones = [t["bone_id"] for t in track_items]
-        channels = [t["channel"] for t in track_items]
-        axes = [t["axis"] for t in track_items]
-        key_lists = [t["keyframes"] for t in track_items]
+        bones = list(map(itemgetter("bone_id"), track_items))
+        channels = list(map(itemgetter("channel"), track_items))
+        axes = list(map(itemgetter("axis"), track_items))
+        key_lists = list(map(itemgetter("keyframes"), track_items))
         ok = (set(map(type, bones)) <= {int} and set(channels) <= _CHANNELS
               and set(axes) <= _AXES and set(map(type, key_lists)) <= {list}
               and 0 <= min(bones) and max(bones) <= 127 and min(map(len, key_lists)) >= 2)
@@ -331,7 +332,7 @@ def _key_lists(keys_l: list, paths: _Paths) -> tuple[list, list, list, list[list
 def _words_array(words_l: list[list], paths: _Paths) -> tuple[np.ndarray, np.ndarray]:
     """(words per key, all words) with each key's 0-3 u16 words checked."""
     n_words = np.fromiter(map(len, words_l), np.int64, len(words_l))
-    flat = [w for ws in words_l for w in ws]
+    flat = list(chain.from_iterable(words_l))
     if not set(map(type, flat)) <= {int}:
         j = next(j for j, ws in enumerate(words_l) if any(type(w) is not int for w in ws))
         raise DumpError(f"{paths.key(j)}.words", "expected an array of integers")
@@ -370,8 +371,7 @@ def _edited(given: list[list], decoded: tuple, n_words: np.ndarray, code_a: np.n
             ) -> tuple[np.ndarray, list[np.ndarray], list[np.ndarray]]:
     """Which keys were edited (a decoded field given and different, or flags changed),
     the given fields as floats (NaN where absent) and which of them differ."""
-    given_a = [np.array([math.nan if v is None else v for v in values], dtype=np.float64)
-               if None in values else np.array(values, dtype=np.float64) for values in given]
+    given_a = [np.array(values, dtype=np.float64) for values in given]  # None becomes NaN
     with np.errstate(invalid="ignore"):
         differs = [~np.isnan(g) & (g != d) for g, d in zip(given_a, decoded)]
     return differs[0] | differs[1] | differs[2] | (n_words != code_a), given_a, differs
@@ -402,7 +402,7 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
         return
     paths = _Paths(keyframed, t_rec, t_local)
     meta = _track_meta(track_items, paths)
-    keys_l = [key for m in meta for key in m[3]]
+    keys_l = list(chain.from_iterable(m[3] for m in meta))
     counts = np.fromiter((len(m[3]) for m in meta), np.int64, len(meta))
     starts = paths.starts = np.concatenate(([0], np.cumsum(counts)))
     frames, flags, words_l, given = _key_lists(keys_l, paths)
@@ -428,32 +428,31 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
                                                 int(n_words[j]) == int(code_a[j]),
                                                 float(key_scale[j]), paths.key(j))
         n_words = code_a.copy()
-        flat = [w for ws in words_l for w in ws]
+        flat = list(chain.from_iterable(words_l))
         words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
-    _make_tracks(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a)
+    _make_tables(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a)
 
 
-def _make_tracks(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a) -> None:
-    """Track objects (views into the flat arrays) on each keyframed record."""
+def _make_tables(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a) -> None:
+    """Each keyframed record's key table (:class:`~motn_kaitai.decode.KeyTable`, slices of
+    the flat arrays): no Track objects, which a whole-file dump would make by the ten
+    thousand; ``Record.tracks`` makes views on the table when asked for."""
     word_ofs = np.concatenate(([0], np.cumsum(n_words)))
-    counts = np.diff(starts)
-    firsts = starts[:-1]
-    # Every track's word offsets from 0, back to back (n_keys + 1 per track), in one pass.
-    spans = counts + 1
-    idx = np.arange(int(spans.sum())) - np.repeat(np.cumsum(spans) - spans, spans) \
-        + np.repeat(firsts, spans)
-    local = word_ofs[idx] - np.repeat(word_ofs[firsts], spans)
+    bones = np.fromiter(map(itemgetter(0), meta), np.int64, len(meta))
+    slots = np.fromiter(map(SLOT_INDEX.__getitem__, map(itemgetter(1, 2), meta)), np.int64,
+                        len(meta))
+    # the tracks of record n are t_first[n]:t_first[n + 1] (tracks are in record order)
+    t_first = np.searchsorted(np.asarray(t_rec, np.int64), np.arange(len(keyframed) + 1))
     codes8, words16 = code_a.astype(np.uint8), words_a.astype(np.uint16)
-    s_list, w_list = starts.tolist(), word_ofs.tolist()
-    per_record: list[list[Track]] = [[] for _ in keyframed]
-    rigs = [rec.rig for _, _, rec in keyframed]
-    for i, (bone, channel, axis, _) in enumerate(meta):
-        a, b = s_list[i], s_list[i + 1]
-        n = t_rec[i]
-        per_record[n].append(Track(bone, channel, axis, frame_a[a:b], codes8[a:b],
-                                   words16[w_list[a]:w_list[b]], local[a + i:b + i + 1], rigs[n]))
-    for (_, _, rec), tracks in zip(keyframed, per_record):
-        rec._tracks = tracks
+    t_list, s_list, w_list = t_first.tolist(), starts.tolist(), word_ofs.tolist()
+    for n, (_, _, rec) in enumerate(keyframed):
+        t0, t1 = t_list[n], t_list[n + 1]
+        k0, k1 = s_list[t0], s_list[t1]
+        w0, w1 = w_list[k0], w_list[k1]
+        rec._tracks = None
+        rec.provide_key_table(KeyTable(rec.frame_count, bones[t0:t1], slots[t0:t1],
+                                       starts[t0:t1 + 1] - k0, frame_a[k0:k1], codes8[k0:k1],
+                                       word_ofs[k0:k1 + 1] - w0, words16[w0:w1]))
 
 
 def _check_track(t: Any, path: str) -> None:
@@ -575,7 +574,7 @@ def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict
     swap: dict[int, Record] = {}
     for rec in model.records:
         if rec.kind == "keyframed" and rec.error is None and rec.raw is not None \
-                and rec._tracks is not None and _tracks_of(rec.raw, rec.rig, rec._tracks):
+                and _keys_of(rec.raw, rec):
             swap[id(rec)] = Record(rec.kind, rec.frame_count, rig_info=rec.rig_info,
                                    raw=rec.raw, error=MotnError("written as its raw bytes"))
     if not swap:
@@ -590,13 +589,16 @@ def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict
     return out, paths
 
 
-def _tracks_of(raw: bytes, rig: int, tracks: list[Track]) -> bool:
-    """Whether ``raw`` decodes to exactly ``tracks``."""
+def _keys_of(raw: bytes, rec: Record) -> bool:
+    """Whether ``raw`` decodes to exactly the keys of ``rec`` (as packed: its key table)."""
     try:
-        decoded = tracks_from_table(decode_keyframed(raw, 0), rig)
+        decoded = decode_keyframed(raw, 0)
+        table = rec.key_table
     except MotnError:
         return False
-    return _same_tracks(tracks, decoded)
+    return all(np.array_equal(getattr(decoded, name), getattr(table, name))
+               for name in ("bone", "slot", "key_offsets", "frames", "flags", "word_offsets",
+                            "words"))
 
 
 def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:

@@ -3,7 +3,10 @@
 The writer checks every record with it before laying out a byte (and, when a
 rule is broken, reports the first broken rule of the first broken track, naming
 track and key), and :func:`motn_kaitai.encode.track_arrays` (``Track.from_values``,
-authoring) checks each track it makes with the same rules.
+authoring) checks each track it makes with the same rules. A record that holds a key
+table and no Track objects (loaded, or packed from a dump) is first checked on the table
+as a whole (:func:`table_keeps_rules`); only a table that breaks a rule is checked track
+by track, for the message.
 
 >>> import numpy as np
 >>> from motn_kaitai.model import Track
@@ -26,7 +29,8 @@ import numpy as np
 from .errors import MotnError
 from .layout import HALF_EXP_MASK, MAX_BONE_ID, SLOT_INDEX, U2_MAX, ranges
 
-__all__ = ["TrackLike", "CheckedKeys", "check_keys", "check_identity", "track_label"]
+__all__ = ["TrackLike", "CheckedKeys", "check_keys", "check_identity", "track_label",
+           "table_keeps_rules"]
 
 
 class TrackLike(Protocol):
@@ -324,3 +328,50 @@ def check_keys(tracks: Sequence[TrackLike], frame_count: int | None, *, strict: 
     if shape_error is not None:
         raise shape_error
     return CheckedKeys(flat.n_keys, flat.frames, flat.codes, flat.words)
+
+
+def table_keeps_rules(table: Any, frame_count: int, *, strict: bool = True) -> bool:
+    """Whether a record's key table (:class:`motn_kaitai.decode.KeyTable`) keeps every rule
+    :func:`check_keys` and the writer's block-1 checks apply to its tracks: whole-array
+    numpy over the table, no per-track work. It only says yes or no; the writer checks a
+    table that says no track by track, which names the first broken rule."""
+    ko = np.asarray(table.key_offsets)
+    bone, slot = np.asarray(table.bone), np.asarray(table.slot)
+    frames, codes = np.asarray(table.frames), np.asarray(table.flags)
+    wo, words = np.asarray(table.word_offsets), np.asarray(table.words)
+    n = len(bone)
+    if not all(a.ndim == 1 and (not a.size or a.dtype.kind in "iu")
+               for a in (ko, bone, slot, frames, codes, wo, words)):
+        return False
+    if len(slot) != n or len(ko) != n + 1 or ko[0] != 0 or ko[-1] != len(frames) \
+            or len(codes) != len(frames) or len(wo) != len(frames) + 1:
+        return False
+    if not n:
+        return not len(words) and not wo[-1]
+    n_keys = np.diff(ko)
+    frames, codes = frames.astype(np.int64), codes.astype(np.int64)
+    if n_keys.min() < 2 or n_keys.max() - 2 > U2_MAX:
+        return False
+    if bone.min() < 0 or bone.max() > MAX_BONE_ID or slot.min() < 0 or slot.max() > 5:
+        return False
+    if codes.min() < 0 or codes.max() > 3:
+        return False
+    first, last = ko[:-1], ko[1:] - 1
+    if frames[first].any() or np.any(frames[last] != frame_count - 1) \
+            or frames.min() < 0 or frames.max() > frame_count - 1:
+        return False
+    same_bone = bone[1:] == bone[:-1]
+    if np.any(same_bone & (slot[1:] <= slot[:-1])):  # a bone's tracks go px .. rz, each once
+        return False
+    if strict:
+        if np.any(bone[1:] < bone[:-1]):
+            return False
+        down = frames[1:] < frames[:-1]
+        down[last[:-1]] = False  # a new track starts at frame 0 again
+        if down.any():
+            return False
+    if wo[0] != 0 or not np.array_equal(np.diff(wo), codes) or wo[-1] != len(words):
+        return False
+    if len(words) and (words.min() < 0 or words.max() > U2_MAX):
+        return False
+    return not (strict and np.any((words.astype(np.int64) & HALF_EXP_MASK) == HALF_EXP_MASK))

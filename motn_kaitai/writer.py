@@ -31,11 +31,12 @@ from .kinds import encode_kind
 from .layout import (ATTRIBUTES_HIGH_SHIFT, BLOCK1_OFS, BONE_SHIFT, CHANNEL_BITS, ENTRY_SIZE,
                      FRAME_COUNT_MASK, HEADER_RESERVED_LEN, HEADER_SIZE,
                      MAX_BONE_ID, MAX_ENTRIES, MAX_FRAME_COUNT, MAX_U1_INNER_KEYS,
-                     NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT, SLOT_INDEX, TRAILER_LEN, WIDE_COUNTS_BIT,
+                     NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT, SLOT_INDEX, SLOTS as SLOTS_IN_ORDER,
+                     TRAILER_LEN, WIDE_COUNTS_BIT,
                      U2_MAX, U4_MAX, code_bytes, frame_width)
 from .model import MotnFile, Record, Sequence, Track
 from .output import write_atomic
-from .validate import check_identity, check_keys, track_label
+from .validate import check_identity, check_keys, table_keeps_rules, track_label
 
 __all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "encode_model", "difference",
            "MAX_FRAME_COUNT", "MAX_BONE_ID", "MAX_ENTRIES"]
@@ -99,18 +100,15 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
     if record.rig_info & NOT_KEYFRAMED_BIT or not 0 <= record.rig_info <= U2_MAX:
         raise _err(f"rig_info 0x{record.rig_info:x} of a keyframed record must fit 15 bits "
                    f"(bit 15 marks the other kinds)", sequence=sequence, field="record.rig_info")
-    tracks = record.tracks
-    block1 = _block1(tracks, sequence, strict)
-    try:
-        keys = check_keys(tracks, frame_count, strict=strict, label=_track_label)
-    except MotnError as exc:
-        raise exc.with_context(sequence=sequence) from None
-    n_keys, frames, codes, words = keys.n_keys, keys.frames, keys.codes, keys.words
+    keys = None if record.has_tracks else _table_parts(record, strict)
+    if keys is None:
+        keys = _track_parts(record, sequence, strict)
+    block1, n_keys, frames, codes, words = keys
     inner_counts = n_keys - 2
     if inner_counts.size and inner_counts.max() > U2_MAX:
         i = int(np.argmax(inner_counts))
-        raise _err(f"{_track_label(i, tracks[i])}: {int(inner_counts[i])} intermediate keys do "
-                   f"not fit u16", sequence=sequence, field="keyframed_body.num_inner_keys")
+        raise _err(f"{_track_label(i, record.tracks[i])}: {int(inner_counts[i])} intermediate keys "
+                   f"do not fit u16", sequence=sequence, field="keyframed_body.num_inner_keys")
     wide = bool(record.wide_key_counts) or bool(inner_counts.size
                                                  and inner_counts.max() > MAX_U1_INNER_KEYS)
     u2_frames = frame_width(frame_count) == 2
@@ -143,6 +141,44 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
     head = struct.pack("<6H", frame_count | (WIDE_COUNTS_BIT if wide else 0), record.rig_info,
                        ofs2, ofs3, ofs4, ofs5)
     return head + b"".join(parts)
+
+
+_Parts = tuple[list[int], np.ndarray, np.ndarray, np.ndarray, np.ndarray]
+
+
+def _track_parts(record: Record, sequence, strict: bool) -> _Parts:
+    """(block-1 words, keys per track, frames, codes, words) from the record's tracks, every
+    rule checked track by track (errors name the track and key)."""
+    tracks = record.tracks
+    block1 = _block1(tracks, sequence, strict)
+    try:
+        keys = check_keys(tracks, record.frame_count, strict=strict, label=_track_label)
+    except MotnError as exc:
+        raise exc.with_context(sequence=sequence) from None
+    return block1, keys.n_keys, keys.frames, keys.codes, keys.words
+
+
+#: Block-1 channel bit of each slot (0..5).
+_SLOT_BITS = np.array([CHANNEL_BITS[s] for s in SLOTS_IN_ORDER], dtype=np.int64)
+
+
+def _table_parts(record: Record, strict: bool) -> _Parts | None:
+    """:func:`_track_parts` for a record that has a key table and no Track objects (a
+    loaded or packed record): checked and gathered with whole-array numpy. None when a rule
+    is broken, so the track-by-track path names it."""
+    table = record.key_table
+    if not table_keeps_rules(table, record.frame_count, strict=strict):
+        return None
+    bone, slot = np.asarray(table.bone, np.int64), np.asarray(table.slot, np.int64)
+    if len(bone):
+        starts = np.flatnonzero(np.concatenate(([True], bone[1:] != bone[:-1])))
+        block1 = ((bone[starts] << BONE_SHIFT)
+                  | np.bitwise_or.reduceat(_SLOT_BITS[slot], starts)).tolist()
+    else:
+        block1 = []
+    return (block1, np.diff(np.asarray(table.key_offsets, np.int64)),
+            np.asarray(table.frames, np.int64), np.asarray(table.flags, np.int64),
+            np.asarray(table.words, np.int64))
 
 
 def encode_record(record: Record, *, sequence: str | int | None = None, strict: bool = True) -> bytes:
@@ -300,8 +336,11 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     blobs = _encode_records(records, sequences, strict)
     blocks, extra_index = _extra_order(model)
     if strict:
+        users: dict[int, list[str]] = {}  # each block's entries, in one pass
+        for s, j in zip(sequences, extra_index):
+            users.setdefault(j, []).append(s.name)
         for i, block in enumerate(blocks):
-            _check_extra(i, block, [s.name for s, j in zip(sequences, extra_index) if j == i])
+            _check_extra(i, block, users.get(i, []))
     tables = _Tables.lay_out(len(sequences), blocks, names, model.name_padding, strict)
     rec_ofs = {}
     pos = 0

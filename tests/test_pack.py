@@ -314,3 +314,46 @@ def test_cli_strict_refuses_an_edited_value(tmp_path, sample_doc):
     track = load(out)[name].tracks[0]
     scale = 2 * np.pi if track.channel == "rot" else 1.0
     assert track.values[1] == float(np.float16(0.75 / scale)) * scale
+
+
+def test_writer_rules_name_the_record_of_a_packed_dump(sample_doc):
+    """Packed records reach the writer as key tables, not Track objects; a rule only the
+    writer checks still names the record's JSON path, the track and the rule."""
+    k = next(k for k, r in enumerate(sample_doc["records"]) if r.get("tracks")
+             and len({t["bone_id"] for t in r["tracks"]}) >= 2)
+    tracks = sample_doc["records"][k]["tracks"]
+    descending = copy.deepcopy(sample_doc)
+    descending["records"][k]["tracks"] = tracks[::-1]  # bones descend, channels run backwards
+    with pytest.raises(DumpError) as caught:
+        pack.pack_dict(descending)
+    assert str(caught.value).startswith(f"records[{k}]: ") and "track 1 " in str(caught.value)
+    assert "comes after a later channel" in str(caught.value) or \
+        "bones must ascend" in str(caught.value)
+    infinite = copy.deepcopy(sample_doc)
+    keys = infinite["records"][k]["tracks"][0]["keyframes"]
+    j = next(j for j, key in enumerate(keys) if key["words"])
+    keys[j]["words"][-1] = 0x7C00
+    keys[j].pop("value")  # the words decide
+    with pytest.raises(DumpError, match=rf"^records\[{k}\]: .*track 0 .*key {j}: word 0x7c00 is "
+                                        r"not a finite binary16"):
+        pack.pack_dict(infinite)
+    infinite["retail_conventions"] = False  # then any word the parser reads is written
+    assert load(pack.pack_dict(infinite)).records[k].tracks[0].key_words(j)[-1] == 0x7C00
+
+
+def test_model_from_dump_gives_the_loaded_tracks(sample_doc):
+    """Packed keyframed records hold key tables; their tracks, made when asked for, are the
+    loaded file's, key for key, and can be edited like any others."""
+    from motn_kaitai.model import _same_tracks
+    f = load(sample_path())
+    model = pack.model_from_dump(sample_doc)
+    pairs = [(a, b) for a, b in zip(f.records, model.records) if a.kind == "keyframed"
+             and a.error is None]
+    assert pairs and not any(b.has_tracks for _, b in pairs)
+    for a, b in pairs:
+        assert _same_tracks(b.tracks, a.tracks)
+    rec = next(b for _, b in pairs if b.tracks and b.tracks[0].num_keys >= 3)
+    rec.tracks[0].words = rec.tracks[0].words.copy()
+    rec.tracks[0].words[-1] ^= 1  # an edit in the last word: the writer lays it out from tracks
+    assert load(writer.to_bytes(model)).records[model.records.index(rec)].tracks[0].words[-1] \
+        == rec.tracks[0].words[-1]

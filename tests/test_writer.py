@@ -544,3 +544,78 @@ def test_rebuild_carries_a_damaged_record_as_is(tmp_path):
         load(damaged)["GEN_STEPS"].tracks
     assert rebuild(damaged, tmp_path / "out.bin") == damaged
     assert (tmp_path / "out.bin").read_bytes() == damaged
+
+
+# --- the key-table path (records without Track objects) -------------------------------------
+
+def _table_copy(table, **changes):
+    from motn_kaitai.decode import KeyTable
+    fields = {name: np.array(getattr(table, name)) for name in
+              ("bone", "slot", "key_offsets", "frames", "flags", "word_offsets", "words")}
+    for name, change in changes.items():
+        change(fields[name])
+    return KeyTable(table.frame_count, **fields)
+
+
+def _encoded_both_ways(table, rig_info: int, strict: bool):
+    """encode_model of the record given as a key table, and given as tracks over it."""
+    from motn_kaitai.model import tracks_from_table
+    from motn_kaitai.writer import encode_model
+    out = []
+    for as_tracks in (False, True):
+        rec = Record("keyframed", table.frame_count, rig_info=rig_info)
+        if as_tracks:  # as the model holds them (the setter would refuse a broken track)
+            rec._tracks = tracks_from_table(table, rig_info)
+        else:
+            rec._tracks = None
+            rec.provide_key_table(table)
+        try:
+            out.append(encode_model(rec, sequence="S", strict=strict))
+        except MotnError as exc:
+            out.append(str(exc))
+    return out
+
+
+@pytest.mark.parametrize("strict", [True, False])
+def test_key_table_path_writes_and_refuses_what_the_track_path_does(strict):
+    """A record without Track objects (loaded or packed) is checked on its key table with
+    whole-array rules; every broken rule sends it down the track path, so the bytes and
+    the error (naming the first broken track and key) are the same either way."""
+    from motn_kaitai import decode, load, validate
+    tracks = [raw_track(3, "pos", "x", [0, 2, 5, 9], [1, 2, 3, 0], [1, 2, 3, 4, 5, 6]),
+              raw_track(3, "rot", "z", [0, 9], [0, 1], [7]),
+              raw_track(9, "pos", "y", [0, 1, 1, 9], [3, 0, 2, 1], [8, 9, 10, 11, 12, 13])]
+    data = to_bytes(one_file(Record("keyframed", 10, rig_info=2, tracks=tracks)))
+    rec = load(data).records[0]
+    table = decode.decode_keyframed(data, rec.span[0])
+    k, same, word = 1, 0, 0  # inner keys k and k + 1; tracks same and same + 1 share a bone
+
+    def at(j, v):
+        return lambda a: a.__setitem__(j, v)
+    cases = {  # name: (changes, breaks the strict rules, breaks the loose ones)
+        "as loaded": ({}, False, False),
+        "first frame": ({"frames": at(0, 1)}, True, True),
+        "last frame": ({"frames": at(3, table.frame_count)}, True, True),
+        "frames decrease": ({"frames": lambda a: a.__setitem__(slice(k, k + 2),
+                                                               [table.frame_count - 1, 1])},
+                            True, False),
+        "code 4": ({"flags": at(0, 4)}, True, True),
+        "codes and words": ({"flags": at(word, 0)}, True, True),
+        "bone 200": ({"bone": at(0, 200)}, True, True),
+        "bones descend": ({"bone": lambda a: a.__setitem__(slice(None), 127 - a)}, True, False),
+        "slot repeated": ({"slot": lambda a: a.__setitem__(same + 1, a[same])}, True, True),
+        "slot 6": ({"slot": at(0, 6)}, True, True),
+        "infinite word": ({"words": at(0, 0x7C00)}, True, False),
+    }
+    for name, (changes, strict_breaks, loose_breaks) in cases.items():
+        t = _table_copy(table, **changes)
+        breaks = strict_breaks if strict else loose_breaks
+        assert validate.table_keeps_rules(t, table.frame_count, strict=strict) is not breaks, name
+        if name == "slot 6":
+            continue  # no track can say it (a decoded or packed table never holds it)
+        via_table, via_tracks = _encoded_both_ways(t, rec.rig_info, strict)
+        assert via_table == via_tracks, name
+        assert isinstance(via_table, str) is breaks, (name, via_table)
+        if breaks:
+            assert "track " in via_table, (name, via_table)
+    assert _encoded_both_ways(table, rec.rig_info, strict)[0] == rec.original
