@@ -16,7 +16,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import kaitaistruct
-import yaml
 
 from .errors import MotnError
 
@@ -100,6 +99,7 @@ def ksy() -> dict[str, Any]:
         text = resources.files("motn_kaitai._spec").joinpath("motn.ksy").read_text(encoding="utf-8")
     except (ModuleNotFoundError, FileNotFoundError):
         text = (_SOURCE_ROOT / "motn.ksy").read_text(encoding="utf-8")
+    import yaml  # only for error messages: not imported by every command
     return yaml.safe_load(text)
 
 
