@@ -16,6 +16,7 @@ the spec (and the generated parser) so the two cannot drift apart.
 """
 from __future__ import annotations
 
+import struct
 from typing import Final, Literal, get_args
 from collections.abc import Sequence
 
@@ -220,6 +221,14 @@ def ranges(starts, counts) -> np.ndarray:
     return np.cumsum(idx, out=idx)
 
 
+#: CODE_SUM as a bytes.translate table: block 4 becomes its code sums in one C pass.
+_CODE_SUM_TABLE = bytes(_CODE_SUM_U8.tolist())
+#: The words of a prop node that say which arrays follow: the scale flag and x/y/z angle offsets.
+_PROP_NODE_FLAGS = struct.Struct("<H6xH2xH2xH14x")
+_KEYFRAMED_HEADER = struct.Struct("<6H")
+_FEW_PROP_NODES = 32
+
+
 def prop_end(data: bytes, start: int) -> int | None:
     """End of the prop record at ``start`` by its size formula (header, node records, then
     per node a scale array of 3 x (frames + 1) words if it has one and an angle array of
@@ -233,10 +242,18 @@ def prop_end(data: bytes, start: int) -> int | None:
     if nodes_end > len(data):
         return None
     samples = (frame_info & FRAME_COUNT_MASK) + 1
-    nodes = np.frombuffer(data, dtype="<u2", count=PROP_NODE_SIZE // 2 * num_nodes,
-                          offset=start + RECORD_HEADER["prop"]).reshape(-1, PROP_NODE_SIZE // 2)
-    end = nodes_end + int(np.count_nonzero(nodes[:, 0])) * 6 * samples \
-        + int(np.count_nonzero(nodes[:, 4:10:2])) * 2 * samples  # scale array, x/y/z angle arrays
+    if num_nodes <= _FEW_PROP_NODES:  # a numpy call costs more than a few nodes in Python
+        scales = angles = 0
+        for scale, ax, ay, az in _PROP_NODE_FLAGS.iter_unpack(
+                data[start + RECORD_HEADER["prop"]:nodes_end]):
+            scales += scale != 0
+            angles += (ax != 0) + (ay != 0) + (az != 0)
+    else:
+        nodes = np.frombuffer(data, dtype="<u2", count=PROP_NODE_SIZE // 2 * num_nodes,
+                              offset=start + RECORD_HEADER["prop"]).reshape(-1, PROP_NODE_SIZE // 2)
+        scales = int(np.count_nonzero(nodes[:, 0]))
+        angles = int(np.count_nonzero(nodes[:, 4:10:2]))
+    end = nodes_end + scales * 6 * samples + angles * 2 * samples  # scale, x/y/z angle arrays
     return end if end <= len(data) else None
 
 
@@ -244,24 +261,46 @@ def record_extent(data: bytes, start: int) -> int | None:
     """End of the record at ``start`` from its header (and block 4) alone, or None when
     unknown: a keyframed header whose block offsets are out of order or past the file, a
     sampled or prop record past the file (a prop record is sized by :func:`prop_end`).
+    ``start`` needs its 4 header bytes in ``data``.
 
     >>> import struct
     >>> record_extent(struct.pack("<6H", 3, 0x8000, 4, 0, 0, 0) + bytes(14), 0)  # sampled
     26
     """
-    ends = record_extents(data, [start])[2]
-    return ends[0]
+    n = len(data)
+    if start + RECORD_HEADER["keyframed"] > n:
+        return None  # every kind's header is at least 12 bytes
+    fi, ri, b2, b3, b4, b5 = _KEYFRAMED_HEADER.unpack_from(data, start)
+    if ri == PROP_RIG_WORD:
+        return prop_end(data, start)
+    if ri & NOT_KEYFRAMED_BIT:
+        end = sampled_end(start, fi & FRAME_COUNT_MASK, b2)  # b2 is the frame size here
+        return end if end <= n else None
+    if not (MIN_OFS_BLOCK2 <= b2 <= b3 <= b4 <= b5 and start + b5 <= n):
+        return None
+    return keyframed_end(start, b5, sum(data[start + b4:start + b5].translate(_CODE_SUM_TABLE)))
 
 
 def record_extents(data: bytes, starts: Sequence[int]
                    ) -> tuple[list[int], list[int], list[int | None]]:
     """:func:`record_extent` for many records at once (each start with 4 header bytes in
     ``data``), vectorized; also returns their frame words and rig words."""
+    fi, ri, ends = record_extent_arrays(data, np.asarray(starts, dtype=np.int64))
+    return fi.tolist(), ri.tolist(), [None if e < 0 else e for e in ends.tolist()]
+
+
+def record_extent_arrays(data: bytes, starts: np.ndarray, limits: np.ndarray | None = None
+                         ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`record_extents` as int64 arrays (frame words, rig words, ends with -1 for
+    unknown). With ``limits`` (one per start), a keyframed record whose block 5 starts
+    past its limit gets ``start + ofs_block5`` as its end: past the limit, like its true
+    end, without reading its block 4 (so overlapping records cost no more than the file)."""
     n = len(data)
     if len(starts) == 0:
-        return [], [], []
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
     u8 = np.frombuffer(data, np.uint8)
-    s = np.asarray(starts, dtype=np.int64)
+    s = starts
     full = s + RECORD_HEADER["keyframed"] <= n
     hb = u8[np.minimum(s[:, None] + np.arange(12), n - 1)].astype(np.int64)
     h = hb[:, 0::2] | (hb[:, 1::2] << 8)
@@ -269,20 +308,23 @@ def record_extents(data: bytes, starts: Sequence[int]
     keyframed = (ri & NOT_KEYFRAMED_BIT) == 0
     ok = full & keyframed & (MIN_OFS_BLOCK2 <= b2) & (b2 <= b3) & (b3 <= b4) & (b4 <= b5) \
         & (s + b5 <= n)
-    len4 = np.where(ok, b5 - b4, 0)
+    read = ok & (b5 > b4)
+    if limits is not None:
+        read &= s + b5 <= limits
     sums = np.zeros(len(s), dtype=np.int64)  # block-4 code sum = block-5 words
-    has = len4 > 0
-    if has.any():
-        codes = _CODE_SUM_U8.take(u8.take(ranges((s + b4)[has], len4[has])))
-        seg_start = np.cumsum(len4[has]) - len4[has]
-        sums[has] = np.add.reduceat(codes, seg_start, dtype=np.int64)
+    if read.any():
+        lo, hi = (s + b4)[read], (s + b5)[read]
+        codes = np.frombuffer(b"".join([data[a:b] for a, b in zip(lo.tolist(), hi.tolist())])
+                              .translate(_CODE_SUM_TABLE), np.uint8)
+        sums[read] = np.add.reduceat(codes, np.cumsum(hi - lo) - (hi - lo), dtype=np.int64)
     kf_end = keyframed_end(s, b5, sums)
     sampled = ~keyframed & (ri != PROP_RIG_WORD) & full
     sp_end = sampled_end(s, fi & FRAME_COUNT_MASK, b2)  # b2 is the frame size in a sampled record
-    ends = np.where(ok, kf_end, np.where(sampled & (sp_end <= n), sp_end, -1)).tolist()
+    ends = np.where(ok, kf_end, np.where(sampled & (sp_end <= n), sp_end, -1))
     for i in np.flatnonzero(ri == PROP_RIG_WORD).tolist():  # few: sized by their node records
-        ends[i] = prop_end(data, int(s[i]))
-    return fi.tolist(), ri.tolist(), [None if e is None or e < 0 else e for e in ends]
+        e = prop_end(data, int(s[i]))
+        ends[i] = -1 if e is None else e
+    return fi, ri, ends
 
 
 # --- extra-data blocks -------------------------------------------------------------------------------

@@ -26,8 +26,8 @@ import numpy as np
 from . import checks, decode, filekeys, spec
 from .errors import MotnError
 from .layout import (ENTRY_SIZE, FRAME_COUNT_MASK, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
-                     TRAILER_LEN, WIDE_COUNTS_BIT, RecordKind, record_extent, record_extents,
-                     record_kind)
+                     TRAILER_LEN, WIDE_COUNTS_BIT, RecordKind, record_extent,
+                     record_extent_arrays, record_kind)
 from .model import MotnFile, Record, Sequence, Track, tracks_from_table
 
 __all__ = ["load", "decode_all", "read_source", "tracks_from_table", "tracks_from_kaitai",
@@ -75,19 +75,18 @@ def load(src: Source, *, parser: Parser = "numpy") -> MotnFile:
     header = root.header
     entry_errors: dict[int, MotnError] = {}
     if parser == "kaitai":
-        rel_ofs, extra_ofs, names, name_ends = _tables_kaitai(root, data, layout, entry_errors)
+        rel_ofs, extra_ofs, names, last_name_end = _tables_kaitai(root, data, layout, entry_errors)
     else:
-        rel_ofs, extra_ofs, names, name_ends = _tables_numpy(data, layout, entry_errors)
+        rel_ofs, extra_ofs, names, last_name_end = _tables_numpy(data, layout, entry_errors)
 
     extra_blocks, extra_by_ofs = _extra_blocks(data, header, extra_ofs, entry_errors)
     ofs_data = header.ofs_data
-    abs_ofs = [ofs_data + r for r in rel_ofs]
-    tables = _walk_records(data, ofs_data, set(abs_ofs), parser)
-    tables.names, tables.abs_ofs, tables.entry_errors = names, abs_ofs, entry_errors
-    get_extra = extra_by_ofs.get
-    tables.extras = [get_extra(eo, b"") for eo in extra_ofs]
-    tables.extra_ofs = list(extra_ofs)
-    last_name_end = max(name_ends, default=header.ofs_name_table + NAME_POINTER_SIZE * len(names))
+    abs_ofs = rel_ofs + ofs_data
+    tables = _walk_records(data, ofs_data, np.unique(abs_ofs), parser)
+    tables.names, tables.abs_ofs, tables.entry_errors = names, abs_ofs.tolist(), entry_errors
+    tables.extra_ofs, tables.extra_by_ofs = extra_ofs.tolist(), extra_by_ofs
+    if last_name_end is None:
+        last_name_end = header.ofs_name_table + NAME_POINTER_SIZE * len(names)
     name_padding = data[last_name_end:header.ofs_data] if last_name_end <= header.ofs_data else None
     return LoadedMotnFile(tables, extra_blocks, tables.trailer, header.attributes_high,
                           bytes(header.reserved), name_padding)
@@ -95,28 +94,35 @@ def load(src: Source, *, parser: Parser = "numpy") -> MotnFile:
 
 # --- tables ------------------------------------------------------------------------------------
 
+#: What the table readers return: record offsets (relative to the data section) and
+#: extra-data offsets as int64 arrays, the names, and where the last good name ends
+#: (None when no name is good).
+_EntryTables = tuple[np.ndarray, np.ndarray, list[str], "int | None"]
+
+
 def _tables_numpy(data: bytes, layout: checks.Layout, entry_errors: dict[int, MotnError]
-                  ) -> tuple[list[int], list[int], list[str], list[int]]:
+                  ) -> _EntryTables:
     """The tables; a damaged name (pointer outside the name area or into another name,
     no NUL, not ASCII) damages only its entry, which gets the name ``#<index>``."""
     n = layout.num_entries
-    pairs = np.frombuffer(data, "<u4", 2 * n, layout.ofs_table).reshape(n, 2)
+    pairs = np.frombuffer(data, "<u4", 2 * n, layout.ofs_table).reshape(n, 2).astype(np.int64)
     ptrs = np.frombuffer(data, "<u4", n, layout.ofs_names).astype(np.int64)
     fast = _names_fast(data, ptrs, layout.strings_start, layout.ofs_data)
     if fast is not None:
-        names, ends = fast
+        names, last_end = fast
     else:
         names, ends = _names_checked(data, layout, entry_errors)
-    return pairs[:, 0].tolist(), pairs[:, 1].tolist(), names, ends
+        last_end = max(ends, default=None)
+    return pairs[:, 0], pairs[:, 1], names, last_end
 
 
 def _names_fast(data: bytes, ptrs: np.ndarray, lo: int, hi: int
-                ) -> tuple[list[str], list[int]] | None:
-    """All names at once, when every name passes :func:`checks.check_name` (pointer in
-    [lo, hi) at the start of a string, NUL before ``hi``, ASCII); None otherwise, and
-    the name-by-name path then finds the damaged ones."""
+                ) -> tuple[list[str], int | None] | None:
+    """All names at once and the end of the last, when every name passes
+    :func:`checks.check_name` (pointer in [lo, hi) at the start of a string, NUL before
+    ``hi``, ASCII); None otherwise, and the name-by-name path then finds the damaged ones."""
     if len(ptrs) == 0:
-        return [], []
+        return [], None
     if int(ptrs.min()) < lo or int(ptrs.max()) >= hi:
         return None
     region = data[lo:hi]
@@ -134,8 +140,18 @@ def _names_fast(data: bytes, ptrs: np.ndarray, lo: int, hi: int
         text = region.decode("ascii")
     except UnicodeDecodeError:
         return None
-    stops = nuls[at].tolist()
-    return [text[a:b] for a, b in zip(rel.tolist(), stops)], [b + lo + 1 for b in stops]
+    stops = nuls[at]
+    last_end = int(stops.max()) + lo + 1
+    if len(nuls) >= len(rel) and np.array_equal(rel, _string_starts(nuls, len(rel))):
+        return text.split("\0", len(rel))[:len(rel)], last_end  # the usual packed table
+    return [text[a:b] for a, b in zip(rel.tolist(), stops.tolist())], last_end
+
+
+def _string_starts(nuls: np.ndarray, n: int) -> np.ndarray:
+    """Where the first ``n`` NUL-terminated strings of a region start."""
+    starts = np.zeros(n, dtype=np.int64)
+    starts[1:] = nuls[:n - 1] + 1
+    return starts
 
 
 def _names_checked(data: bytes, layout: checks.Layout, entry_errors: dict[int, MotnError]
@@ -155,7 +171,7 @@ def _names_checked(data: bytes, layout: checks.Layout, entry_errors: dict[int, M
 
 
 def _tables_kaitai(root, data: bytes, layout: checks.Layout, entry_errors: dict[int, MotnError]
-                   ) -> tuple[list[int], list[int], list[str], list[int]]:
+                   ) -> _EntryTables:
     """The tables through the generated parser's objects. A name is held to the same
     rule as on the numpy path (:func:`checks.check_name`, before the parser reads it):
     a damaged one damages only its entry, which gets the name ``#<index>``, so both
@@ -182,27 +198,29 @@ def _tables_kaitai(root, data: bytes, layout: checks.Layout, entry_errors: dict[
             continue
         names.append(name)
         ends.append(pointers[i] + len(name) + 1)
-    return rel_ofs, extra_ofs, names, ends
+    return (np.array(rel_ofs, dtype=np.int64), np.array(extra_ofs, dtype=np.int64), names,
+            max(ends, default=None))
 
 
-def _extra_blocks(data: bytes, header, extra_ofs: list[int], entry_errors: dict[int, MotnError]
-                  ) -> tuple[list[bytes], dict[int, bytes]]:
+def _extra_blocks(data: bytes, header, extra_ofs: np.ndarray,
+                  entry_errors: dict[int, MotnError]) -> tuple[list[bytes], dict[int, bytes]]:
     """Extra blocks tile [end of sequence table, name table): block i runs from its offset
     to the next distinct one. Bytes before the first referenced offset form a leading,
     unreferenced block, so the region is always covered. An offset outside the region
     damages only the entries that hold it."""
     lo = header.ofs_sequence_table + ENTRY_SIZE * header.num_entries
     hi = header.ofs_name_table
-    for i, o in enumerate(extra_ofs):
-        if not lo <= o <= hi:
-            entry_errors.setdefault(i, MotnError(
-                f"extra-data offset 0x{o:x} is outside the extra region [0x{lo:x}, 0x{hi:x}]",
-                offset=header.ofs_sequence_table + ENTRY_SIZE * i + 4, field="entry.ofs_extra",
-                sequence=i))
-    distinct = sorted({o for o in extra_ofs if lo <= o <= hi})
+    inside = (lo <= extra_ofs) & (extra_ofs <= hi)
+    for i in np.flatnonzero(~inside).tolist():
+        o = int(extra_ofs[i])
+        entry_errors.setdefault(i, MotnError(
+            f"extra-data offset 0x{o:x} is outside the extra region [0x{lo:x}, 0x{hi:x}]",
+            offset=header.ofs_sequence_table + ENTRY_SIZE * i + 4, field="entry.ofs_extra",
+            sequence=i))
+    distinct = np.unique(extra_ofs[inside]).tolist()
     bounds = distinct + [hi]
     by_ofs = {o: data[o:e] for o, e in zip(bounds, bounds[1:])}
-    blocks = [by_ofs[o] for o in distinct]
+    blocks = list(by_ofs.values())
     if distinct and distinct[0] > lo or not distinct and hi > lo:
         blocks.insert(0, data[lo:distinct[0] if distinct else hi])
     return blocks, by_ofs
@@ -211,8 +229,9 @@ def _extra_blocks(data: bytes, header, extra_ofs: list[int], entry_errors: dict[
 # --- records -----------------------------------------------------------------------------------
 
 
-def _walk_records(data: bytes, ofs_data: int, starts: set[int], parser: str) -> _Tables:
-    """Records in data-section order, orphans included, and the trailer.
+def _walk_records(data: bytes, ofs_data: int, starts: np.ndarray, parser: str) -> _Tables:
+    """Records in data-section order, orphans included, and the trailer; ``starts`` are
+    the distinct record offsets of the entries, sorted.
 
     Gaps between a record's end and the next referenced record are parsed as
     orphan records; bytes that do not parse become one damaged orphan. A keyframed
@@ -220,34 +239,35 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int], parser: str) -> 
     object here: :class:`_Tables` makes it when it is first asked for.
     """
     size = len(data)
-    inside = sorted(s for s in starts if s + 4 <= size)
+    n_inside = int(np.searchsorted(starts, size - 4, side="right"))  # 4 header bytes in the file
     by_ofs: dict[int, Record] = {}
-    for s in starts - set(inside):
+    for s in starts[n_inside:].tolist():
         by_ofs[s] = Record("keyframed", 0, raw=b"", data_ofs=s - ofs_data, error=MotnError(
             "record offset is past the end of the file", offset=s, field="entry.record"))
     keys = FileKeySet(data) if parser == "numpy" else None  # decodes them together
 
-    frame_words, rig_words, extents = record_extents(data, inside)
-    if any(e is not None and e > nxt for e, nxt in zip(extents, inside[1:])):
-        bogus = _bogus_starts(data, inside, ofs_data)
+    s_arr = starts[:n_inside]
+    limit = np.append(s_arr[1:], size)  # a record must end by the next one
+    fi_arr, ri_arr, e_arr = record_extent_arrays(data, s_arr, limit)
+    if np.any(e_arr[:-1] > s_arr[1:]):
+        bogus = _bogus_starts(data, s_arr.tolist(), ofs_data)
         by_ofs.update(bogus)
         if bogus:
-            inside = [st for st in inside if st not in bogus]
-            frame_words, rig_words, extents = record_extents(data, inside)
+            s_arr = s_arr[~np.isin(s_arr, list(bogus))]
+            limit = np.append(s_arr[1:], size)
+            fi_arr, ri_arr, e_arr = record_extent_arrays(data, s_arr, limit)
+    inside, extents = s_arr.tolist(), e_arr.tolist()
+    frame_words, rig_words = fi_arr.tolist(), ri_arr.tolist()
     tables = _Tables(data, ofs_data, parser, keys, inside, extents, frame_words, rig_words)
     n_inside = len(inside)
     # Which records are in the common case given that the one before is too (then it
     # starts where that one ends); a run of them needs no work here.
-    s_arr = np.asarray(inside, dtype=np.int64)
-    e_arr = np.asarray([-1 if e is None else e for e in extents], dtype=np.int64)
-    limit = np.append(s_arr[1:], size)
     prev_end = np.insert(e_arr[:-1], 0, ofs_data) if n_inside else e_arr
-    common = ((np.asarray(rig_words, dtype=np.int64) & NOT_KEYFRAMED_BIT) == 0) \
-        & (e_arr >= 0) & (e_arr <= limit)
+    common = ((ri_arr & NOT_KEYFRAMED_BIT) == 0) & (e_arr >= 0) & (e_arr <= limit)
     in_run = common & (s_arr == prev_end)
     run_end = np.append(np.flatnonzero(~in_run), n_inside)  # for i, the next index not in a run
     order: list[Record | int] = []
-    lazy_at = tables.lazy_at
+    made: list[Record] = []  # the records made here that are in ``order``
     pos = end = ofs_data
     i = 0
     while i < n_inside:
@@ -255,23 +275,25 @@ def _walk_records(data: bytes, ofs_data: int, starts: set[int], parser: str) -> 
         if pos == start and common[i]:
             j = int(run_end[np.searchsorted(run_end, i, side="right")])
             order.extend(range(i, j))
-            lazy_at.update(zip(inside[i:j], range(i, j)))
-            pos = end = e_arr.item(j - 1)
+            if keys is not None:
+                keys.starts += inside[i:j]
+            pos = end = extents[j - 1]
             i = j
             continue
         nxt = inside[i + 1] if i + 1 < n_inside else None
-        order += _orphans(data, pos, start, ofs_data, parser, keys)
-        rec, e = _referenced(data, start, nxt, extents[i], frame_words[i], rig_words[i],
-                             ofs_data, parser, keys)
+        orphans = _orphans(data, pos, start, ofs_data, parser, keys)
+        e = extents[i]
+        rec, e = _referenced(data, start, nxt, None if e < 0 else e, frame_words[i],
+                             rig_words[i], ofs_data, parser, keys)
+        order += orphans
         order.append(rec)
+        made += orphans
         by_ofs[start] = rec
         pos = end = e
         i += 1
-    if keys is not None:
-        keys.starts += lazy_at
     tables.order, tables.by_ofs, tables.trailer = order, by_ofs, data[end:]
     _remember_originals(data, ofs_data, by_ofs.values())
-    _remember_originals(data, ofs_data, [r for r in order if isinstance(r, Record)])
+    _remember_originals(data, ofs_data, made)
     return tables
 
 
@@ -280,20 +302,20 @@ class _Tables:
     when first asked for (each once; entries that share a record share its object)."""
 
     def __init__(self, data: bytes, ofs_data: int, parser: str, keys: FileKeySet | None,
-                 inside: list[int], extents: list[int | None], frame_words: list[int],
+                 inside: list[int], extents: list[int], frame_words: list[int],
                  rig_words: list[int]) -> None:
         self.data, self.ofs_data, self.parser, self.keys = data, ofs_data, parser, keys
-        self.inside, self.extents = inside, extents
+        self.inside, self.extents = inside, extents  # extents: -1 where unknown
         self.frame_words, self.rig_words = frame_words, rig_words
-        self.lazy_at: dict[int, int] = {}  # start -> index in inside, for records made lazily
         self.made: dict[int, Record] = {}  # index in inside -> the record made
         self.order: list[Record | int] = []  # data-section order; ints index inside
         self.by_ofs: dict[int, Record] = {}  # records made at load, by start
         self.trailer = b""
         self.names: list[str] = []
         self.abs_ofs: list[int] = []
-        self.extras: list[bytes] = []
         self.extra_ofs: list[int] = []  # absolute offset of each entry's extra block
+        self.extra_by_ofs: dict[int, bytes] = {}  # the extra block at each offset
+        self._extras: list[bytes] | None = None
         self.entry_errors: dict[int, MotnError] = {}
         self.sequences: dict[int, Sequence] = {}  # index -> the sequence made
         self.owner: weakref.ref[MotnFile] | None = None  # the file they belong to
@@ -303,21 +325,33 @@ class _Tables:
         rec = self.made.get(i)
         if rec is None:
             start, e = self.inside[i], self.extents[i]
-            assert e is not None  # common-case records have an extent
+            assert e >= 0  # common-case records have an extent
             rec = self.made[i] = Record.loaded_keyframed(
                 self.data, start, e, self.frame_words[i], self.rig_words[i],
                 start - self.ofs_data, FileSpan(self.data, start, e, self.parser, self.keys))
         return rec
 
+    @property
+    def extras(self) -> list[bytes]:
+        """Each entry's extra block (b"" for an offset outside the region)."""
+        if self._extras is None:
+            get = self.extra_by_ofs.get
+            self._extras = [get(eo, b"") for eo in self.extra_ofs]
+        return self._extras
+
+    def extra(self, i: int) -> bytes:
+        return self.extra_by_ofs.get(self.extra_ofs[i], b"")
+
     def record_at(self, start: int) -> Record:
         rec = self.by_ofs.get(start)
-        return rec if rec is not None else self.record(self.lazy_at[start])
+        # Not made at load: a common-case record, found in the sorted starts.
+        return rec if rec is not None else self.record(bisect.bisect_left(self.inside, start))
 
     def sequence(self, i: int) -> Sequence:
         seq = self.sequences.get(i)
         if seq is None:
             seq = self.sequences[i] = Sequence(self.names[i], self.record_at(self.abs_ofs[i]),
-                                               self.extras[i], i)
+                                               self.extra(i), i)
             seq.error = self.entry_errors.get(i)
             seq.extra_ofs = self.extra_ofs[i]
             seq._owner = self.owner  # so `seq.record = ...` keeps the file in step

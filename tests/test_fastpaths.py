@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from motn_kaitai import MotnError, decode, export, filekeys, generator, writer
+from motn_kaitai import MotnError, checks, decode, export, filekeys, generator, writer
 from motn_struct import keyframed_record, motn_file
 
 
@@ -203,3 +203,26 @@ def test_decode_all_before_the_lists_exist():
         if s.kind == "keyframed" and s.record.error is None:
             for t, u in zip(s.tracks, p.tracks):
                 assert np.array_equal(t.frames, u.frames) and np.array_equal(t.values, u.values)
+
+
+def _with_pointers(data: bytes, order: list[int]) -> bytes:
+    """``data`` with name pointer i set to the pointer that entry ``order[i]`` had."""
+    _, ofs_names, _, attributes = struct.unpack_from("<4I", data, 0)
+    n = (attributes & 0xFFF) - 1
+    pointers = struct.unpack_from(f"<{n}I", data, ofs_names)
+    out = bytearray(data)
+    struct.pack_into(f"<{n}I", out, ofs_names, *[pointers[j] for j in order])
+    return bytes(out)
+
+
+@pytest.mark.parametrize("order", [[0, 1, 2, 3], [3, 2, 1, 0], [1, 1, 0, 1], [2, 3, 3, 0]])
+def test_names_read_at_once_are_the_ones_read_name_by_name(order):
+    # The packed table is split in one call; shared or reordered pointers are sliced.
+    base = motn_file([("A_WALK", 0), ("B", 0), ("", 0), ("LONGER_NAME", 0)],
+                     [keyframed_record(4, [(0, 0x100)], [([1], [1, 2, 1], [[1], [2, 3], [4]])])])
+    data = _with_pointers(base, order)
+    layout = checks.check_header(data)
+    f = motn_kaitai.load(data)
+    assert f.names == [checks.check_name(data, layout, i) for i in range(4)]
+    assert f.names == motn_kaitai.load(data, parser="kaitai").names
+    assert motn_kaitai.to_bytes(f) == data

@@ -6,11 +6,13 @@ parser acts on (record kinds, record extents, key codes) checked by parsing file
 from __future__ import annotations
 
 import re
+import struct
 from pathlib import Path
 
 import numpy as np
 import pytest
 import yaml
+from hypothesis import given, settings, strategies as st
 
 import motn_kaitai
 from motn_kaitai import layout, spec
@@ -153,3 +155,38 @@ def test_record_kind_and_extent_agree_with_the_generated_parser(generated):
             assert int(layout.CODE_SUM[np.frombuffer(block4, np.uint8)].sum()) == n_words
     assert kinds_seen == set(layout.KINDS)
 
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.binary(min_size=80, max_size=600), st.lists(st.integers(0, 598), max_size=12),
+       st.sampled_from([0x0001, 0x8002, 0xFFFF]),
+       st.lists(st.integers(12, 70), min_size=4, max_size=4))
+def test_record_extent_one_at_a_time_equals_many_at_once(data, picks, rig_word, words):
+    # Plain Python for one record (orphans), numpy for many (load): the same ends.
+    data = bytearray(data)
+    # A header of each kind at 0: keyframed blocks in order, a prop's node count; the
+    # other starts read whatever is there, up to the last 4 bytes.
+    data[2:12] = struct.pack("<5H", rig_word, *sorted(words))
+    data = bytes(data)
+    starts = sorted({p for p in [0, len(data) - 12, len(data) - 4, *picks] if p + 4 <= len(data)})
+    frame_words, rig_words, ends = layout.record_extents(data, starts)
+    assert ends == [layout.record_extent(data, s) for s in starts]
+    assert frame_words == [int.from_bytes(data[s:s + 2], "little") for s in starts]
+    assert rig_words == [int.from_bytes(data[s + 2:s + 4], "little") for s in starts]
+    # With limits, an end is past its limit exactly when the true end is.
+    limits = np.array(starts[1:] + [len(data)], dtype=np.int64)
+    _, _, limited = layout.record_extent_arrays(data, np.array(starts, dtype=np.int64), limits)
+    for true, got, lim in zip(ends, limited.tolist(), limits.tolist()):
+        assert (got > lim) == (true is not None and true > lim)
+        assert got == (-1 if true is None else true) or got > lim
+
+
+def test_prop_end_counts_the_arrays_of_few_and_many_nodes():
+    # A prop with n nodes, every other node with a scale array, every third with x angles.
+    for n in (3, 32, 33, 100):
+        nodes = b"".join(struct.pack("<16H", *([i % 2, 0, 0, 0, 7 * (i % 3 == 0)] + [0] * 11))
+                         for i in range(n))
+        data = struct.pack("<6H", 5, layout.PROP_RIG_WORD, 0, 0, n, 0) + nodes + bytes(10_000)
+        scales, angles = n // 2, (n + 2) // 3
+        end = 12 + 32 * n + scales * 6 * 6 + angles * 2 * 6
+        assert layout.prop_end(data, 0) == end == layout.record_extent(data, 0)
