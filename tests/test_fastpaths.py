@@ -121,6 +121,38 @@ def test_csv_rows_are_the_tracks_keys(unit):
     assert lines[1:] == want
 
 
+
+def test_csv_chunks_are_the_rows_of_each_sequence_in_turn():
+    """One piece per sequence after the header; entries sharing a record get its rows under
+    their own index and name, quoted as the csv module quotes them (a name with a newline,
+    a comma and quotes), and a record without keys gives no rows."""
+    import csv
+    import io
+    words = [[0x3C00, 0x3800, 0x3400], [0x4000]]
+    rec = keyframed_record(10, [(0, 0b111000), (3, 0b111000000)],
+                           [([4], [0, 3, 1], words), ([], [0, 1], [[0x3555]])] * 3)
+    odd = 'A\nB, "x"'
+    data = motn_file([(odd, 0), ("EMPTY", 1), ("D", 0)], [rec, keyframed_record(1, [], [])])
+    f = motn_kaitai.load(data)
+    chunks = list(export.csv_chunks(f.sequences))
+    assert len(chunks) == 1 + len(f.sequences) and chunks[2] == ""
+    assert "".join(chunks) == export.to_csv(f.sequences)
+    rows = [list(csv.reader(io.StringIO(c))) for c in chunks]
+    assert rows[0] == [list(export.CSV_COLUMNS)]
+    tracks = f[odd].tracks
+    assert len(rows[1]) == len(rows[3]) == sum(t.num_keys for t in tracks) == 15
+    for index, name, got in ((0, odd, rows[1]), (2, "D", rows[3])):
+        want = []
+        for t in tracks:
+            for j in range(t.num_keys):
+                s_in, s_out = t.slopes_in("rad")
+                want.append([str(index), name, str(t.bone_id), t.bone_name or "", t.channel,
+                             t.axis, str(j), str(int(t.frames[j])), str(int(t.flags[j])),
+                             " ".join(f"{int(w):04x}" for w in t.key_words(j)),
+                             repr(float(t.values[j])), repr(float(s_in[j])),
+                             repr(float(s_out[j])), export.value_unit(t.channel), ""])
+        assert got == want
+
 def test_loaded_tracks_are_views_that_become_plain_when_edited():
     from motn_kaitai.model import Track, TrackView
     data = writer.to_bytes(generator.generate(2))
@@ -203,6 +235,30 @@ def test_decode_all_before_the_lists_exist():
         if s.kind == "keyframed" and s.record.error is None:
             for t, u in zip(s.tracks, p.tracks):
                 assert np.array_equal(t.frames, u.frames) and np.array_equal(t.values, u.values)
+
+
+def test_in_place_edits_of_file_wide_views_are_written_and_untouched_walks_are_not():
+    """After the one-pass decode, tracks view the file-wide arrays; what the writer compares
+    them against is decoded afresh from the file's bytes, so an edit made in place in a
+    viewed array is written, and a walk that edits nothing writes the file byte for byte."""
+    data = writer.to_bytes(generator.generate(12))
+    f = motn_kaitai.load(data)
+    motn_kaitai.loader.decode_all(f)
+    for s in f.sequences:  # every record's tracks made, nothing edited
+        for t in s.tracks:
+            t.frames, t.words, t.values
+    assert motn_kaitai.to_bytes(f) == data
+    rec = next(r for r in reversed(f.records) if r.kind == "keyframed" and r.tracks)
+    assert rec.key_table.batch is not None  # rows of the one-pass decode
+    track = rec.tracks[-1]
+    old = int(track.words[-1])
+    track.words[-1] = old ^ 0x0001  # in place, in the file-wide array
+    assert rec.unchanged_original() is None
+    out = motn_kaitai.to_bytes(f)
+    assert out != data
+    again = motn_kaitai.load(out)
+    edited = next(r for r in reversed(again.records) if r.kind == "keyframed" and r.tracks)
+    assert int(edited.tracks[-1].words[-1]) == old ^ 0x0001
 
 
 def _with_pointers(data: bytes, order: list[int]) -> bytes:
