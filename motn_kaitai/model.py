@@ -13,6 +13,7 @@ from __future__ import annotations
 import difflib
 import functools
 import hashlib
+import itertools
 import weakref
 from dataclasses import dataclass, field
 from collections.abc import Callable, Iterator
@@ -400,10 +401,10 @@ def tracks_from_table(table: KeyTable, rig: int) -> list[Track]:
     arrays, made without copying or slicing anything."""
     rows = _Rows(table, rig)
     t0 = rows.first_track()
-    new = TrackView.__new__
-    out: list[Track] = [new(TrackView) for _ in range(table.n_tracks)]
-    for i, view in enumerate(out, t0):
-        view._rows, view._i = rows, i
+    out: list[Track] = list(map(TrackView.__new__, itertools.repeat(TrackView, table.n_tracks)))
+    for view, i in zip(out, range(t0, t0 + len(out))):
+        view._rows = rows
+        view._i = i
     return out
 
 
