@@ -112,6 +112,7 @@ class FileKeys:
         self._slopes: tuple[np.ndarray, np.ndarray] | None = None
         self._rotation_offset: np.ndarray | None = None
         self._track_lists: _TrackLists | None = None
+        self._record_lists: tuple[list[int], ...] | None = None
 
     def __len__(self) -> int:
         return len(self.starts)
@@ -121,27 +122,37 @@ class FileKeys:
         """Index of the 0 word after the file in ``file_words``."""
         return len(self.file_words) - 1
 
-    def _units(self, at: np.ndarray) -> np.ndarray:
-        """API-unit values of the words at ``at`` (per key), rotation keys in radians."""
+    def _units(self, at: np.ndarray, keys: np.ndarray | None = None) -> np.ndarray:
+        """API-unit values of the words at ``at``, one per key (or per key of ``keys``),
+        rotation keys in radians."""
         if self._rotation_offset is None:
             self._rotation_offset = np.repeat(np.where(self.slot >= 3, _ROTATION_HALF, 0),
                                               np.diff(self.key_bounds))
-        return _unit_table().take(self.file_words.take(at) + self._rotation_offset)
+        offset = self._rotation_offset if keys is None else self._rotation_offset[keys]
+        return _unit_table().take(self.file_words.take(at) + offset)
 
     def values(self) -> np.ndarray:
         """Per key, its value in API units (0 for code-0 keys), computed once for the batch
         (read-only: tables and tracks hand out slices of it)."""
         if self._values is None:
-            last = self.word_at + self.flags - 1
-            self._values = _read_only(self._units(np.where(self.flags > 0, last, self.zero_word)))
+            flags = self.flags
+            last = self.word_at + flags
+            last -= 1  # a code-0 key's points at the word before it: its value is set to 0
+            values = self._units(last)
+            values[flags == 0] = 0.0
+            self._values = _read_only(values)
         return self._values
 
     def slopes(self) -> tuple[np.ndarray, np.ndarray]:
         """Per key, (slope_in, slope_out) in API units (0 for codes 0 and 1), computed once."""
         if self._slopes is None:
-            first = np.where(self.flags >= 2, self.word_at, self.zero_word)
-            self._slopes = (_read_only(self._units(first)),
-                            _read_only(self._units(first + (self.flags == 3))))
+            flags = self.flags
+            slope_in = self._units(np.where(flags >= 2, self.word_at, self.zero_word))
+            # Only code 3 stores a second slope; code 2's one word is both.
+            slope_out = slope_in.copy()
+            three = np.flatnonzero(flags == 3)
+            slope_out[three] = self._units(self.word_at[three] + 1, three)
+            self._slopes = (_read_only(slope_in), _read_only(slope_out))
         return self._slopes
 
     def track_lists(self) -> _TrackLists:
@@ -166,17 +177,25 @@ class FileKeys:
         slow = self.slow.get(r)
         if slow is not None:
             return slow
-        t0, t1 = int(self.track_bounds[r]), int(self.track_bounds[r + 1])
-        ko = self.key_bounds[t0:t1 + 1]
-        k0, k1 = int(ko[0]), int(ko[-1])
-        w1 = int(self.ends[r]) // 2  # u16 index after block 5 (records here are 2-aligned)
-        w0 = int(self.word_at[k0]) if k1 > k0 else w1
+        if self._record_lists is None:  # plain ints: reading numpy scalars one by one is slow
+            tb = self.track_bounds
+            kb = self.key_bounds[tb]
+            first_word = self.word_at[np.minimum(kb[:-1], len(self.word_at) - 1)] \
+                if len(self.word_at) else np.zeros(len(tb) - 1, np.int64)
+            self._record_lists = (tb.tolist(), kb.tolist(), first_word.tolist(),
+                                  self.ends.tolist(), self.starts.tolist(),
+                                  self.frame_counts.tolist())
+        tb, kb, first_word, ends, starts, frame_counts = self._record_lists
+        t0, t1, k0, k1, end = tb[r], tb[r + 1], kb[r], kb[r + 1], ends[r]
+        w1 = end // 2  # u16 index after block 5 (records here are 2-aligned)
+        w0 = first_word[r] if k1 > k0 else w1
         word_offsets = np.empty(k1 - k0 + 1, dtype=np.int64)
         np.subtract(self.word_at[k0:k1], w0, out=word_offsets[:-1])
         word_offsets[-1] = w1 - w0
-        table = decode.KeyTable(int(self.frame_counts[r]), self.bone[t0:t1], self.slot[t0:t1],
-                                ko - k0, self.frames[k0:k1], self.flags[k0:k1], word_offsets,
-                                self.file_words[w0:w1], int(self.ends[r]), int(self.starts[r]))
+        table = decode.KeyTable(frame_counts[r], self.bone[t0:t1], self.slot[t0:t1],
+                                self.key_bounds[t0:t1 + 1] - k0, self.frames[k0:k1],
+                                self.flags[k0:k1], word_offsets, self.file_words[w0:w1], end,
+                                starts[r])
         table.batch = (self, k0, k1, t0)
         if with_values:
             table.values()
@@ -243,7 +262,10 @@ def decode_file(data: bytes, offsets) -> FileKeys:
     ofs = np.asarray(offsets, dtype=np.int64).reshape(-1)
     # The file as u16 words (records are 2-aligned) and a 0 word after it.
     # (A writable copy: tracks hand out slices of it, as they would of any decoded array.)
-    file_words = np.frombuffer(bytearray(data[:len(data) // 2 * 2]) + b"\0\0", "<u2")
+    n_words = len(data) // 2
+    file_words = np.empty(n_words + 1, dtype="<u2")
+    file_words[:n_words] = np.frombuffer(data, "<u2", n_words)
+    file_words[n_words] = 0
     todo = np.arange(len(ofs))
     slow_idx: list[int] = []
     # Each try either decodes every remaining record or drops the ones that failed one
