@@ -475,9 +475,12 @@ def cmd_dump(args: argparse.Namespace) -> int:
         doc = export.dump_dict(inp.motn, dashgl=args.dashgl, sequences=bar, unit=args.unit,
                                source=source, encoded=args.indent is None)
         errors = export.damaged(doc)
-        text = export.encode_json(doc, indent=args.indent)
-        del doc  # (its objects are freed before the output is written)
-        emit(text, out)
+        if args.indent is None:  # compact: written record by record, never as one text
+            emit_chunks(export.json_chunks(doc), out)
+        else:
+            text = export.encode_json(doc, indent=args.indent)
+            del doc  # (its objects are freed before the output is written)
+            emit(text, out)
     for msg in errors:
         _warn(msg)
     if errors:

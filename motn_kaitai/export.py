@@ -33,7 +33,7 @@ from .layout import SLOTS, RotationUnit, half_to_float
 from .model import FrameTrack, MotnFile, Record, Sequence, Track, rotation_scale
 
 __all__ = ["select", "lookup", "dump_dict", "to_json", "to_csv", "damaged", "unrepresentable",
-           "csv_chunks", "CSV_COLUMNS", "DUMP_FORMAT_VERSION", "Source"]
+           "csv_chunks", "json_chunks", "CSV_COLUMNS", "DUMP_FORMAT_VERSION", "Source"]
 
 CSV_COLUMNS = ("sequence_index", "sequence", "bone_id", "bone_name", "channel", "axis",
                "key", "frame", "flags", "words", "value", "slope_in", "slope_out", "unit",
@@ -273,6 +273,22 @@ def encode_json(doc: dict[str, Any], indent: int | None = None) -> bytes:
         out = []
         _pretty(finite(doc), indent, 0, out)
     return ("".join(out) + "\n").encode("utf-8")
+
+
+def json_chunks(doc: dict[str, Any]) -> Iterator[bytes]:
+    """Compact :func:`encode_json` of a ``dump_dict`` result in pieces: everything up to the
+    records, then one piece per record, then the end, so ``motn dump`` writes the document
+    without holding its whole text as well. orjson's compact text of a value is the same
+    alone as inside a document, so the pieces join to exactly ``encode_json(doc)``."""
+    records = doc.get("records")
+    if not isinstance(records, list) or not records or next(reversed(doc)) != "records":
+        yield encode_json(doc)
+        return
+    head = orjson.dumps({**doc, "records": []})
+    yield head[:-len(b"]}")]  # up to and including the records' "["
+    for i, record in enumerate(records):
+        yield (b"," if i else b"") + orjson.dumps(record)
+    yield b"]}\n"
 
 
 def to_json(doc: dict[str, Any], indent: int | None = None) -> str:

@@ -717,3 +717,23 @@ def test_readme_python_api_runs(tmp_path):
     from motn_kaitai import sample_path
     assert (tmp_path / "copy.motn").read_bytes() == Path(sample_path()).read_bytes()
     assert "rot" in r.stdout or "pos" in r.stdout
+
+
+def test_json_dump_failing_midway_leaves_existing_output_intact(small, tmp_path, monkeypatch):
+    """The compact JSON is written record by record through the temporary file too."""
+    from motn_kaitai import cli as cli_module, export
+    real = export.json_chunks
+
+    def fails_after_the_head(doc):
+        chunks = real(doc)
+        yield next(chunks)
+        raise RuntimeError("boom")
+    monkeypatch.setattr(export, "json_chunks", fails_after_the_head)
+    out = tmp_path / "keep.json"
+    out.write_text("old")
+    assert cli_module.main(["dump", str(small), "-o", str(out)]) == 2
+    assert out.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["keep.json"]
+    monkeypatch.setattr(export, "json_chunks", real)
+    assert cli_module.main(["dump", str(small), "-o", str(out)]) == 0
+    assert out.read_bytes() == motn("dump", small).stdout.encode()

@@ -97,6 +97,21 @@ def test_encoded_dump_is_the_plain_document(unit):
     assert json.loads(export.encode_json(encoded)) == json.loads(json.dumps(plain))
 
 
+@pytest.mark.parametrize("encoded", [True, False])
+def test_json_chunks_join_to_the_encoded_dump(encoded):
+    """motn dump writes the compact document record by record: the same bytes as one text,
+    for a whole file with a damaged record, a selection and a file of no records."""
+    f = motn_kaitai.load(_damaged_model_bytes())
+    docs = [export.dump_dict(f, encoded=encoded),
+            export.dump_dict(f, names=[f.sequences[-1].name], encoded=encoded),
+            {"format": "x", "records": []}, {"records": [{"a": 1.5}], "last": None}]
+    assert len(docs[0]["records"]) > 2 and export.damaged(docs[0])
+    for doc in docs:
+        chunks = list(export.json_chunks(doc))
+        assert b"".join(chunks) == export.encode_json(doc)
+    assert len(list(export.json_chunks(docs[0]))) == len(docs[0]["records"]) + 2
+
+
 @pytest.mark.parametrize("unit", ["rad", "rev"])
 def test_csv_rows_are_the_tracks_keys(unit):
     """Every CSV row against the Track API, key by key (repr of every float)."""
