@@ -289,6 +289,21 @@ def record_extents(data: bytes, starts: Sequence[int]
     return fi.tolist(), ri.tolist(), [None if e < 0 else e for e in ends.tolist()]
 
 
+_HEADER_WORDS = np.arange(RECORD_HEADER["keyframed"] // 2)
+_HEADER_BYTES = np.arange(RECORD_HEADER["keyframed"])
+
+
+def _header_words(data: bytes, s: np.ndarray) -> np.ndarray:
+    """The six u2 words from each start as int64 rows (words past the file read the last byte)."""
+    n = len(data)
+    if not (s & 1).any() and int(s.max()) + RECORD_HEADER["keyframed"] <= n:
+        u16 = np.frombuffer(data, "<u2", n // 2)  # records are 2-byte aligned: one gather
+        return u16[(s >> 1)[:, None] + _HEADER_WORDS].T.astype(np.int64)
+    u8 = np.frombuffer(data, np.uint8)
+    hb = u8[np.minimum(s[:, None] + _HEADER_BYTES, n - 1)].astype(np.int64)
+    return (hb[:, 0::2] | (hb[:, 1::2] << 8)).T
+
+
 def record_extent_arrays(data: bytes, starts: np.ndarray, limits: np.ndarray | None = None
                          ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """:func:`record_extents` as int64 arrays (frame words, rig words, ends with -1 for
@@ -299,12 +314,9 @@ def record_extent_arrays(data: bytes, starts: np.ndarray, limits: np.ndarray | N
     if len(starts) == 0:
         empty = np.zeros(0, dtype=np.int64)
         return empty, empty, empty
-    u8 = np.frombuffer(data, np.uint8)
     s = starts
     full = s + RECORD_HEADER["keyframed"] <= n
-    hb = u8[np.minimum(s[:, None] + np.arange(12), n - 1)].astype(np.int64)
-    h = hb[:, 0::2] | (hb[:, 1::2] << 8)
-    fi, ri, b2, b3, b4, b5 = h.T
+    fi, ri, b2, b3, b4, b5 = _header_words(data, s)
     keyframed = (ri & NOT_KEYFRAMED_BIT) == 0
     ok = full & keyframed & (MIN_OFS_BLOCK2 <= b2) & (b2 <= b3) & (b3 <= b4) & (b4 <= b5) \
         & (s + b5 <= n)
