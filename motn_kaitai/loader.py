@@ -273,15 +273,16 @@ def _walk_records(data: bytes, ofs_data: int, starts: np.ndarray, parser: str) -
     prev_end = np.concatenate(([ofs_data], e_arr[:-1])) if n_inside else e_arr
     common = ((ri_arr & NOT_KEYFRAMED_BIT) == 0) & (e_arr >= 0) & (e_arr <= limit)
     in_run = common & (s_arr == prev_end)
-    run_end = np.append(np.flatnonzero(~in_run), n_inside)  # for i, the next index not in a run
+    run_end = np.append(np.flatnonzero(~in_run), n_inside).tolist()  # i -> next not in a run
+    is_common = common.tolist()
     order: list[Record | int] = []
     made: list[Record] = []  # the records made here that are in ``order``
     pos = end = ofs_data
     i = 0
     while i < n_inside:
         start = inside[i]
-        if pos == start and common[i]:
-            j = int(run_end[np.searchsorted(run_end, i, side="right")])
+        if pos == start and is_common[i]:
+            j = run_end[bisect.bisect_right(run_end, i)]
             order.extend(range(i, j))
             if keys is not None:
                 keys.starts += inside[i:j]
