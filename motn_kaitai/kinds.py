@@ -108,6 +108,15 @@ def decode_words(words, encoding: str, unit: str = "rad") -> np.ndarray:
     return _half(words)
 
 
+
+def _repeated(word: int, n: int) -> np.ndarray:
+    """``n`` times one uint16 word as a read-only array with stride 0 (no memory per
+    sample; np.broadcast_to does the same at several times the cost)."""
+    one = np.array([word], dtype=np.uint16)
+    out = np.ndarray((n,), np.uint16, buffer=one, strides=(0,))
+    out.flags.writeable = False
+    return out
+
 @dataclass(eq=False)
 class Channel:
     """One per-frame channel of a sampled or prop record (what a
@@ -365,15 +374,14 @@ class PropNode:
         n = self.num_samples
         # A constant is one word seen n times (a read-only broadcast: no memory per sample).
         if channel == "pos":
-            return np.broadcast_to(np.uint16(self.position_words[axis]), (n,)), True
+            return _repeated(self.position_words[axis], n), True
         if channel == "rot":
             a = self.angle_array_words[axis]
             if a is None:
-                word = np.int16(self.angle_words[axis]).view(np.uint16)
-                return np.broadcast_to(word, (n,)), True
+                return _repeated(int(np.int16(self.angle_words[axis]).view(np.uint16)), n), True
             return np.asarray(a, dtype=np.int16).view(np.uint16), False
         if self.scale_array_words is None:
-            return np.broadcast_to(np.uint16(self.scale_words[axis]), (n,)), True
+            return _repeated(self.scale_words[axis], n), True
         return np.asarray(self.scale_array_words[:, axis], dtype=np.uint16), False
 
     def to_dict(self) -> dict:
