@@ -123,13 +123,15 @@ class FileKeys:
         return len(self.file_words) - 1
 
     def _units(self, at: np.ndarray, keys: np.ndarray | None = None) -> np.ndarray:
-        """API-unit values of the words at ``at``, one per key (or per key of ``keys``),
-        rotation keys in radians."""
+        """API-unit values of the words at ``at`` (int64, one per key or per key of
+        ``keys``; overwritten: it is the scratch for the table index), rotation keys
+        in radians."""
         if self._rotation_offset is None:
             self._rotation_offset = np.repeat(np.where(self.slot >= 3, _ROTATION_HALF, 0),
                                               np.diff(self.key_bounds))
         offset = self._rotation_offset if keys is None else self._rotation_offset[keys]
-        return _unit_table().take(self.file_words.take(at) + offset)
+        np.add(self.file_words.take(at), offset, out=at)
+        return _unit_table().take(at)
 
     def values(self) -> np.ndarray:
         """Per key, its value in API units (0 for code-0 keys), computed once for the batch
