@@ -398,13 +398,18 @@ def _rows_text(heads: list[str], tails: list[str], counts: np.ndarray,
 
 
 def _csv_text(record: Record, unit: RotationUnit = "rad") -> str:
-    """The CSV lines of a keyframed record's keys, without the two sequence columns."""
+    """The CSV lines of a keyframed record's keys, without the two sequence columns; a
+    non-finite value or slope (only from NaN or infinity words) is an empty field."""
     table = record_table(record)
     ko = np.asarray(table.key_offsets, dtype=np.int64)
     counts = np.diff(ko)
     n = int(ko[-1]) if len(ko) else 0
     key_index = np.arange(n, dtype=np.int64) - np.repeat(ko[:-1], counts)
-    texts = float_texts(np.concatenate(unit_values(table, unit)))
+    numbers = np.concatenate(unit_values(table, unit))
+    texts = float_texts(numbers)
+    with np.errstate(invalid="ignore"):
+        for i in np.flatnonzero(~np.isfinite(numbers)).tolist():
+            texts[i] = ""  # as in the frame rows and the JSON's null (docs/DUMP-JSON.md)
     rig = record.rig
     slots = table.slot.tolist()
     heads = [_csv_track_head(bone, slot, rig) for bone, slot in zip(table.bone.tolist(), slots)]

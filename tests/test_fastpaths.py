@@ -2,6 +2,8 @@
 decode_keyframed record by record, and the dump encoders against the standard library."""
 from __future__ import annotations
 
+import csv
+import io
 import struct
 
 import numpy as np
@@ -131,7 +133,8 @@ def test_csv_rows_are_the_tracks_keys(unit):
                 want.append(",".join(str(x) for x in (
                     seq.index, seq.name, "" if node is not None else t.bone_id, t.bone_name or "",
                     t.channel, t.axis, j, int(t.frames[j]), int(t.flags[j]), words,
-                    repr(float(values[j])), repr(float(s_in[j])), repr(float(s_out[j])),
+                    *(repr(float(x)) if np.isfinite(x) else "" for x in (values[j], s_in[j],
+                                                                          s_out[j])),
                     export.value_unit(t.channel, unit), "" if node is None else node)))
     assert lines[1:] == want
 
@@ -297,3 +300,30 @@ def test_names_read_at_once_are_the_ones_read_name_by_name(order):
     assert f.names == [checks.check_name(data, layout, i) for i in range(4)]
     assert f.names == motn_kaitai.load(data, parser="kaitai").names
     assert motn_kaitai.to_bytes(f) == data
+
+
+def test_non_finite_keyframed_values_are_empty_csv_fields_and_null_json():
+    """A NaN or infinity word (no retail key has one) is an empty CSV field, as the frame
+    rows' are and as docs/DUMP-JSON.md says, and null in the JSON."""
+    f = motn_kaitai.load(writer.to_bytes(generator.generate(2)))
+    seq = next(s for s in f.sequences if s.kind == "keyframed" and s.tracks)
+    track = seq.tracks[0]
+    words = np.array(track.words)
+    ends = np.asarray(track.word_offsets)[1:][np.asarray(track.flags) > 0] - 1
+    assert len(ends) >= 2
+    words[ends[0]], words[ends[1]] = 0x7E00, 0x7C00  # NaN, +infinity as values
+    track.words = words
+    data = motn_kaitai.to_bytes(f, strict=False)  # strict refuses such words
+    again = motn_kaitai.load(data)
+    rows = [r for r in csv.DictReader(io.StringIO(export.to_csv(again.sequences)))
+            if r["sequence"] == seq.name and r["bone_id"] == str(track.bone_id)
+            and (r["channel"], r["axis"]) == (track.channel, track.axis)]
+    values = [r["value"] for r in rows]
+    assert values.count("") == 2 and "nan" not in values and "inf" not in values
+    assert all(v == "" or np.isfinite(float(v)) for v in values)
+    doc = export.dump_dict(again)
+    dumped = [k["value"] for rec in doc["records"] for t in rec.get("tracks", [])
+              if (t["bone_id"], t["channel"], t["axis"]) == (track.bone_id, track.channel,
+                                                             track.axis)
+              for k in t["keyframes"]]
+    assert None in dumped
