@@ -85,6 +85,14 @@ def non_finite_values() -> bytes:
     return motn_file([("S", 0), ("K", 1)], [sampled, rec], extra=bytes(16))
 
 
+def overlapping_long_block4(entries: int = MAX_ENTRIES) -> bytes:
+    """Keyframed headers at 12-byte steps, each claiming a 64 KB block 4 that runs over
+    the headers after it: reading every claimed block 4 is entries x 64 KB (the loader
+    peaked at 375 MiB with 600 entries before it stopped reading at the next record)."""
+    chunk = struct.pack("<6H", 0, 0x0001, 14, 14, 14, 0xFFFE)
+    return motn_file([(f"K{i}", i) for i in range(entries)], [chunk] * entries + [bytes(1 << 16)])
+
+
 #: The builders tools/fuzz --resources runs every command on.
 WORST_CASES = ("overlapping_sampled_run", "tailed_extra_blocks", "aliased_heavy_record",
                "wide_prop_record", "many_long_tracks", "long_name", "distinct_heavy_records",

@@ -6,8 +6,10 @@ of every command on each case (figures in docs/FUZZING.md).
 """
 from __future__ import annotations
 
+import pytest
+
 import motn_kaitai
-from motn_kaitai import checks
+from motn_kaitai import MotnError, checks
 from motn_kaitai.audit import audit
 
 import hostile
@@ -189,3 +191,22 @@ def test_prop_tracks_of_a_hostile_frame_count_cost_no_memory_per_frame():
     assert peak < 16 * 2**20, f"{peak / 2**20:.1f} MiB"
     assert all(t.constant for t in tracks)
     assert not tracks[0].words.flags.writeable and not tracks[0].frames.flags.writeable
+
+
+def test_overlapping_keyframed_headers_are_loaded_without_reading_every_claimed_block():
+    # A record whose block 5 starts past the next record runs into it whatever its block 4
+    # says, so load does not read it: memory is bounded by the file, not entries x 64 KB.
+    import tracemalloc
+    data = hostile.overlapping_long_block4()
+    assert len(data) < 2 << 20
+    tracemalloc.start()
+    try:
+        f = motn_kaitai.load(data)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 32 * 2**20, f"{peak / 2**20:.1f} MiB"
+    assert len(f) == hostile.MAX_ENTRIES
+    with pytest.raises(MotnError) as err:
+        f[0].tracks  # runs past the next record: its decode error, when touched
+    assert err.value.field and err.value.offset is not None
