@@ -335,8 +335,7 @@ def _fast(data: bytes, u16: np.ndarray, ofs: np.ndarray) -> FileKeys | np.ndarra
         rec1 = np.repeat(np.arange(R), w1n)
         return np.bincount(rec1[bad1], minlength=R) == 0
     bone_words = w1[~last1]
-    bit_at = np.flatnonzero(bone_words[:, None] & _CHANNEL_MASKS)
-    widx, slot = np.divmod(bit_at, 6)
+    widx, slot = np.nonzero(bone_words[:, None] & _CHANNEL_MASKS)  # row-major: track order
     bone = bone_words[widx] >> 9
     nt = np.bincount(np.repeat(np.arange(R), w1n - 1)[widx], minlength=R)
     ok = b3 == b2 + nt  # u1 counts and u1 frames: no alignment byte before block 3
@@ -350,11 +349,11 @@ def _fast(data: bytes, u16: np.ndarray, ofs: np.ndarray) -> FileKeys | np.ndarra
     count_bounds = _bounds(counts)
     n_inner = count_bounds[track_bounds[1:]] - count_bounds[track_bounds[:-1]]
     n_keys = counts + 2
-    nbytes = (n_keys + 3) // 4
+    nbytes = (n_keys + 3) >> 2  # bytes of 4 codes
     byte_bounds = _bounds(nbytes)
     len4 = byte_bounds[track_bounds[1:]] - byte_bounds[track_bounds[:-1]]
     end4 = b4 + len4
-    pad = end4 % 2
+    pad = end4 & 1
     ok = (b4 == b3 + n_inner) & (b5 == end4 + pad)
     ok &= (pad == 0) | (u8[np.minimum(ofs + end4, n - 1)] == 0)
     if not ok.all():
@@ -391,7 +390,7 @@ def _fast(data: bytes, u16: np.ndarray, ofs: np.ndarray) -> FileKeys | np.ndarra
         return ok
     # Where each key's words start: a running sum of the codes that jumps to the next
     # record's block 5 at its first key.
-    step = np.zeros(K, dtype=np.int64)
+    step = np.empty(K, dtype=np.int64)  # step[0] is the first record's block 5, set below
     step[1:] = flags[:-1]
     has = nt > 0
     first = key_bounds[track_bounds[:-1][has]]
