@@ -108,7 +108,7 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: Cod
     idx = []
     for i, (t, fc) in enumerate(zip(tables, fcs)):
         if (code0 != "zero" or fc == 0 or t.n_tracks == 0 or len(t.frames) != t.key_offsets[-1]
-                or np.diff(t.key_offsets).min() < 1):
+                or (t.key_offsets[1:] <= t.key_offsets[:-1]).any()):  # a track with no keys
             out[i] = _sample_general(t, fc, code0, unit, method)
         else:
             idx.append(i)
@@ -164,8 +164,9 @@ class _Segments:
     def of(cls, tables: list[KeyTable], frame_counts: list[int]) -> _Segments:
         keys_per_table = np.array([len(t.frames) for t in tables])
         if len(tables) == 1:  # one table (Sequence.sample): its arrays as they are
-            return cls(tables[0].frames.astype(np.int64, copy=False),
-                       np.diff(tables[0].key_offsets), keys_per_table, np.int64(frame_counts[0]))
+            ko = tables[0].key_offsets
+            return cls(tables[0].frames.astype(np.int64, copy=False), ko[1:] - ko[:-1],
+                       keys_per_table, np.int64(frame_counts[0]))
         return cls(np.concatenate([t.frames for t in tables]).astype(np.int64),
                    np.concatenate([np.diff(t.key_offsets) for t in tables]), keys_per_table,
                    np.repeat(np.array(frame_counts), keys_per_table))
