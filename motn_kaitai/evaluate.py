@@ -159,6 +159,8 @@ class _Segments:
         self.is_first[ends - n_keys + 1] = True
         self.nxt = np.minimum(np.arange(1, n + 1), n - 1)
         self.d = np.where(self.is_last, 0, frames[self.nxt] - frames)
+        #: Keys that start a segment of at least one frame (the cubics and their expansion).
+        self.seg = ~self.is_last & (self.d > 0)
 
     @classmethod
     def of(cls, tables: list[KeyTable], frame_counts: list[int]) -> _Segments:
@@ -199,8 +201,7 @@ class _Segments:
             s_in_w, s_out_w = key_slope_words(flags, word_offsets, words)
             s_in = half_to_float(s_in_w) * key_scale
             s_out = half_to_float(s_out_w) * key_scale
-        d, nxt = self.d, self.nxt
-        seg = ~self.is_last & (d > 0)
+        d, nxt, seg = self.d, self.nxt, self.seg
         dv = np.where(seg, values[nxt] - values, 0.0)
         if method == "linear":
             return values, dv, np.zeros(n), np.zeros(n)
@@ -212,8 +213,7 @@ class _Segments:
                ) -> np.ndarray:
         """Every segment's cubic at each frame it covers, all tracks back to back."""
         n = len(self.frames)
-        d = self.d
-        seg = ~self.is_last & (d > 0)
+        d, seg = self.d, self.seg
         counts = np.where(self.is_last, 1, d)
         inv_d = np.where(seg, 1.0 / np.where(d > 0, d, 1), 0.0)
         q_end = np.cumsum(counts)
