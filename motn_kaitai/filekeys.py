@@ -59,8 +59,8 @@ def _code_table() -> np.ndarray:
     return codes.reshape(-1).view("<u4")
 
 
-#: Per track: key bounds, key slices, word start, word end, bone, slot (FileKeys.track_lists).
-_TrackLists = tuple[list[int], list[slice], list[int], list[int], list[int], list[int]]
+#: Per track: key bounds, word start, word end, bone, slot (FileKeys.track_lists).
+_TrackLists = tuple[list[int], list[int], list[int], list[int], list[int]]
 
 
 def _ranges(starts: np.ndarray, counts: np.ndarray, total: int) -> np.ndarray:
@@ -159,8 +159,8 @@ class FileKeys:
 
     def track_lists(self) -> _TrackLists:
         """Per track of the batch, as plain lists made once (what the track views read):
-        key bounds (``T + 1``), the slice of its keys, first word and end of words in
-        ``file_words``, bone, slot."""
+        key bounds (``T + 1``), first word and end of words in ``file_words``, bone,
+        slot (plain lists: no object per track, such as a slice, for the collector)."""
         if self._track_lists is None:
             kb, flags = self.key_bounds, self.flags
             first, last = kb[:-1], kb[1:] - 1  # every track has a first and a last key
@@ -169,10 +169,8 @@ class FileKeys:
                 word_end = self.word_at[last] + flags[last]
             else:
                 word_start = word_end = np.zeros(0, np.int64)
-            bounds = kb.tolist()
-            self._track_lists = (bounds, list(map(slice, bounds[:-1], bounds[1:])),
-                                 word_start.tolist(), word_end.tolist(), self.bone.tolist(),
-                                 self.slot.tolist())
+            self._track_lists = (kb.tolist(), word_start.tolist(), word_end.tolist(),
+                                 self.bone.tolist(), self.slot.tolist())
         return self._track_lists
 
     def table(self, r: int, with_values: bool = False) -> decode.KeyTable | MotnError:

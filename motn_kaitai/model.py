@@ -254,7 +254,7 @@ class _Rows:
     file-wide arrays and lists, made once for the whole file: the views of a record then
     cost no per-record arrays or lists, and view ``i`` is track ``i`` of the file."""
 
-    __slots__ = ("table", "rig", "keys", "key_slices", "word_start", "word_end", "bones", "slots", "frames",
+    __slots__ = ("table", "rig", "keys", "word_start", "word_end", "bones", "slots", "frames",
                  "flags", "all_words", "word_at", "_values_of", "values", "slope_in",
                  "slope_out")
 
@@ -263,7 +263,7 @@ class _Rows:
         batch = table.batch
         if batch is not None:
             keys = batch[0]
-            (self.keys, self.key_slices, self.word_start, self.word_end, self.bones,
+            (self.keys, self.word_start, self.word_end, self.bones,
              self.slots) = keys.track_lists()
             self.frames, self.flags, self.all_words = keys.frames, keys.flags, keys.file_words
             self.word_at = keys.word_at
@@ -271,7 +271,6 @@ class _Rows:
         else:
             ko, wo = table.key_offsets, table.word_offsets
             self.keys = ko.tolist()
-            self.key_slices = list(map(slice, self.keys[:-1], self.keys[1:]))
             self.word_start, self.word_end = wo[ko[:-1]].tolist(), wo[ko[1:]].tolist()
             self.bones, self.slots = table.bone.tolist(), table.slot.tolist()
             self.frames, self.flags, self.all_words = table.frames, table.flags, table.words
@@ -307,13 +306,13 @@ def _view_attribute(name: str, doc: str, read: Callable[[TrackView], object]) ->
 
 
 def _frames(self: TrackView) -> np.ndarray:
-    r = self._rows
-    return r.frames[r.key_slices[self._i]]
+    r, i = self._rows, self._i
+    return r.frames[r.keys[i]:r.keys[i + 1]]
 
 
 def _flags(self: TrackView) -> np.ndarray:
-    r = self._rows
-    return r.flags[r.key_slices[self._i]]
+    r, i = self._rows, self._i
+    return r.flags[r.keys[i]:r.keys[i + 1]]
 
 
 def _words(self: TrackView) -> np.ndarray:
@@ -361,29 +360,29 @@ class TrackView(Track):
     def values(self) -> np.ndarray:
         """Per key, the value (the key's last word) in metres or radians.
         Code-0 keys store none and give 0 (see docs/SEMANTICS.md)."""
-        r = self._rows
+        r, i = self._rows, self._i
         v = r.values
         if v is None:
             v = r.read_values()
-        return v[r.key_slices[self._i]]
+        return v[r.keys[i]:r.keys[i + 1]]
 
     @property
     def slope_in(self) -> np.ndarray:
         """Per key, the incoming slope per second (metres/s or radians/s); 0 for codes 0 and 1."""
-        r = self._rows
+        r, i = self._rows, self._i
         s = r.slope_in
         if s is None:
             s = r.read_slopes()[0]
-        return s[r.key_slices[self._i]]
+        return s[r.keys[i]:r.keys[i + 1]]
 
     @property
     def slope_out(self) -> np.ndarray:
         """Per key, the outgoing slope per second (metres/s or radians/s); 0 for codes 0 and 1."""
-        r = self._rows
+        r, i = self._rows, self._i
         s = r.slope_out
         if s is None:
             s = r.read_slopes()[1]
-        return s[r.key_slices[self._i]]
+        return s[r.keys[i]:r.keys[i + 1]]
 
     def values_in(self, unit: RotationUnit = "rad") -> np.ndarray:
         """Per-key values with rotations in ``unit`` (see :meth:`Track.values_in`)."""
