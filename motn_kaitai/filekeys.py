@@ -60,7 +60,8 @@ def _code_table() -> np.ndarray:
 
 
 #: Per track: key bounds, word start, word end, bone, slot (FileKeys.track_lists).
-_TrackLists = tuple[list[int], list[int], list[int], list[int], list[int]]
+_TrackLists = tuple[tuple[int, ...], tuple[int, ...], tuple[int, ...], tuple[int, ...],
+                    tuple[int, ...]]
 
 
 def _ranges(starts: np.ndarray, counts: np.ndarray, total: int) -> np.ndarray:
@@ -160,7 +161,8 @@ class FileKeys:
     def track_lists(self) -> _TrackLists:
         """Per track of the batch, as plain lists made once (what the track views read):
         key bounds (``T + 1``), first word and end of words in ``file_words``, bone,
-        slot (plain lists: no object per track, such as a slice, for the collector)."""
+        slot (tuples of ints, which the cyclic collector untracks: no object per track
+        for it to traverse at every pass)."""
         if self._track_lists is None:
             kb, flags = self.key_bounds, self.flags
             first, last = kb[:-1], kb[1:] - 1  # every track has a first and a last key
@@ -169,8 +171,10 @@ class FileKeys:
                 word_end = self.word_at[last] + flags[last]
             else:
                 word_start = word_end = np.zeros(0, np.int64)
-            self._track_lists = (kb.tolist(), word_start.tolist(), word_end.tolist(),
-                                 self.bone.tolist(), self.slot.tolist())
+            # Tuples: the collector stops traversing a tuple of ints after its first look.
+            self._track_lists = (tuple(kb.tolist()), tuple(word_start.tolist()),
+                                 tuple(word_end.tolist()), tuple(self.bone.tolist()),
+                                 tuple(self.slot.tolist()))
         return self._track_lists
 
     def table(self, r: int, with_values: bool = False) -> decode.KeyTable | MotnError:
