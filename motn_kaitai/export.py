@@ -349,6 +349,15 @@ def float_texts(values: np.ndarray) -> list[str]:
     return texts
 
 
+def _csv_number_texts(values: np.ndarray) -> list[str]:
+    """:func:`float_texts` for CSV fields: a non-finite number (only from NaN or infinity
+    words) is an empty field, as it is null in the JSON (docs/DUMP-JSON.md)."""
+    texts = float_texts(values)
+    for i in np.flatnonzero(~np.isfinite(values)).tolist():
+        texts[i] = ""
+    return texts
+
+
 @lru_cache(maxsize=1)
 def _hex_chars() -> np.ndarray:
     """(65536, 5) uint8: every u16 as 4 lower-case hex digits and a space."""
@@ -405,11 +414,7 @@ def _csv_text(record: Record, unit: RotationUnit = "rad") -> str:
     counts = np.diff(ko)
     n = int(ko[-1]) if len(ko) else 0
     key_index = np.arange(n, dtype=np.int64) - np.repeat(ko[:-1], counts)
-    numbers = np.concatenate(unit_values(table, unit))
-    texts = float_texts(numbers)
-    with np.errstate(invalid="ignore"):
-        for i in np.flatnonzero(~np.isfinite(numbers)).tolist():
-            texts[i] = ""  # as in the frame rows and the JSON's null (docs/DUMP-JSON.md)
+    texts = _csv_number_texts(np.concatenate(unit_values(table, unit)))
     rig = record.rig
     slots = table.slot.tolist()
     heads = [_csv_track_head(bone, slot, rig) for bone, slot in zip(table.bone.tolist(), slots)]
@@ -435,8 +440,7 @@ def _frame_csv_text(record: Record, unit: RotationUnit = "rad") -> str:
         tails.append(f"{value_unit(t.channel, unit)},{'' if node is None else node}")
     counts = np.array([len(t.words) for t in tracks], dtype=np.int64)
     values = np.concatenate([t.values_in(unit) for t in tracks])
-    texts = np.array(float_texts(values), dtype=object)
-    texts[~np.isfinite(values)] = ""
+    texts = _csv_number_texts(values)
     ko = np.concatenate([[0], np.cumsum(counts)])
     index = _int_texts(np.arange(int(ko[-1]), dtype=np.int64) - np.repeat(ko[:-1], counts))
     n = len(values)

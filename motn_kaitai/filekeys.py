@@ -159,10 +159,9 @@ class FileKeys:
         return self._slopes
 
     def track_lists(self) -> _TrackLists:
-        """Per track of the batch, as plain lists made once (what the track views read):
-        key bounds (``T + 1``), first word and end of words in ``file_words``, bone,
-        slot (tuples of ints, which the cyclic collector untracks: no object per track
-        for it to traverse at every pass)."""
+        """Per track of the batch, made once (what the track views read): key bounds
+        (``T + 1``), first word and end of words in ``file_words``, bone, slot. Tuples of
+        ints, which the cyclic collector untracks, so its passes do not walk them."""
         if self._track_lists is None:
             kb, flags = self.key_bounds, self.flags
             first, last = kb[:-1], kb[1:] - 1  # every track has a first and a last key
@@ -171,7 +170,6 @@ class FileKeys:
                 word_end = self.word_at[last] + flags[last]
             else:
                 word_start = word_end = np.zeros(0, np.int64)
-            # Tuples: the collector stops traversing a tuple of ints after its first look.
             self._track_lists = (tuple(kb.tolist()), tuple(word_start.tolist()),
                                  tuple(word_end.tolist()), tuple(self.bone.tolist()),
                                  tuple(self.slot.tolist()))

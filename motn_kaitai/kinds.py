@@ -108,7 +108,6 @@ def decode_words(words, encoding: str, unit: str = "rad") -> np.ndarray:
     return _half(words)
 
 
-
 def _repeated(word: int, n: int) -> np.ndarray:
     """``n`` times one uint16 word as a read-only array with stride 0 (no memory per
     sample; np.broadcast_to does the same at several times the cost)."""
@@ -116,6 +115,7 @@ def _repeated(word: int, n: int) -> np.ndarray:
     out = np.ndarray((n,), np.uint16, buffer=one, strides=(0,))
     out.flags.writeable = False
     return out
+
 
 @dataclass(eq=False)
 class Channel:
@@ -372,7 +372,7 @@ class PropNode:
     def channel_words(self, channel: str, axis: int) -> tuple[np.ndarray, bool]:
         """The per-sample uint16 words of one channel and whether it is a constant."""
         n = self.num_samples
-        # A constant is one word seen n times (a read-only broadcast: no memory per sample).
+        # A constant is one word seen n times (read-only, stride 0: no memory per sample).
         if channel == "pos":
             return _repeated(self.position_words[axis], n), True
         if channel == "rot":

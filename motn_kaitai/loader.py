@@ -628,21 +628,22 @@ class FileKeySet:
         the tracks view may have been edited in place)."""
         if self.fresh is None:
             self.fresh = self._decode_every()
-        keys, i = self.fresh[start]
-        result = keys.table(i)
-        if isinstance(result, MotnError):
-            raise result
-        return result
+        return _table_at(self.fresh, start)
 
     def table(self, start: int) -> decode.KeyTable:
         if self.found is None and self.singles < self.ONE_BY_ONE:
             self.singles += 1
             return decode.decode_keyframed(self.data, start)
-        keys, i = self.decode_rest()[start]
-        result = keys.table(i)
-        if isinstance(result, MotnError):
-            raise result
-        return result
+        return _table_at(self.decode_rest(), start)
+
+
+def _table_at(found: dict[int, tuple[filekeys.FileKeys, int]], start: int) -> decode.KeyTable:
+    """The KeyTable of the record at ``start`` in a one-pass decode; raises its MotnError."""
+    keys, i = found[start]
+    result = keys.table(i)
+    if isinstance(result, MotnError):
+        raise result
+    return result
 
 
 class FileSpan:
