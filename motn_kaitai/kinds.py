@@ -108,6 +108,52 @@ def decode_words(words, encoding: str, unit: str = "rad") -> np.ndarray:
     return _half(words)
 
 
+def _check_int(cls_name: str, name: str, value, lo: int, hi: int) -> None:
+    """A header field of a view, checked when set: an int (numpy's too) from lo to hi."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{cls_name}.{name} must be an int, not {type(value).__name__}")
+    if not lo <= value <= hi:
+        raise ValueError(f"{cls_name}.{name} = {value} is outside {lo}..{hi}")
+
+
+def _check_view_field(view, name: str, value) -> None:
+    """The checks of :class:`SampledRecord` and :class:`PropRecord` fields, made when a
+    field is set, so a wrong value is refused there and not when the file is written."""
+    cls_name = type(view).__name__
+    bounds = _VIEW_FIELDS.get(name)
+    if bounds is not None:
+        _check_int(cls_name, name, value, *bounds)
+        if name == "frame_info_high" and value not in (0, WIDE_COUNTS_BIT):
+            raise ValueError(f"{cls_name}.frame_info_high is bit 15 of the frame word: "
+                             f"0 or 0x{WIDE_COUNTS_BIT:x}, not {value}")
+        if name == "frame_count" and "frame_count" in view.__dict__ and value != view.frame_count:
+            raise ValueError(f"{cls_name}.frame_count is the record's ({view.frame_count}); "
+                             "build a new record to change the number of frames")
+    elif name == "trailing" and not isinstance(value, (bytes, bytearray)):
+        raise TypeError(f"{cls_name}.trailing must be bytes, not {type(value).__name__}")
+    elif name == "nodes" and (not isinstance(value, list)
+                              or not all(isinstance(n, PropNode) for n in value)):
+        raise TypeError(f"{cls_name}.nodes must be a list of PropNode, not {type(value).__name__}")
+    elif name == "words" and cls_name == "SampledRecord":
+        if not isinstance(value, np.ndarray):
+            raise TypeError(f"SampledRecord.words must be a numpy array, not {type(value).__name__}")
+
+
+#: Header fields of the views: (lowest, highest) value.
+_VIEW_FIELDS = {"frame_count": (0, FRAME_COUNT_MASK), "rig": (0, RIG_ID_MASK),
+                "mask": (0, (1 << 48) - 1), "unknown_0c": (0, U2_MAX), "unknown_04": (0, U2_MAX),
+                "unknown_06": (0, U2_MAX), "unknown_0a": (0, U2_MAX),
+                "frame_info_high": (0, WIDE_COUNTS_BIT)}
+
+
+def _finite(values: np.ndarray, what: str) -> np.ndarray:
+    """``values`` (float64), ValueError naming ``what`` if any is NaN or infinite."""
+    if not np.isfinite(values).all():
+        bad = values[~np.isfinite(values)][0]
+        raise ValueError(f"{what}: {bad!r} is not a finite number")
+    return values
+
+
 def _repeated(word: int, n: int) -> np.ndarray:
     """``n`` times one uint16 word as a read-only array with stride 0 (no memory per
     sample; np.broadcast_to does the same at several times the cost)."""
@@ -200,6 +246,10 @@ class SampledRecord:
     trailing: bytes = b""
     frame_info_high: int = 0
 
+    def __setattr__(self, name: str, value) -> None:
+        _check_view_field(self, name, value)
+        object.__setattr__(self, name, value)
+
     @property
     def columns(self) -> list[Column]:
         """What each word of a frame is (see :func:`sampled_columns`)."""
@@ -240,7 +290,7 @@ class SampledRecord:
     def set_values(self, column: int, values, unit: str = "rad") -> None:
         """Set column ``column`` (an index into :attr:`columns`) to ``values``, one
         per frame: metres for the root position, angles in ``unit`` otherwise."""
-        v = np.asarray(values, dtype=np.float64)
+        v = _finite(np.asarray(values, dtype=np.float64), f"column {column}")
         if v.shape != (self.frame_count,):
             raise ValueError(f"need {self.frame_count} values, got shape {v.shape}")
         if self.columns[column].encoding == "binary16":
@@ -423,6 +473,10 @@ class PropRecord:
     trailing: bytes = b""
     frame_info_high: int = 0
 
+    def __setattr__(self, name: str, value) -> None:
+        _check_view_field(self, name, value)
+        object.__setattr__(self, name, value)
+
     @property
     def num_samples(self) -> int:
         return self.frame_count + 1
@@ -461,10 +515,13 @@ class PropRecord:
         """Set one channel of node ``node`` to ``values`` (``num_samples`` of them):
         angles in ``unit``, scales as factors. An angle or scale array is created
         where the node had a constant. Positions are constants only (the format's
-        position arrays are not known), so they take one value."""
+        position arrays are not known), so they take one value. ValueError (nothing
+        changed) for a non-finite value or an array that would start past offset 0xffff."""
         n = self.nodes[node]
+        if axis not in ("x", "y", "z"):
+            raise ValueError(f"axis must be 'x', 'y' or 'z', not {axis!r}")
         a = "xyz".index(axis)
-        v = np.asarray(values, dtype=np.float64)
+        v = _finite(np.asarray(values, dtype=np.float64), f"node {node} {channel}.{axis}")
         if channel == "pos":
             if v.size != 1 and not (v.size and np.all(v == v.flat[0])):
                 raise MotnError("a prop node's position is a constant (no position arrays are "
@@ -475,11 +532,25 @@ class PropRecord:
             raise ValueError(f"need {self.num_samples} values (frames 0..{self.frame_count}), "
                              f"got shape {v.shape}")
         if channel == "rot":
-            n.angle_array_words[a] = angle_words(v / _check_unit(unit))
+            words = angle_words(v / _check_unit(unit))
+            old_angles = n.angle_array_words[a]
+            n.angle_array_words[a] = words
+            try:
+                prop_array_offsets(self)
+            except MotnError as exc:
+                n.angle_array_words[a] = old_angles
+                raise ValueError(exc.reason) from None
         elif channel == "scale":
-            if n.scale_array_words is None:
+            words = half_words(v)
+            old_scales = n.scale_array_words
+            if old_scales is None:
                 n.scale_array_words = np.tile(n.scale_words, (self.num_samples, 1)).astype(np.uint16)
-            n.scale_array_words[:, a] = half_words(v)
+                try:
+                    prop_array_offsets(self)
+                except MotnError as exc:
+                    n.scale_array_words = None
+                    raise ValueError(exc.reason) from None
+            n.scale_array_words[:, a] = words
         else:
             raise ValueError(f"channel must be one of {PROP_CHANNELS}, not {channel!r}")
 
@@ -549,6 +620,32 @@ def decode_prop(raw: bytes, frame_count: int | None = None, *, base: int = 0) ->
                       trailing=raw[pos:], frame_info_high=fi & WIDE_COUNTS_BIT)
 
 
+def prop_array_offsets(view: PropRecord) -> list[tuple[int | None, list[int | None]]]:
+    """Per node, the offset of its scale array and of its x, y, z angle arrays (None where
+    it has none), as :func:`encode_prop` lays them out; MotnError when one would start
+    past 0xffff (a node addresses its arrays with u16 offsets)."""
+    ns = view.num_samples
+    pos = 12 + 32 * len(view.nodes)
+    out = []
+    for k, node in enumerate(view.nodes):
+        scale_at = None
+        if node.scale_array_words is not None:
+            scale_at, pos = pos, pos + 6 * ns
+        angles_at: list[int | None] = []
+        for a in node.angle_array_words:
+            if a is None:
+                angles_at.append(None)
+            else:
+                angles_at.append(pos)
+                pos += 2 * ns
+        for at in [scale_at, *angles_at]:
+            if at is not None and at > U2_MAX:
+                raise MotnError(f"node {k}: an array would start at 0x{at:x}; prop arrays past "
+                                "offset 0xffff cannot be addressed", field="prop_node.ofs_scales")
+        out.append((scale_at, angles_at))
+    return out
+
+
 def encode_prop(view: PropRecord) -> bytes:
     """The bytes of a prop record (the inverse of :func:`decode_prop`): node records,
     then each node's arrays in node order (scales, then x, y, z angles)."""
@@ -580,8 +677,8 @@ def encode_prop(view: PropRecord) -> bytes:
                 arrays.append(a.astype("<i2").tobytes())
                 pos += 2 * ns
         fields[11:16:2] = [int(x) for x in node.position_words]
-        if pos > U2_MAX and k < len(view.nodes) - 1:
-            raise MotnError("prop arrays past offset 0xffff cannot be addressed",
+        if max(fields[0], fields[4], fields[6], fields[8]) > U2_MAX:
+            raise MotnError(f"node {k}: prop arrays past offset 0xffff cannot be addressed",
                             field="prop_node.ofs_scales")
         heads.append(struct.pack("<16H", *fields))
     head = struct.pack("<6H", view.frame_count | view.frame_info_high, PROP_RIG_WORD, view.unknown_04,

@@ -76,8 +76,9 @@ def other_swapped_names_file() -> bytes:
 
 
 def orphan_record_file() -> bytes:
-    """Two entries on record 0, then an orphan record 1 that no entry uses."""
-    return motn_file([("A", 0), ("B", 0)], [_rec(4), _rec(5, 9)])
+    """Entries A and B on records 0 and 2, between them an orphan record 1 that no entry
+    uses (the loader finds it walking from record 0 to record 2)."""
+    return motn_file([("A", 0), ("B", 2)], [_rec(4), _rec(5, 9), _rec(6, 17)], extra=b"\0" * 16)
 
 
 def own_blocks_file() -> bytes:

@@ -29,7 +29,7 @@ def _long_prop() -> motn_kaitai.MotnFile:
 
 def _file_with(record: bytes) -> bytes:
     from motn_struct import motn_file
-    return motn_file([("ONE", 0)], [record])
+    return motn_file([("ONE", 0)], [record], extra=b"\0" * 16)
 
 
 @pytest.mark.parametrize("call, error", [
