@@ -259,7 +259,9 @@ def _extra_order(model: MotnFile) -> tuple[list[bytes], list[int]]:
     """The extra blocks to write and each sequence's block index.
 
     A sequence's ``extra`` is matched to ``model.extra_blocks`` by identity
-    (two equal blocks stay two blocks), else by value, else appended.
+    (two equal blocks stay two blocks), else by value, else appended. A block no entry
+    uses is not written: the format has no place for one (the loader would read it as
+    the end of the block before it, changing that entry's data).
     """
     blocks = [bytes(b) for b in model.extra_blocks]
     by_id = {id(b): i for i, b in enumerate(model.extra_blocks)}
@@ -280,7 +282,24 @@ def _extra_order(model: MotnFile) -> tuple[list[bytes], list[int]]:
                 i = by_value[extra] = len(blocks)
                 blocks.append(extra)
         index.append(i)
-    return blocks, index
+    used = sorted(set(index))
+    if len(used) == len(blocks):
+        return blocks, index
+    renumber = {old: new for new, old in enumerate(used)}
+    return [blocks[i] for i in used], [renumber[i] for i in index]
+
+
+def _check_trailing_orphans(records: list[Record], sequences: list[Sequence]) -> None:
+    """Refuse orphan records after the last record an entry uses: the loader reads the
+    bytes after that record as the trailer, so they would come back as trailer bytes."""
+    used = {id(s.record) for s in sequences}
+    last = max((k for k, r in enumerate(records) if id(r) in used), default=-1)
+    if last + 1 < len(records):
+        k = last + 1
+        where = "the file has no entries" if last < 0 else "it comes after the last record an entry uses"
+        raise _err(f"orphan record #{k} cannot be written: {where}, so it would be read back as "
+                   "trailer bytes; remove it from MotnFile.records or give it an entry",
+                   sequence=f"orphan record #{k}", field="data_section.records")
 
 
 def _check_extra(i: int, block: bytes, names: list[str]) -> None:
@@ -334,6 +353,7 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
     names = [_encode_name(s, i) for i, s in enumerate(sequences)]
     records = _record_order(model)
     blobs = _encode_records(records, sequences, strict)
+    _check_trailing_orphans(records, sequences)  # after the records' own errors
     blocks, extra_index = _extra_order(model)
     if strict:
         users: dict[int, list[str]] = {}  # each block's entries, in one pass
