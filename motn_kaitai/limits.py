@@ -46,13 +46,19 @@ def check_export(sequences, *, json: bool = True) -> None:
     """Refuse up front a ``motn dump`` of ``sequences`` that would export more than
     :data:`MAX_EXPORT_KEYS` keys, or (JSON) more than :data:`MAX_EXPORT_VALUES` numbers
     of sampled frames and prop node arrays. Damaged sequences count nothing (they are
-    written as an error). Decoding the keys first is bounded by the file's size."""
+    written as an error). Decoding the keys first is bounded by the file's size.
+
+    ``json`` is the whole-file layout (version 2), which writes a record shared by
+    several entries once, so each record counts once; the CSV and ``--dashgl`` write
+    it again for every entry, so there an alias counts again."""
     import struct
 
     keys = values = 0
+    counted: set[int] = set()
     for seq in sequences:
-        if seq.error is not None:
+        if seq.error is not None or (json and id(seq.record) in counted):
             continue
+        counted.add(id(seq.record))
         try:
             if seq.kind == "keyframed":  # the key table, not the tracks: no object per track
                 keys += len(seq.record.key_table.frames)

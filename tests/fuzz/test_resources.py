@@ -95,12 +95,14 @@ def _cli(argv, tmp_path, capsys):
 
 def test_dumping_thousands_of_aliases_of_a_heavy_record_is_refused_up_front(tmp_path, capsys):
     # Issue 15 point 1: 4,094 entries on one heavy record: dump reached 8 GB (JSON) or ran
-    # past 300 s (CSV, --dashgl). Refused, naming the limit, before any output.
+    # past 300 s (CSV, --dashgl). Refused, naming the limit, before any output. The JSON
+    # (layout 2) writes the record once, so it is bounded by what it writes and is not
+    # refused (issue 26 point 11: test_hostile_json.py).
     from motn_kaitai import limits
     path = tmp_path / "aliases.motn"
     path.write_bytes(hostile.aliased_heavy_record())
     assert path.stat().st_size < 2 << 20
-    for extra in ([], ["--format", "csv"], ["--dashgl"]):
+    for extra in (["--format", "csv"], ["--dashgl"]):
         out = tmp_path / "out"
         rc, err = _cli(["dump", str(path), "-o", str(out)] + extra, tmp_path, capsys)
         assert rc == 2 and "MAX_EXPORT_KEYS" in err and f"{limits.MAX_EXPORT_KEYS:,}" in err
