@@ -135,17 +135,13 @@ def _irregular_original(rec: Record, table: KeyTable) -> bytes | None:
     return None if ofs_block2 == 12 + 2 * (words + 1) else bytes(original)
 
 
-def _file_original(motn_file: MotnFile, records: list[Record], source: Source | None
-                   ) -> tuple[bytes, bytes] | None:
-    """(source bytes, the bytes pack lays out from this dump) when they differ: table details
-    no model field says (names shared or out of order, damaged entries, pointers into
-    records). None when they agree or the source is unknown."""
-    from .writer import to_bytes
-    data = source.data if source is not None else None
-    if data is None and motn_file._origin is not None:
-        data = motn_file._origin[0]
-    if data is None:
-        return None
+def shadow_layout(motn_file: MotnFile, records: list[Record] | None = None) -> bytes | None:
+    """What the writer lays out for ``motn_file`` with every record written as its bytes
+    (a loaded keyframed record's original, the others' raw): the file minus the table
+    details no model field says. None when a record has no bytes or the model cannot be
+    written. ``motn pack`` compares it with what a document lays out."""
+    from .writer import _record_order, to_bytes
+    records = _record_order(motn_file) if records is None else records
     stand_in: dict[int, Record] = {}
     for rec in records:
         raw = rec.original if rec.kind == "keyframed" and rec.error is None else rec.raw
@@ -161,8 +157,23 @@ def _file_original(motn_file: MotnFile, records: list[Record], source: Source | 
                       header_padding=motn_file.header_padding,
                       name_padding=motn_file.name_padding)
     try:
-        laid_out = to_bytes(shadow, strict=False)
+        return to_bytes(shadow, strict=False)
     except MotnError:
+        return None
+
+
+def _file_original(motn_file: MotnFile, records: list[Record], source: Source | None
+                   ) -> tuple[bytes, bytes] | None:
+    """(the loaded file's bytes, the bytes pack lays out from this dump) when they differ:
+    table details no model field says (names shared or out of order, damaged entries,
+    pointers into records). None when they agree, and whenever the model is not exactly
+    what was loaded (an edit, or no file at all): ``original`` may only describe what is
+    still true, so an edit is never undone by it."""
+    data = motn_file.unchanged_original()
+    if data is None or (source is not None and source.data != data):
+        return None
+    laid_out = shadow_layout(motn_file, records)
+    if laid_out is None:
         return None
     return None if laid_out == data else (bytes(data), laid_out)
 

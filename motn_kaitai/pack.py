@@ -17,6 +17,7 @@ import contextlib
 import gc
 import hashlib
 import math
+import re
 from itertools import chain
 from operator import itemgetter
 from typing import Any
@@ -29,7 +30,7 @@ from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
 from .encode import encode_key
 from .errors import MotnError
 from .decode import KeyTable, decode_keyframed
-from .layout import SLOT_INDEX
+from .layout import SLOT_INDEX, record_kind
 from .model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
 
 __all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
@@ -114,13 +115,17 @@ def _hex_opt(obj: dict, key: str, path: str) -> bytes | None:
     return _hex(obj, key, path)
 
 
+_HEX_TEXT = re.compile(r"(?:[0-9a-f]{2})*")
+
+
 def _hex(obj: dict, key: str, path: str) -> bytes:
+    """Bytes given as lowercase hex, two digits per byte, nothing else (no spaces, no
+    prefix, no capitals): exactly what the schema of ``motn schema`` accepts."""
     value = _field(obj, key, path, str, what="a hex string")
-    try:
-        return bytes.fromhex(value)
-    except ValueError:
+    if _HEX_TEXT.fullmatch(value) is None:
         raise DumpError(f"{path}.{key}" if path else key,
-                        "expected bytes as hex digits, two per byte") from None
+                        "expected bytes as lowercase hex digits, two per byte, nothing else")
+    return bytes.fromhex(value)
 
 
 def _object(value: Any, path: str) -> dict:
@@ -191,6 +196,7 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
             raise DumpError(f"{path}.id", f"id {bid} is used twice")
         blocks.append(_hex(b, "bytes", path))
         block_by_id[bid] = blocks[-1]
+        _check_events(b, blocks[-1], path)
 
     record_items = _array(doc, "records", "")
     records: list[Record] = []
@@ -209,11 +215,18 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
             raise DumpError(f"{path}.kind", f"expected one of {', '.join(KINDS)}, got {kind!r}")
         frame_count = _int(r, "frame_count", path, 0, 0x7FFF)
         rig_info = _int(r, "rig_info", path, 0, 0xFFFF)
+        error = r.get("error")
+        if error is None and record_kind(rig_info) != kind:
+            raise DumpError(f"{path}.kind", f"{kind!r}, but rig_info 0x{rig_info:04x} marks a "
+                            f"{record_kind(rig_info)} record (the kind is the rig word's: bit 15 "
+                            "set is sampled, 0xffff prop)")
         orphan_flags.append(_field(r, "orphan", path, bool, what="a boolean", optional=True,
                                    default=False))
         error = _field(r, "error", path, str, what="a string", optional=True)
         if error is not None or kind != "keyframed":
             raw = _hex(r, "raw", path)
+            if error is None:
+                _check_raw_view(raw, frame_count, f"{path}.raw")
             records.append(Record(kind, frame_count, rig_info=rig_info, raw=raw,
                                   error=MotnError(error) if error is not None else None))
         else:
@@ -228,6 +241,7 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
 
     sequences = []
     used: set[int] = set()
+    used_blocks: set[int] = set()
     names: dict[str, int] = {}
     for i, e in enumerate(_array(doc, "sequences", "")):
         path = f"sequences[{i}]"
@@ -246,7 +260,13 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
             raise DumpError(f"{path}.extra", f"no extra block has id {bid}")
         k = record_by_id[rid]
         used.add(k)
+        used_blocks.add(bid)
         sequences.append(Sequence(name, records[k], block_by_id[bid], i))
+    unused = [i for i, bid in enumerate(block_by_id) if bid not in used_blocks]
+    if unused:
+        raise DumpError(f"extra_blocks[{unused[0]}]", "no entry uses this block; a file has no "
+                        "place for it (it would be read back as the end of the block before "
+                        "it): remove it or point an entry's \"extra\" at it")
     kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
     if conventions and name_padding is not None and not name_padding.strip(b"\0"):
         # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
@@ -254,6 +274,32 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
     model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
                      header_padding=header_padding, name_padding=name_padding)
     return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
+
+
+def _check_events(block: dict, data: bytes, path: str) -> None:
+    """``events`` is read-only: where given (not null), it must be what ``bytes`` decode
+    to, so an edit of it is refused instead of dropped."""
+    events = block.get("events")
+    if events is None:
+        return
+    from .extra import decode_extra
+    try:
+        decoded = [e.to_dict() for e in decode_extra(data).events or []]
+    except MotnError:
+        decoded = None
+    if events != decoded:
+        raise DumpError(f"{path}.events", "the events are read-only (what \"bytes\" decode to) and "
+                        "differ from them: edit \"bytes\" (and drop \"events\" or set it to null)")
+
+
+def _check_raw_view(raw: bytes, frame_count: int, path: str) -> None:
+    """A sampled or prop record's ``raw`` must decode as its kind: written otherwise, the
+    file would load with this record (and maybe its neighbours) damaged."""
+    from .kinds import decode_kind
+    try:
+        decode_kind(raw, frame_count)
+    except MotnError as exc:
+        raise DumpError(path, f"does not decode: {exc.reason}") from None
 
 
 def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:
@@ -323,6 +369,8 @@ def _key_lists(keys_l: list, paths: _Paths) -> tuple[list, list, list, list[list
             given.append([key.get(f) for key in keys_l])
     _check_types(frames, (int,), "frame", "an integer", paths.key)
     _check_types(flags, (int,), "flags", "an integer", paths.key)
+    _check_int64(frames, "frame", paths.key)
+    _check_int64(flags, "flags", paths.key)
     _check_types(words_l, (list,), "words", "an array", paths.key)
     for f, values in zip(_DECODED, given):
         _check_types(values, (int, float, type(None)), f, "a number or null", paths.key)
@@ -336,6 +384,10 @@ def _words_array(words_l: list[list], paths: _Paths) -> tuple[np.ndarray, np.nda
     if not set(map(type, flat)) <= {int}:
         j = next(j for j, ws in enumerate(words_l) if any(type(w) is not int for w in ws))
         raise DumpError(f"{paths.key(j)}.words", "expected an array of integers")
+    if flat and (min(flat) < 0 or max(flat) > 0xFFFF):  # before numpy: it cannot hold 2**64
+        k = next(k for k, w in enumerate(flat) if not 0 <= w <= 0xFFFF)
+        j = int(np.searchsorted(np.cumsum(n_words), k, side="right"))
+        raise DumpError(f"{paths.key(j)}.words", f"word {flat[k]} does not fit u16")
     words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
     bad = np.flatnonzero(n_words > 3)
     if bad.size:
@@ -471,6 +523,17 @@ def _check_track(t: Any, path: str) -> None:
                                              f"the last frame), got {len(keys)}")
 
 
+_INT64 = (-(1 << 63), (1 << 63) - 1)
+
+
+def _check_int64(values: list, name: str, key_path) -> None:
+    """JSON integers past int64 (numpy's arrays would raise OverflowError) named by path;
+    the range checks after this one give the field's own bounds."""
+    if values and (min(values) < _INT64[0] or max(values) > _INT64[1]):
+        j = next(j for j, v in enumerate(values) if not _INT64[0] <= v <= _INT64[1])
+        raise DumpError(f"{key_path(j)}.{name}", f"{values[j]} is far outside the field's range")
+
+
 def _check_types(values: list, kinds: tuple, name: str, what: str, key_path) -> None:
     if set(map(type, values)) <= set(kinds):
         return
@@ -551,7 +614,13 @@ def _writer_error(exc: MotnError, model: MotnFile, paths: dict[int, str]) -> Dum
 
 
 def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
-    """The MOTN bytes a dump document describes (see :func:`model_from_dump`)."""
+    """The MOTN bytes a dump document describes (see :func:`model_from_dump`).
+
+    ``file.original`` (the dumped file's bytes, for table details no model field says)
+    is written only while it still describes the document: the file it holds, loaded
+    and laid out as ``motn dump`` does, must be exactly what the document lays out; else
+    DumpError names it. What is written is loaded back first: a sequence that would
+    load damaged where the document says nothing of damage is a DumpError naming it."""
     from .writer import to_bytes
     with no_gc():
         model, paths, conventions = _build(doc, strict)
@@ -562,9 +631,46 @@ def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
         raise _writer_error(exc, model, paths) from None
     file = doc["file"]
     original = file.get("original")
-    if isinstance(original, str) and file.get("layout_sha256") == hashlib.sha256(data).hexdigest():
-        return _hex(file, "original", "file")  # unedited: the dumped file, table details included
+    if original is not None:
+        original_bytes = _hex(file, "original", "file")
+        if file.get("layout_sha256") == hashlib.sha256(data).hexdigest():
+            _check_original(original_bytes, data)
+            data = original_bytes  # unedited: the dumped file, table details included
+    _check_loads(data, doc, model, paths)
     return data
+
+
+def _check_original(original: bytes, laid_out: bytes) -> None:
+    """Refuse a ``file.original`` that does not load, or whose layout (as ``motn dump``
+    computes ``layout_sha256``) is not what the document lays out."""
+    from .dump_layout import shadow_layout
+    from .loader import load
+    try:
+        layout = shadow_layout(load(original))
+    except MotnError as exc:
+        raise DumpError("file.original", f"does not load: {exc}") from None
+    if layout != laid_out:
+        raise DumpError("file.original", "is not the file this document describes (its tables "
+                        "lay out differently); remove \"original\" and \"layout_sha256\" to lay "
+                        "the file out from the document")
+
+
+def _check_loads(data: bytes, doc: dict, model: MotnFile, paths: dict[int, str]) -> None:
+    """Load ``data`` and decode every sequence: refuse a file that does not load or holds
+    a damaged sequence the document does not say is damaged (naming its record)."""
+    from .loader import load
+    try:
+        back = load(data)
+    except MotnError as exc:
+        raise DumpError("", f"the packed file would not load: {exc}") from None
+    damaged_ids = {r["id"] for r in doc["records"] if "error" in r}
+    said = {i for i, e in enumerate(doc["sequences"]) if "error" in e or e["record"] in damaged_ids}
+    for seq, exc in back.damaged():
+        if seq.index in said or seq.index >= len(model.sequences):
+            continue
+        where = paths.get(id(model.sequences[seq.index].record), f"sequences[{seq.index}]")
+        raise DumpError(where, f"packed, sequence {model.sequences[seq.index].name!r} would "
+                        f"load damaged: {exc.reason}")
 
 
 def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict[int, str]]:
@@ -590,7 +696,14 @@ def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict
 
 
 def _keys_of(raw: bytes, rec: Record) -> bool:
-    """Whether ``raw`` decodes to exactly the keys of ``rec`` (as packed: its key table)."""
+    """Whether ``raw`` decodes to exactly the keys of ``rec`` (as packed: its key table)
+    and its header says the record's frame count, rig word and key-count width."""
+    if len(raw) < 4:
+        return False
+    frame_word, rig_word = int.from_bytes(raw[0:2], "little"), int.from_bytes(raw[2:4], "little")
+    if (frame_word & 0x7FFF, rig_word, bool(frame_word & 0x8000)) != \
+            (rec.frame_count, rec.rig_info, bool(rec.wide_key_counts)):
+        return False
     try:
         decoded = decode_keyframed(raw, 0)
         table = rec.key_table
