@@ -10,12 +10,12 @@ The game's file loads as ``motn_kaitai.load("motion.bin")``; the bundled sample 
 >>> seq.sample().shape  # every track at every frame
 (5, 40)
 """
+from ._version import __version__
 from .errors import MotnError
 from .loader import decode_all, load
 from .model import MotnFile, Record, Sequence, Track
 from .writer import to_bytes, write
-from .generator import generate, sample_path
+from .synth import generate, sample_path
 
 __all__ = ["MotnError", "MotnFile", "Record", "Sequence", "Track", "load", "decode_all", "to_bytes",
-           "write", "generate", "sample_path"]
-__version__ = "0.1.0"
+           "write", "generate", "sample_path", "__version__"]

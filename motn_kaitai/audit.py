@@ -15,7 +15,6 @@ still accounted for.
 from __future__ import annotations
 
 import bisect
-import sys
 from dataclasses import dataclass, field
 from collections.abc import Callable
 from typing import Any
@@ -27,7 +26,7 @@ from .errors import MotnError
 from .layout import ENTRY_SIZE, HEADER_SIZE, TRAILER_LEN
 from .spec import Motn, parse, parse_record, wrap_kaitai_error
 
-__all__ = ["audit", "AuditReport", "Claim", "Damage", "main"]
+__all__ = ["audit", "AuditReport", "Claim", "Damage"]
 
 #: Structure names, in file order; every claimed byte belongs to one of them.
 STRUCTURES = (
@@ -494,9 +493,3 @@ def audit(data: bytes) -> AuditReport:
     _sweep(len(data), b, report)
     return report
 
-
-if __name__ == "__main__":  # pragma: no cover
-    # `python -m motn_kaitai.audit` is `motn audit`: one command, one behaviour. Run as a
-    # script this module sits above every layer, so it may call the command line.
-    from motn_kaitai.cli import main
-    sys.exit(main(["audit", *sys.argv[1:]]))

@@ -39,7 +39,7 @@ from .output import write_atomic
 from .validate import check_identity, check_keys, table_keeps_rules, track_label
 
 __all__ = ["to_bytes", "write", "write_bytes", "rebuild", "encode_record", "encode_model", "difference",
-           "MAX_FRAME_COUNT", "MAX_BONE_ID", "MAX_ENTRIES"]
+           "record_order", "extra_order", "check_extra", "MAX_FRAME_COUNT", "MAX_BONE_ID", "MAX_ENTRIES"]
 
 #: Channel slot (block-1 bit order: px py pz rx ry rz) of each (channel, axis).
 SLOTS = SLOT_INDEX
@@ -242,7 +242,7 @@ def encode_model(record: Record, *, sequence: str | int | None = None, strict: b
     return raw
 
 
-def _record_order(model: MotnFile) -> list[Record]:
+def record_order(model: MotnFile) -> list[Record]:
     """model.records, then any referenced record missing from it (first use order)."""
     order = list(model.records)
     seen = {id(r) for r in order}
@@ -255,7 +255,7 @@ def _record_order(model: MotnFile) -> list[Record]:
     return order
 
 
-def _extra_order(model: MotnFile) -> tuple[list[bytes], list[int]]:
+def extra_order(model: MotnFile) -> tuple[list[bytes], list[int]]:
     """The extra blocks to write and each sequence's block index.
 
     A sequence's ``extra`` is matched to ``model.extra_blocks`` by identity
@@ -283,7 +283,7 @@ def _extra_order(model: MotnFile) -> tuple[list[bytes], list[int]]:
     return blocks, index
 
 
-def _check_extra(i: int, block: bytes, names: list[str]) -> None:
+def check_extra(i: int, block: bytes, names: list[str]) -> None:
     who = names[0] if names else f"extra block #{i}"
     if len(block) % 4 or len(block) < 16 or block[-4:] != b"\0\0\0\0":
         raise _err(f"extra block #{i} is {len(block)} bytes; a block is a 12-byte header and "
@@ -332,15 +332,15 @@ def to_bytes(model: MotnFile, *, strict: bool = True) -> bytes:
         return original  # loaded and not edited: the file it came from, exactly
     sequences, header_padding = _check_model(model)
     names = [_encode_name(s, i) for i, s in enumerate(sequences)]
-    records = _record_order(model)
+    records = record_order(model)
     blobs = _encode_records(records, sequences, strict)
-    blocks, extra_index = _extra_order(model)
+    blocks, extra_index = extra_order(model)
     if strict:
         users: dict[int, list[str]] = {}  # each block's entries, in one pass
         for s, j in zip(sequences, extra_index):
             users.setdefault(j, []).append(s.name)
         for i, block in enumerate(blocks):
-            _check_extra(i, block, users.get(i, []))
+            check_extra(i, block, users.get(i, []))
     tables = _Tables.lay_out(len(sequences), blocks, names, model.name_padding, strict)
     rec_ofs = {}
     pos = 0

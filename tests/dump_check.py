@@ -16,7 +16,7 @@ from typing import Any
 
 import jsonschema
 
-from motn_kaitai.schema import dump_schema
+from motn_kaitai.export.schema import dump_schema
 
 FULL_LIMIT = 20_000
 

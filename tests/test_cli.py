@@ -332,16 +332,17 @@ def test_csv_dump_failing_midway_leaves_existing_output_intact(small, tmp_path, 
                                                                capsys, failure):
     """Streaming CSV fails after the temporary file got rows: it is removed, the old output
     stays, and stdout gets nothing."""
-    from motn_kaitai import cli as cli_module, export
+    from motn_kaitai import cli as cli_module
+    from motn_kaitai.export import csv_text
     made = []
-    real = export._csv_text
+    real = csv_text._csv_text
 
     def second_record_fails(record, unit="rad"):
         if made:
             raise failure("boom")
         made.append(record)
         return real(record, unit)
-    monkeypatch.setattr(export, "_csv_text", second_record_fails)
+    monkeypatch.setattr(csv_text, "_csv_text", second_record_fails)
     out = tmp_path / "keep.csv"
     out.write_text("old")
     assert cli_module.main(["dump", str(small), "--format", "csv", "-o", str(out)]) in (2, 130)

@@ -13,7 +13,7 @@ import pytest
 import motn_kaitai
 from motn_kaitai import export, generate, to_bytes
 from motn_kaitai.cli import main
-from motn_kaitai.conformance import DAMAGES, write_suite
+from motn_kaitai.synth.conformance import DAMAGES, write_suite
 from motn_kaitai.output import OutputError
 from motn_kaitai.writer import rebuild
 
@@ -94,7 +94,7 @@ def test_every_file_round_trips(suite):
 
 def test_every_dump_packs_back_to_its_file(suite):
     """`motn pack` of each expected dump gives the file's bytes (dump -> writer round trip)."""
-    from motn_kaitai.pack import pack_text
+    from motn_kaitai.export.pack import pack_text
     root, manifest = suite
     for f in manifest["files"]:
         assert pack_text((root / f["dump"]).read_bytes()) == (root / f["file"]).read_bytes(), \

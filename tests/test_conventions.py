@@ -187,10 +187,10 @@ def test_unwritable_output_fails_before_reading_the_input(tmp_path):
 
 # ----------------------------------------------------------------- 6. audit: one entry point
 
-def test_audit_module_is_the_motn_audit_command(small):
+def test_python_m_motn_kaitai_audit_is_the_motn_audit_command(small):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     for args in ((), (str(small),), (str(small), "--json")):
-        a = subprocess.run([sys.executable, "-m", "motn_kaitai.audit", *args], env=env,
+        a = subprocess.run([sys.executable, "-m", "motn_kaitai", "audit", *args], env=env,
                            capture_output=True, text=True, stdin=subprocess.DEVNULL, timeout=120)
         b = cli("audit", *args)
         assert (a.returncode, a.stdout, a.stderr) == (b.returncode, b.stdout, b.stderr)
@@ -199,8 +199,7 @@ def test_audit_module_is_the_motn_audit_command(small):
 
 @pytest.mark.parametrize("args", [("list",), ("info",), ("dump",), ("sample", "0"), ("audit",),
                                   ("audit", "--json"), ("generate", "--seed", "1", "-o", "-"),
-                                  ("rebuild", str(sample_path()), "-o", "-"), ("--help",),
-                                  ("-m", "motn_kaitai.audit")])
+                                  ("rebuild", str(sample_path()), "-o", "-"), ("--help",)])
 def test_a_closed_pipe_is_not_a_traceback(args):
     read_end, write_end = os.pipe()
     os.close(read_end)  # the reader has gone (like `| head` after its lines)
@@ -485,14 +484,27 @@ def test_api_misuse_raises_type_and_value_errors(small):
 
 def _docstrings(only: Path | None = None) -> list[tuple[str, str]]:
     out = []
-    for path in [only] if only else sorted((ROOT / "motn_kaitai").glob("*.py")):
+    for path in [only] if only else _package_files():
         tree = ast.parse(path.read_text())
         for node in ast.walk(tree):
             if isinstance(node, (ast.Module, ast.ClassDef, ast.FunctionDef, ast.AsyncFunctionDef)):
                 doc = ast.get_docstring(node)
                 if doc:
-                    out.append((f"{path.name}:{getattr(node, 'name', '<module>')}", doc))
+                    out.append((f"{path.relative_to(ROOT / 'motn_kaitai')}:{getattr(node, 'name', '<module>')}",
+                                doc))
     return out
+
+
+def _package_files() -> list[Path]:
+    """The package's own modules, folders included (not the generated parser)."""
+    return sorted(p for p in (ROOT / "motn_kaitai").rglob("*.py") if "_generated" not in p.parts)
+
+
+def _module_of(path: Path) -> str:
+    parts = list(path.relative_to(ROOT).with_suffix("").parts)
+    if parts[-1] == "__init__":
+        parts.pop()
+    return ".".join(parts)
 
 
 def test_docstrings_name_functions_that_exist():
@@ -528,11 +540,10 @@ def test_docstring_cross_references_resolve():
     role = re.compile(r":(?:func|meth|class|data|attr|mod):`~?([^`]+)`")
     package = importlib.import_module("motn_kaitai")
     missing, seen = [], 0
-    for path in sorted((ROOT / "motn_kaitai").glob("*.py")):
+    for path in _package_files():
         if path.stem == "__main__":
             continue
-        module = importlib.import_module("motn_kaitai" if path.stem == "__init__"
-                                         else f"motn_kaitai.{path.stem}")
+        module = importlib.import_module(_module_of(path))
         for where, doc in _docstrings(path):
             for ref in role.findall(doc):
                 seen += 1
@@ -541,7 +552,8 @@ def test_docstring_cross_references_resolve():
                         for v in vars(module).values())
                         or (ref.startswith("motn_kaitai.") and _imports_as(ref))):
                     missing.append(f"{where}: {ref}")
-    assert seen > 20 and missing == []
+    assert seen > 20
+    assert missing == []
 
 
 def _resolves(base, dotted: str) -> bool:

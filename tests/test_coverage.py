@@ -452,7 +452,7 @@ def test_bad_header_is_reported_not_raised():
 
 
 def audit_main(argv: list[str]) -> int:
-    """``motn audit ARGS`` in process (``python -m motn_kaitai.audit`` runs the same)."""
+    """``motn audit ARGS`` in process (``python -m motn_kaitai audit`` runs the same)."""
     return cli_main(["audit", *argv])
 
 

@@ -10,7 +10,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from motn_kaitai import MotnFile, Sequence, export, generate, load, pack, sample_path, writer
+from motn_kaitai import MotnFile, Sequence, export, generate, load, sample_path, writer
+from motn_kaitai.export import pack
 from motn_kaitai.authoring import keyframed_record, track_from_values
 
 

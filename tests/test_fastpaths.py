@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from motn_kaitai import MotnError, checks, decode, export, filekeys, generator, writer
+from motn_kaitai import MotnError, checks, decode, export, filekeys, writer
+from motn_kaitai.synth import generator
 from motn_struct import keyframed_record, motn_file
 
 

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 import motn_kaitai
 from motn_kaitai import MotnFile, Sequence, generate, spec, to_bytes
 from motn_kaitai.authoring import encoded, keyframed_record, track_from_values
-from motn_kaitai.generator import SAMPLE_RANDOM, SAMPLE_SEED, sample_model, sample_path
+from motn_kaitai.synth.generator import SAMPLE_RANDOM, SAMPLE_SEED, sample_model, sample_path
 from motn_kaitai.spec import Motn
 
 from spec_model import model_from_spec

@@ -13,9 +13,10 @@ import jsonschema
 import numpy as np
 import pytest
 
-from motn_kaitai import export, generate, load, pack, sample_path, writer
-from motn_kaitai.pack import DumpError
-from motn_kaitai.schema import dump_schema
+from motn_kaitai import export, generate, load, sample_path, writer
+from motn_kaitai.export import pack
+from motn_kaitai.export.pack import DumpError
+from motn_kaitai.export.schema import dump_schema
 
 from dump_check import validate
 
@@ -344,7 +345,7 @@ def test_writer_rules_name_the_record_of_a_packed_dump(sample_doc):
 def test_model_from_dump_gives_the_loaded_tracks(sample_doc):
     """Packed keyframed records hold key tables; their tracks, made when asked for, are the
     loaded file's, key for key, and can be edited like any others."""
-    from motn_kaitai.model import _same_tracks
+    from motn_kaitai.tracks import _same_tracks
     f = load(sample_path())
     model = pack.model_from_dump(sample_doc)
     pairs = [(a, b) for a, b in zip(f.records, model.records) if a.kind == "keyframed"

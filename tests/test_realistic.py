@@ -1,5 +1,5 @@
 """The realistic profile: its package data is fresh, its files look like the game's (the
-figures of motn_kaitai.stats within 20 % of the real file's), use only the real file's bone
+figures of motn_kaitai.synth.stats within 20 % of the real file's), use only the real file's bone
 ids per rig, close their loops, and round-trip exactly through the writer and the parser."""
 from __future__ import annotations
 
@@ -7,9 +7,10 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from motn_kaitai import MotnError, generate, stats, to_bytes
+from motn_kaitai import MotnError, generate, to_bytes
+from motn_kaitai.synth import stats
 from motn_kaitai.cli import main
-from motn_kaitai.realistic import generate_realistic
+from motn_kaitai.synth.realistic import generate_realistic
 
 from spec_model import model_from_spec
 
@@ -174,7 +175,7 @@ def test_same_arguments_same_bytes_and_options():
 
 
 def test_coverage_profile_options_keep_every_branch():
-    from motn_kaitai.generator import COVERAGE_FIXED
+    from motn_kaitai.synth.generator import COVERAGE_FIXED
     assert len(generate(0, num_random=0).sequences) == COVERAGE_FIXED
     assert len(generate(0, sequences=40).sequences) == 40
     assert len(to_bytes(generate(0, target_size=30_000))) >= 30_000

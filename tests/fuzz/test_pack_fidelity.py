@@ -7,7 +7,8 @@ import random
 import mutators
 import seeds
 
-from motn_kaitai import MotnError, export, load, pack
+from motn_kaitai import MotnError, export, load
+from motn_kaitai.export import pack
 
 #: Mutated files per seed file (each a load, a dump and a pack of a few KB).
 CASES = 15

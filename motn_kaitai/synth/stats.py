@@ -20,12 +20,12 @@ from typing import Any
 
 import numpy as np
 
-from .bones import HUMAN_RIGS
-from .decode import KeyTable
-from .evaluate import record_table
-from .layout import (EXTRA_COMMAND_SIZES, EXTRA_HEADER_SIZE, SLOTS, event_arg_size,
+from ..bones import HUMAN_RIGS
+from ..decode import KeyTable
+from ..evaluate import record_table
+from ..layout import (EXTRA_COMMAND_SIZES, EXTRA_HEADER_SIZE, SLOTS, event_arg_size,
                      half_to_float)
-from .model import MotnFile, Record
+from ..model import MotnFile, Record
 
 __all__ = ["build_profile", "measure", "key_arrays", "rig_class", "QUANTILES", "PROFILE_VERSION",
            "mirror_name", "MEASURES"]
@@ -464,7 +464,7 @@ def load_profile(path=None) -> dict[str, Any]:
         text = Path(path).read_text("utf-8")
     profile = json.loads(text)
     if profile.get("version") != PROFILE_VERSION:
-        from .errors import MotnError
+        from ..errors import MotnError
         raise MotnError(f"realistic profile version {profile.get('version')!r}; this library reads "
                         f"version {PROFILE_VERSION} (rerun tools/corpus-stats)")
     return profile

@@ -34,14 +34,14 @@ from typing import Any
 
 import numpy as np
 
-from .authoring import keyframed_record, track_from_values
-from .errors import MotnError
-from .layout import (ENTRY_SIZE, HEADER_SIZE, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
+from ..authoring import keyframed_record, track_from_values
+from ..errors import MotnError
+from ..layout import (ENTRY_SIZE, HEADER_SIZE, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
                      PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS, TRAILER_LEN)
-from .model import MotnFile, Record, Sequence, Track
-from .layout import EXTRA_COMMAND_SIZES, event_arg_size
+from ..model import MotnFile, Record, Sequence, Track
+from ..layout import EXTRA_COMMAND_SIZES, event_arg_size
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
-from .writer import encode_record
+from ..writer import encode_record
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
 

@@ -38,12 +38,12 @@ from pathlib import Path
 
 import numpy as np
 
-from .authoring import keyframed_record, track_from_values
-from .errors import MotnError
-from .layout import (NOT_KEYFRAMED_BIT, PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS, Axis, Channel,
+from ..authoring import keyframed_record, track_from_values
+from ..errors import MotnError
+from ..layout import (NOT_KEYFRAMED_BIT, PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS, Axis, Channel,
                      TRAILER_LEN)
-from .model import MotnFile, Record, Sequence, Track
-from .writer import encode_record
+from ..model import MotnFile, Record, Sequence, Track
+from ..writer import encode_record
 
 __all__ = ["generate", "PROFILES", "COVERAGE_FIXED", "sample_model", "sample_path", "SAMPLE_SEED",
            "SAMPLE_RANDOM"]
@@ -177,7 +177,7 @@ class _Gen:
 
 
 #: The generator's profiles: "coverage" (every branch, this module) and "realistic"
-#: (statistics of the game's file, :mod:`motn_kaitai.realistic`).
+#: (statistics of the game's file, :mod:`motn_kaitai.synth.realistic`).
 PROFILES = ("coverage", "realistic")
 #: Entries of the fixed coverage set (before the random sequences).
 COVERAGE_FIXED = 27
@@ -193,7 +193,7 @@ def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
     adds random sequences until the file has at least that many bytes.
 
     ``profile="realistic"`` draws a file from the statistics of the game's file
-    (:func:`motn_kaitai.realistic.generate_realistic`; ``num_random`` is not used there).
+    (:func:`motn_kaitai.synth.realistic.generate_realistic`; ``num_random`` is not used there).
     """
     if profile not in PROFILES:
         raise MotnError(f"profile must be one of {', '.join(PROFILES)}, not {profile!r}")

@@ -4,7 +4,7 @@
 allow fields the schema does not name (readers ignore unknown fields), so a
 later tool version can add some without breaking validation.
 
-    from motn_kaitai.schema import dump_schema
+    from motn_kaitai.export.schema import dump_schema
     jsonschema.validate(doc, dump_schema())
 """
 from __future__ import annotations
@@ -12,8 +12,8 @@ from __future__ import annotations
 import json
 from typing import Any
 
-from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION, FRAME_RATE
-from .model import AXES, CHANNELS, KINDS, ROTATION_UNITS
+from .document import DUMP_FORMAT, DUMP_FORMAT_VERSION, FRAME_RATE
+from ..model import AXES, CHANNELS, KINDS, ROTATION_UNITS
 
 __all__ = ["dump_schema", "schema_json", "SCHEMA_ID"]
 

@@ -13,24 +13,21 @@ docs/DUMP-JSON.md ("Packing a dump"): an edited ``value``/``slope_in``/
 """
 from __future__ import annotations
 
-import contextlib
-import gc
 import hashlib
 import math
 from itertools import chain
 from operator import itemgetter
 from typing import Any
-from collections.abc import Iterator
 
 import numpy as np
 import orjson
 
-from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
-from .encode import encode_key
-from .errors import MotnError
-from .decode import KeyTable, decode_keyframed
-from .layout import SLOT_INDEX
-from .model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
+from .document import DUMP_FORMAT, DUMP_FORMAT_VERSION, bulk_objects
+from ..encode import encode_key
+from ..errors import MotnError
+from ..decode import KeyTable, decode_keyframed
+from ..layout import SLOT_INDEX
+from ..model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
 
 __all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
 
@@ -53,25 +50,12 @@ class DumpError(MotnError):
         return self
 
 
-@contextlib.contextmanager
-def no_gc() -> Iterator[None]:
-    """A dump is millions of small acyclic dicts and lists: the cyclic collector would
-    only rescan them over and over (it doubles the time of parsing the real file's dump)."""
-    was = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was:
-            gc.enable()
-
-
 def parse_json(text: str | bytes) -> Any:
     """The document in ``text`` (parsed by orjson, several times faster than the standard
     library on a whole-file dump); malformed JSON, NaN and Infinity included, raises
     DumpError naming the line and column."""
     try:
-        with no_gc():
+        with bulk_objects():
             return orjson.loads(text)
     except orjson.JSONDecodeError as exc:
         data = text.encode("utf-8", "replace") if isinstance(text, str) else bytes(text)
@@ -259,7 +243,7 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
 def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:
     """Zero name padding as given if it still ends on a 4-byte boundary, else None (the
     writer's zeros up to the boundary): renaming an entry moves where the names end."""
-    from .layout import HEADER_SIZE
+    from ..layout import HEADER_SIZE
     n = len(sequences)
     names_end = (HEADER_SIZE + 12 * n + sum(map(len, blocks))
                  + sum(len(s.name) + 1 for s in sequences))
@@ -552,8 +536,8 @@ def _writer_error(exc: MotnError, model: MotnFile, paths: dict[int, str]) -> Dum
 
 def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
     """The MOTN bytes a dump document describes (see :func:`model_from_dump`)."""
-    from .writer import to_bytes
-    with no_gc():
+    from ..writer import to_bytes
+    with bulk_objects():
         model, paths, conventions = _build(doc, strict)
     model, paths = _keeping_raw(model, paths)
     try:
@@ -609,7 +593,7 @@ def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:
 def pack_text_with_source(text: str | bytes, *, strict: bool = False) -> tuple[bytes, dict | None]:
     """The MOTN bytes of a dump given as JSON text, and the dump's ``source`` header
     (file, size, sha256) when the dump is of a whole file, else None."""
-    with no_gc():  # one pause: each re-enabling between steps cost a full collection
+    with bulk_objects():  # one pause: each re-enabling between steps cost a full collection
         doc = parse_json(text)
         data = pack_dict(doc, strict=strict)
         source = doc.get("source") if isinstance(doc, dict) and doc.get("complete") else None

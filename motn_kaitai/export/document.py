@@ -6,26 +6,29 @@ extra-data blocks, the records in data-section order (orphans included;
 damaged and non-keyframed records as raw bytes) and the sequence entries,
 which refer to records and extra blocks by ``id``. Entries that share a
 record share one record object, so an edit to it is unambiguous and the dump
-grows with the file, not with its aliases. ``motn_kaitai.pack`` reads it back.
+grows with the file, not with its aliases. ``motn_kaitai.export.pack`` reads it back.
 """
 from __future__ import annotations
 
-import hashlib
-import importlib
+import gc
 import math
+import hashlib
+from collections.abc import Iterable, Iterator, Callable
+from contextlib import contextmanager
 from dataclasses import dataclass
-from collections.abc import Callable, Iterable
 from typing import Any
 
 import numpy as np
 
-from .errors import MotnError
-from .extra import decode_extra
-from .kinds import encode_kind
-from .decode import KeyTable
-from .evaluate import record_table
-from .layout import HALF_EXP_MASK, HEADER_SIZE, TRAILER_LEN, RotationUnit
-from .model import MotnFile, Record, Sequence, Track, rotation_scale
+from .._version import __version__
+from ..decode import KeyTable, key_slope_words
+from ..errors import MotnError
+from ..evaluate import record_table
+from ..extra import decode_extra
+from ..kinds import encode_kind
+from ..layout import HALF_EXP_MASK, HEADER_SIZE, TRAILER_LEN, RotationUnit, half_to_float
+from ..model import MotnFile, Record, Sequence, Track, rotation_scale
+from ..writer import check_extra, extra_order, record_order, to_bytes
 
 __all__ = ["DUMP_FORMAT", "DUMP_FORMAT_VERSION", "FRAME_RATE", "Source", "build",
            "damaged_messages", "keyframes", "track_dict", "units"]
@@ -52,9 +55,8 @@ class Source:
 
 
 def tool_version() -> str:
-    """The package's version (``motn_kaitai.__version__``, its one source; the package
-    is always imported before this module, so this is a lookup, not an import)."""
-    return importlib.import_module(__package__ or "motn_kaitai").__version__
+    """The package's version (``motn_kaitai/_version.py``, its one source)."""
+    return __version__
 
 
 def units(unit: RotationUnit = "rad") -> dict[str, str]:
@@ -63,17 +65,17 @@ def units(unit: RotationUnit = "rad") -> dict[str, str]:
     return {"position": "m", "rotation": unit, "slope": "per second", "frame": "frame"}
 
 
-def _num(x: Any) -> float | None:
+def json_number(x: Any) -> float | None:
     """A JSON number; non-finite floats (possible only in damaged data) become null."""
     f = float(x)
     return f if math.isfinite(f) else None
 
 
-def _floats(a: np.ndarray) -> list[float | None]:
+def json_floats(a: np.ndarray) -> list[float | None]:
     values = np.asarray(a, dtype=np.float64)
     if np.isfinite(values).all():
         return values.tolist()
-    return [_num(x) for x in values]
+    return [json_number(x) for x in values]
 
 
 def keyframes(track: Track, unit: RotationUnit = "rad") -> list[dict[str, Any]]:
@@ -81,9 +83,9 @@ def keyframes(track: Track, unit: RotationUnit = "rad") -> list[dict[str, Any]]:
     # plain lists first: a per-element numpy access is ten times slower
     frames, flags = np.asarray(track.frames).tolist(), np.asarray(track.flags).tolist()
     words, ofs = np.asarray(track.words).tolist(), np.asarray(track.word_offsets).tolist()
-    values = _floats(track.values_in(unit))
+    values = json_floats(track.values_in(unit))
     slope_in, slope_out = track.slopes_in(unit)
-    s_in, s_out = _floats(slope_in), _floats(slope_out)
+    s_in, s_out = json_floats(slope_in), json_floats(slope_out)
     return [{"frame": frames[j], "flags": flags[j], "words": words[ofs[j]:ofs[j + 1]],
              "value": values[j], "slope_in": s_in[j], "slope_out": s_out[j]}
             for j in range(len(frames))]
@@ -140,7 +142,6 @@ def _file_original(motn_file: MotnFile, records: list[Record], source: Source | 
     """(source bytes, the bytes pack lays out from this dump) when they differ: table details
     no model field says (names shared or out of order, damaged entries, pointers into
     records). None when they agree or the source is unknown."""
-    from .writer import to_bytes
     data = source.data if source is not None else None
     if data is None and motn_file._origin is not None:
         data = motn_file._origin[0]
@@ -170,8 +171,7 @@ def _file_original(motn_file: MotnFile, records: list[Record], source: Source | 
 def _extra_blocks(motn_file: MotnFile) -> tuple[list[bytes], list[int]]:
     """The blocks the writer writes and each entry's block index (writer rules:
     by identity, else by value, else appended)."""
-    from .writer import _extra_order
-    return _extra_order(motn_file)
+    return extra_order(motn_file)
 
 
 def _events(block: bytes) -> list[dict[str, Any]] | None:
@@ -191,11 +191,10 @@ def build(motn_file: MotnFile, seqs: Iterable[Sequence], *, complete: bool = Tru
     def plain_tracks(rec: Record) -> Any:
         return [track_dict(t, unit) for t in rec.tracks]
     tracks_of = tracks if tracks is not None else plain_tracks
-    from .writer import _record_order
     seqs = list(seqs)
     blocks, block_of = _extra_blocks(motn_file)
     block_by_seq = {id(s): i for s, i in zip(motn_file.sequences, block_of)}
-    all_records = _record_order(motn_file)
+    all_records = record_order(motn_file)
     used = {id(s.record) for s in motn_file.sequences}
     if complete:
         records, kept_blocks = all_records, list(range(len(blocks)))
@@ -256,7 +255,6 @@ def follows_conventions(motn_file: MotnFile, records: list[Record], blocks: list
     blocks of whole u32 ending in 0, zero name padding to a 4-byte boundary, a
     32-byte trailer) and the names are unique. Damaged records are written as raw
     bytes and do not count. ``motn pack`` enforces the rules when this is true."""
-    from . import writer
     if len(bytes(motn_file.trailer)) != TRAILER_LEN:
         return False
     names = [s.name for s in motn_file.sequences]
@@ -272,7 +270,7 @@ def follows_conventions(motn_file: MotnFile, records: list[Record], blocks: list
             return False
     for i, block in enumerate(blocks):
         try:
-            writer._check_extra(i, block, [])
+            check_extra(i, block, [])
         except MotnError:
             return False
     for rec in records:
@@ -313,3 +311,48 @@ def damaged_messages(doc: dict[str, Any]) -> list[str]:
         elif entry["record"] in errors:
             out.append(f"sequence {entry['name']!r}, {errors[entry['record']]}")
     return out
+
+
+#: The record kinds each export layout can hold. A sequence of another kind is
+#: left out of that layout, and :func:`unrepresentable` says so.
+LAYOUT_KINDS = {"json": ("keyframed", "sampled", "prop"), "csv": ("keyframed", "sampled", "prop"),
+                "dashgl": ("keyframed",)}
+
+
+def unrepresentable(sequences: Iterable[Sequence], layout: str) -> list[str]:
+    """One message per sequence that ``layout`` ("json", "csv" or "dashgl") cannot
+    hold, so that a caller never drops one silently."""
+    if layout not in LAYOUT_KINDS:
+        raise ValueError(f"layout must be one of {', '.join(LAYOUT_KINDS)}, not {layout!r}")
+    kinds = LAYOUT_KINDS[layout]
+    return [f"sequence {s.name!r}: a {s.kind} record has no {layout} form; it is left out "
+            f"(the JSON dump holds it)" for s in sequences if s.kind not in kinds]
+
+
+def halves(words: np.ndarray) -> np.ndarray:
+    """Raw block-5 words read as IEEE binary16 floats (no unit conversion)."""
+    return half_to_float(words)
+
+
+def unit_values(table: KeyTable, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per key of a table, (value, slope_in, slope_out) with rotations in ``unit``, exactly
+    as :meth:`Track.values_in` and :meth:`Track.slopes_in` give them track by track."""
+    if unit == "rad":
+        return (table.values(), *table.slopes())
+    scale = np.where(table.is_rotation_key, rotation_scale(unit), 1.0)
+    s_in, s_out = key_slope_words(table.flags, table.word_offsets, table.words)
+    return (half_to_float(table.value_words()) * scale, half_to_float(s_in) * scale,
+            half_to_float(s_out) * scale)
+
+
+@contextmanager
+def bulk_objects() -> Iterator[None]:
+    """Pause the cyclic garbage collector while building many small acyclic objects
+    (dicts, lists, rows): its passes would otherwise take most of a whole-file dump."""
+    was_enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was_enabled:
+            gc.enable()

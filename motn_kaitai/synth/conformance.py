@@ -1,6 +1,6 @@
 """A conformance suite for MOTN readers in other languages (``motn corpus DIR``).
 
-    from motn_kaitai.conformance import write_suite
+    from motn_kaitai.synth.conformance import write_suite
     manifest = write_suite("motn-conformance")
 
 The suite holds MOTN files of both generator profiles and damaged files, and for each file
@@ -22,9 +22,9 @@ from typing import Any
 
 import numpy as np
 
-from .layout import MAX_U1_FRAME_COUNT, MAX_U1_INNER_KEYS, Axis, Channel
-from .model import MotnFile
-from .output import OutputError
+from ..layout import MAX_U1_FRAME_COUNT, MAX_U1_INNER_KEYS, Axis, Channel
+from ..model import MotnFile
+from ..output import OutputError
 
 __all__ = ["write_suite", "suite_files", "exercises", "SUITE_VERSION", "SuiteFile"]
 
@@ -53,9 +53,9 @@ class SuiteFile:
 
 def _small_model(seed: int) -> MotnFile:
     """A small valid file whose last record has 3 tracks of 3 keys (room for every patch)."""
-    from .authoring import keyframed_record, track_from_values
+    from ..authoring import keyframed_record, track_from_values
     from .generator import generate
-    from .model import Sequence
+    from ..model import Sequence
     base = generate(seed, sequences=27)
     axes: tuple[Axis, ...] = ("x", "y", "z")
     tracks = [track_from_values(0, "pos", a, [0, 4, 9], [0.1 * i, 0.2, 0.3], codes=[1, 1, 1])
@@ -67,7 +67,7 @@ def _small_model(seed: int) -> MotnFile:
 
 
 def _patch(data: bytes, name: str, fn: Callable[[bytearray, int, dict[str, int]], None]) -> bytes:
-    from .loader import load
+    from ..loader import load
     motn = load(data)
     header_ofs_data = struct.unpack_from("<I", data, 8)[0]
     ofs = header_ofs_data + motn[name].data_ofs
@@ -102,7 +102,7 @@ DAMAGES: tuple[tuple[str, str, Callable[[bytearray, int, dict[str, int]], None]]
 def suite_files() -> list[SuiteFile]:
     """The suite's files, built in memory (the same every time)."""
     from .generator import generate
-    from .writer import to_bytes
+    from ..writer import to_bytes
     files = []
     for seed in (0, 1, 2):
         num_random = 24 if seed < 2 else 4
@@ -110,7 +110,7 @@ def suite_files() -> list[SuiteFile]:
         files.append(SuiteFile(f"coverage-{seed}.motn",
                                to_bytes(generate(seed, num_random=num_random)),
                                "coverage", seed, args,
-                               "every branch of the format (motn_kaitai.generator)",
+                               "every branch of the format (motn_kaitai.synth.generator)",
                                samples=seed == 0))
     for seed, n in ((1, 60), (2, 60), (3, 150)):
         args = {"profile": "realistic", "sequences": n}
@@ -118,7 +118,7 @@ def suite_files() -> list[SuiteFile]:
                                to_bytes(generate(seed, profile="realistic", sequences=n)),
                                "realistic", seed, args,
                                "drawn from the statistics of the game's file "
-                               "(motn_kaitai.realistic)", samples=seed == 1))
+                               "(motn_kaitai.synth.realistic)", samples=seed == 1))
     base = to_bytes(_small_model(5))
     for stem, spec_field, fn in DAMAGES:
         files.append(SuiteFile(f"damaged-{stem}.motn", _patch(base, "DAMAGED", fn), "damaged", 5,
@@ -203,7 +203,7 @@ def _table_features(motn: MotnFile, recs: list) -> list[str]:
 
 
 def _bit(channel: Channel, axis: Axis) -> int:
-    from .model import CHANNEL_BITS
+    from ..model import CHANNEL_BITS
     return CHANNEL_BITS[(channel, axis)] >> 3
 
 
@@ -247,8 +247,8 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
     manifest. A directory that is not empty is refused unless ``force``; every file is
     written atomically, so an interrupted run leaves no half-written file. A directory
     that cannot be written raises :class:`motn_kaitai.output.OutputError` (an OSError)."""
-    from .export import DUMP_FORMAT_VERSION, dump_dict, to_json
-    from .output import write_atomic
+    from ..export import DUMP_FORMAT_VERSION, dump_dict, to_json
+    from ..output import write_atomic
     root = Path(directory)
     if root.exists() and not root.is_dir():
         raise OutputError(f"cannot write the suite into {root}: it exists and is not a directory")
@@ -261,7 +261,7 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
     except OSError as exc:
         raise OutputError(f"cannot write {root}: {exc.strerror or exc}") from None
     entries = []
-    from .loader import load
+    from ..loader import load
     for f in suite_files():
         motn = load(f.data)
         with np.errstate(invalid="ignore", over="ignore"):
