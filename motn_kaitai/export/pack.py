@@ -164,7 +164,21 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         raise DumpError("file.header_padding", f"expected 12 bytes, got {len(header_padding)}")
     name_padding = _hex_opt(file, "name_padding", "file")
     trailer = _hex(file, "trailer", "file")
+    blocks, block_by_id = _extra_blocks(doc)
+    records, record_by_id, keyframed, orphan_flags = _records(doc)
+    _tracks(keyframed, scale, conventions, strict)
+    sequences, used = _sequences(doc, conventions, records, record_by_id, block_by_id)
+    kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
+    if conventions and name_padding is not None and not name_padding.strip(b"\0"):
+        # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
+        name_padding = None if len(name_padding) < 4 else _realigned(name_padding, sequences, blocks)
+    model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
+                     header_padding=header_padding, name_padding=name_padding)
+    return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
 
+
+def _extra_blocks(doc: dict) -> tuple[list[bytes], dict[int, bytes]]:
+    """The extra blocks in document order, and each by its id."""
     blocks: list[bytes] = []
     block_by_id: dict[int, bytes] = {}
     for i, b in enumerate(_array(doc, "extra_blocks", "")):
@@ -175,13 +189,17 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
             raise DumpError(f"{path}.id", f"id {bid} is used twice")
         blocks.append(_hex(b, "bytes", path))
         block_by_id[bid] = blocks[-1]
+    return blocks, block_by_id
 
-    record_items = _array(doc, "records", "")
+
+def _records(doc: dict) -> tuple[list[Record], dict[int, int], list[tuple[int, dict, Record]], list[bool]]:
+    """The records in document order (keyframed ones without their tracks yet), the index of
+    each id, the keyframed ones with their JSON objects, and each record's orphan flag."""
     records: list[Record] = []
     record_by_id: dict[int, int] = {}
     keyframed: list[tuple[int, dict, Record]] = []
     orphan_flags = []
-    for k, r in enumerate(record_items):
+    for k, r in enumerate(_array(doc, "records", "")):
         path = f"records[{k}]"
         r = _object(r, path)
         rid = _int(r, "id", path, 0, 1 << 62)
@@ -208,8 +226,12 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
                          raw=as_loaded)
             records.append(rec)
             keyframed.append((k, r, rec))
-    _tracks(keyframed, scale, conventions, strict)
+    return records, record_by_id, keyframed, orphan_flags
 
+
+def _sequences(doc: dict, conventions: bool, records: list[Record], record_by_id: dict[int, int],
+               block_by_id: dict[int, bytes]) -> tuple[list[Sequence], set[int]]:
+    """The sequence entries, and the indexes of the records they use."""
     sequences = []
     used: set[int] = set()
     names: dict[str, int] = {}
@@ -231,13 +253,7 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         k = record_by_id[rid]
         used.add(k)
         sequences.append(Sequence(name, records[k], block_by_id[bid], i))
-    kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
-    if conventions and name_padding is not None and not name_padding.strip(b"\0"):
-        # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
-        name_padding = None if len(name_padding) < 4 else _realigned(name_padding, sequences, blocks)
-    model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
-                     header_padding=header_padding, name_padding=name_padding)
-    return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
+    return sequences, used
 
 
 def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:
