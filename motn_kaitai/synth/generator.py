@@ -206,15 +206,28 @@ def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
                             f"{sequences} is too few")
         num_random = sequences - COVERAGE_FIXED
     g = _Gen(seed)
-    rng = g.rng
-    named: list[tuple[str, Record]] = []
-    data: list[Record] = []
+    named: list[tuple[str, Record]] = []  # table entries, in the order they are made
+    data: list[Record] = []  # records in data-section order
+    _coverage_set(g, named, data)
+    _random_fill(g, named, data, num_random, sequences, target_size)
+    _adder(named, data)("GEN_LAST", g.record(9, [(0, 0o77)]))  # the data section ends keyframed
+    return _file(g, seed, named, data)
 
+
+def _adder(named: list[tuple[str, Record]], data: list[Record]):
+    """A function that adds a named record to the table and the data section."""
     def add(name: str, rec: Record) -> Record:
         named.append((name, rec))
         data.append(rec)
         return rec
+    return add
 
+
+def _coverage_set(g: _Gen, named: list[tuple[str, Record]], data: list[Record]) -> None:
+    """The fixed sequences every coverage file has (COVERAGE_FIXED of them), in the order
+    the random draws must follow so that a seed always gives the same file."""
+    rng = g.rng
+    add = _adder(named, data)
     fc1 = [g.track(0, c, a, 1, n, codes=None) for (c, a), n in zip(_SLOTS, (0, 0, 2, 0, 1, 0))]
     add("GEN_FRAMES_1", keyframed_record(1, fc1))
     add("GEN_FRAMES_2", g.record(2, [(0, 0o77), (1, 0o07)], max_inner=2))
@@ -252,6 +265,12 @@ def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
     named.extend([("GEN_ALIAS_2", shared3), ("GEN_ALIAS_3", shared3)])
     named.append(("GEN_ALIAS_OF_SAMPLED", sampled))
     add("GEN_" + "LONG_NAME_" * 24 + "END", g.record(3, [(0, 0o07)]))
+
+
+def _random_fill(g: _Gen, named: list[tuple[str, Record]], data: list[Record], num_random: int,
+                 sequences: int | None, target_size: int | None) -> None:
+    """The random sequences: ``num_random`` of them, or more until ``target_size`` bytes."""
+    add = _adder(named, data)
     # a lower bound of the file size: header, trailer, records, table entries and names
     size = 64 + sum(len(encode_record(r)) for r in data) + sum(13 + len(n) for n, _ in named) \
         if target_size else 0
@@ -262,8 +281,11 @@ def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
         if target_size:
             size += len(encode_record(rec)) + 13 + len(f"GEN_RANDOM_{k:03d}")
         k += 1
-    add("GEN_LAST", g.record(9, [(0, 0o77)]))  # the data section ends with a keyframed record
 
+
+def _file(g: _Gen, seed: int, named: list[tuple[str, Record]], data: list[Record]) -> MotnFile:
+    """The file: the table shuffled, extra blocks dealt to the entries, the trailer stamped."""
+    rng = g.rng
     rng.shuffle(named)  # table order differs from data order, as in the retail file
     pool = [g.extra(30, v) for v in (0, 1, 1, 2, 3, 3)]
     pool.append(bytes(bytearray(pool[1])))  # equal content, a separate block
