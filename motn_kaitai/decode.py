@@ -177,7 +177,9 @@ def decode_keyframed(data: bytes, ofs: int) -> KeyTable:
     """Decode the keyframed record at absolute offset ``ofs`` of ``data``.
 
     Raises MotnError (offset, ksy field) at the first rule the record breaks,
-    checking blocks in file order as the generated parser does.
+    checking blocks in file order as the generated parser does. One function on purpose:
+    the checks and the decoding of each block share its locals, block by block in file
+    order, and this is the per-record hot path (docs/PERFORMANCE.md).
     """
     n = len(data)
     frame_info, _rig, b2, b3, b4, b5 = record_header(data, ofs)

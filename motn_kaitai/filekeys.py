@@ -276,7 +276,7 @@ def decode_file(data: bytes, offsets) -> FileKeys:
     # Each try either decodes every remaining record or drops the ones that failed one
     # stage of checks; there are few stages, so this loops a few times at most.
     while True:
-        result = _fast(data, file_words, ofs[todo])
+        result = _decode_common_case(data, file_words, ofs[todo])
         if not isinstance(result, np.ndarray):
             break
         slow_idx += todo[~result].tolist()
@@ -301,9 +301,12 @@ def decode_file(data: bytes, offsets) -> FileKeys:
                     result.frames, result.flags, result.word_at, file_words, slow)
 
 
-def _fast(data: bytes, u16: np.ndarray, ofs: np.ndarray) -> FileKeys | np.ndarray:
+def _decode_common_case(data: bytes, u16: np.ndarray, ofs: np.ndarray) -> FileKeys | np.ndarray:
     """The vectorized pass over records that are all in the common case; or, as soon as a
-    stage of checks fails for some record, the mask of the records that passed it."""
+    stage of checks fails for some record, the mask of the records that passed it.
+
+    It is one long function on purpose: each stage's arrays feed the next, and splitting it
+    would pass a dozen file-wide arrays between calls on the hot path (docs/PERFORMANCE.md)."""
     n = len(data)
     R = len(ofs)
     if R == 0:

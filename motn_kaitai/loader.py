@@ -31,16 +31,16 @@ from .layout import (ENTRY_SIZE, FRAME_COUNT_MASK, NAME_POINTER_SIZE, NOT_KEYFRA
 from .model import MotnFile, Record, Sequence, Track, tracks_from_table
 
 __all__ = ["load", "decode_all", "read_source", "tracks_from_table", "tracks_from_kaitai",
-           "FileSpan", "LoadedMotnFile", "PARSERS", "Parser", "Source"]
+           "FileSpan", "LoadedMotnFile", "PARSERS", "Parser", "FileSource"]
 
-Source = str | os.PathLike | bytes | bytearray | memoryview | BinaryIO
+FileSource = str | os.PathLike | bytes | bytearray | memoryview | BinaryIO
 
 #: The two implementations that read keys: vectorized numpy, or the generated parser's objects.
 Parser = Literal["numpy", "kaitai"]
 PARSERS: tuple[Parser, ...] = get_args(Parser)
 
 
-def read_source(src: Source) -> bytes:
+def read_source(src: FileSource) -> bytes:
     """The bytes of a path, a bytes-like object or a binary file object."""
     if isinstance(src, (bytes, bytearray, memoryview)):
         return bytes(src)
@@ -54,7 +54,7 @@ def read_source(src: Source) -> bytes:
     raise TypeError(f"load() takes a path, bytes or a binary file object, not {type(src).__name__}")
 
 
-def load(src: Source, *, parser: Parser = "numpy") -> MotnFile:
+def load(src: FileSource, *, parser: Parser = "numpy") -> MotnFile:
     """Load a MOTN file (path, bytes, or binary file object) into a :class:`MotnFile`.
 
     Nothing is decoded beyond the tables: each keyframed record decodes its

@@ -149,10 +149,10 @@ def model_from_dump(doc: Any, *, strict: bool = False) -> MotnFile:
     ``strict`` refuses a key whose decoded fields disagree with its words
     instead of re-encoding it. Raises :class:`DumpError` naming the JSON path.
     """
-    return _build(doc, strict)[0]
+    return _model_and_paths(doc, strict)[0]
 
 
-def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
+def _model_and_paths(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
     """The model, the JSON path of each record (by id()) and whether the retail
     conventions are to be enforced."""
     unit, conventions = _header(doc)
@@ -554,7 +554,7 @@ def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
     """The MOTN bytes a dump document describes (see :func:`model_from_dump`)."""
     from ..writer import to_bytes
     with bulk_objects():
-        model, paths, conventions = _build(doc, strict)
+        model, paths, conventions = _model_and_paths(doc, strict)
     model, paths = _keeping_raw(model, paths)
     try:
         data = to_bytes(model, strict=conventions)

@@ -22,6 +22,7 @@ from typing import Any
 
 import numpy as np
 
+from .._version import __version__
 from ..layout import MAX_U1_FRAME_COUNT, MAX_U1_INNER_KEYS, Axis, Channel
 from ..model import MotnFile
 from ..output import OutputError
@@ -230,14 +231,6 @@ def _samples_doc(motn: MotnFile) -> dict[str, Any]:
     return {"code0": "zero", "unit": "rad", "interpolation": "hermite", "sequences": out}
 
 
-def _version() -> str:
-    from importlib import metadata
-    try:
-        return metadata.version("motn-kaitai")
-    except metadata.PackageNotFoundError:
-        return "unknown"
-
-
 def _sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
@@ -283,7 +276,7 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
             entry["samples"] = f"{stem}.samples.json"
         entries.append(entry)
     manifest = {"suite": "motn-kaitai conformance suite", "version": SUITE_VERSION,
-                "made_by": f"motn-kaitai {_version()} (motn corpus)",
+                "made_by": f"motn-kaitai {__version__} (motn corpus)",
                 "dump_format_version": DUMP_FORMAT_VERSION, "files": entries}
     write_atomic(root / "manifest.json", (json.dumps(manifest, indent=1) + "\n").encode("utf-8"))
     write_atomic(root / "README.md", README.encode("utf-8"))
