@@ -550,7 +550,9 @@ class PropRecord:
                 except MotnError as exc:
                     n.scale_array_words = None
                     raise ValueError(exc.reason) from None
-            n.scale_array_words[:, a] = words
+            scales = n.scale_array_words
+            assert scales is not None
+            scales[:, a] = words
         else:
             raise ValueError(f"channel must be one of {PROP_CHANNELS}, not {channel!r}")
 

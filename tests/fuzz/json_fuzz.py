@@ -327,7 +327,7 @@ def differences(asked: dict, got: dict, unit: str) -> list[str]:
             out.append(f"silent loss: {part}")
     if len(asked["records"]) != len(got["records"]):
         return out + ["silent loss: record count"]
-    for n, (a, g) in enumerate(zip(asked["records"], got["records"])):
+    for a, g in zip(asked["records"], got["records"]):
         if {k: v for k, v in a.items() if k != "tracks"} != {k: v for k, v in g.items() if k != "tracks"}:
             out.append(f"silent loss: record fields ({a['kind']})")
             continue

@@ -13,25 +13,22 @@ docs/DUMP-JSON.md ("Packing a dump"): an edited ``value``/``slope_in``/
 """
 from __future__ import annotations
 
-import contextlib
-import gc
 import hashlib
 import math
 import re
 from itertools import chain
 from operator import itemgetter
 from typing import Any
-from collections.abc import Iterator
 
 import numpy as np
 import orjson
 
-from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
-from .encode import encode_key
-from .errors import MotnError
-from .decode import KeyTable, decode_keyframed
-from .layout import SLOT_INDEX, record_kind
-from .model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
+from .document import DUMP_FORMAT, DUMP_FORMAT_VERSION, bulk_objects
+from ..encode import encode_key
+from ..errors import MotnError
+from ..decode import KeyTable, decode_keyframed
+from ..layout import SLOT_INDEX, record_kind
+from ..model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
 
 __all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
 
@@ -54,25 +51,12 @@ class DumpError(MotnError):
         return self
 
 
-@contextlib.contextmanager
-def no_gc() -> Iterator[None]:
-    """A dump is millions of small acyclic dicts and lists: the cyclic collector would
-    only rescan them over and over (it doubles the time of parsing the real file's dump)."""
-    was = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was:
-            gc.enable()
-
-
 def parse_json(text: str | bytes) -> Any:
     """The document in ``text`` (parsed by orjson, several times faster than the standard
     library on a whole-file dump); malformed JSON, NaN and Infinity included, raises
     DumpError naming the line and column."""
     try:
-        with no_gc():
+        with bulk_objects():
             return orjson.loads(text)
     except orjson.JSONDecodeError as exc:
         data = text.encode("utf-8", "replace") if isinstance(text, str) else bytes(text)
@@ -170,10 +154,10 @@ def model_from_dump(doc: Any, *, strict: bool = False) -> MotnFile:
     ``strict`` refuses a key whose decoded fields disagree with its words
     instead of re-encoding it. Raises :class:`DumpError` naming the JSON path.
     """
-    return _build(doc, strict)[0]
+    return _model_and_paths(doc, strict)[0]
 
 
-def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
+def _model_and_paths(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
     """The model, the JSON path of each record (by id()) and whether the retail
     conventions are to be enforced."""
     unit, conventions = _header(doc)
@@ -185,7 +169,21 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         raise DumpError("file.header_padding", f"expected 12 bytes, got {len(header_padding)}")
     name_padding = _hex_opt(file, "name_padding", "file")
     trailer = _hex(file, "trailer", "file")
+    blocks, block_by_id = _extra_blocks(doc)
+    records, record_by_id, keyframed, orphan_flags = _records(doc)
+    _tracks(keyframed, scale, conventions, strict)
+    sequences, used = _sequences(doc, conventions, records, record_by_id, block_by_id)
+    kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
+    if conventions and name_padding is not None and not name_padding.strip(b"\0"):
+        # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
+        name_padding = None if len(name_padding) < 4 else _realigned(name_padding, sequences, blocks)
+    model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
+                     header_padding=header_padding, name_padding=name_padding)
+    return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
 
+
+def _extra_blocks(doc: dict) -> tuple[list[bytes], dict[int, bytes]]:
+    """The extra blocks in document order, and each by its id."""
     blocks: list[bytes] = []
     block_by_id: dict[int, bytes] = {}
     for i, b in enumerate(_array(doc, "extra_blocks", "")):
@@ -197,13 +195,17 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         blocks.append(_hex(b, "bytes", path))
         block_by_id[bid] = blocks[-1]
         _check_events(b, blocks[-1], path)
+    return blocks, block_by_id
 
-    record_items = _array(doc, "records", "")
+
+def _records(doc: dict) -> tuple[list[Record], dict[int, int], list[tuple[int, dict, Record]], list[bool]]:
+    """The records in document order (keyframed ones without their tracks yet), the index of
+    each id, the keyframed ones with their JSON objects, and each record's orphan flag."""
     records: list[Record] = []
     record_by_id: dict[int, int] = {}
     keyframed: list[tuple[int, dict, Record]] = []
     orphan_flags = []
-    for k, r in enumerate(record_items):
+    for k, r in enumerate(_array(doc, "records", "")):
         path = f"records[{k}]"
         r = _object(r, path)
         rid = _int(r, "id", path, 0, 1 << 62)
@@ -237,8 +239,12 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
                          raw=as_loaded)
             records.append(rec)
             keyframed.append((k, r, rec))
-    _tracks(keyframed, scale, conventions, strict)
+    return records, record_by_id, keyframed, orphan_flags
 
+
+def _sequences(doc: dict, conventions: bool, records: list[Record], record_by_id: dict[int, int],
+               block_by_id: dict[int, bytes]) -> tuple[list[Sequence], set[int]]:
+    """The sequence entries, and the indexes of the records they use."""
     sequences = []
     used: set[int] = set()
     used_blocks: set[int] = set()
@@ -267,13 +273,7 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         raise DumpError(f"extra_blocks[{unused[0]}]", "no entry uses this block; a file has no "
                         "place for it (it would be read back as the end of the block before "
                         "it): remove it or point an entry's \"extra\" at it")
-    kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
-    if conventions and name_padding is not None and not name_padding.strip(b"\0"):
-        # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
-        name_padding = None if len(name_padding) < 4 else _realigned(name_padding, sequences, blocks)
-    model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
-                     header_padding=header_padding, name_padding=name_padding)
-    return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
+    return sequences, used
 
 
 def _check_events(block: dict, data: bytes, path: str) -> None:
@@ -282,7 +282,7 @@ def _check_events(block: dict, data: bytes, path: str) -> None:
     events = block.get("events")
     if events is None:
         return
-    from .extra import decode_extra
+    from ..extra import decode_extra
     try:
         decoded = [e.to_dict() for e in decode_extra(data).events or []]
     except MotnError:
@@ -295,7 +295,7 @@ def _check_events(block: dict, data: bytes, path: str) -> None:
 def _check_raw_view(raw: bytes, frame_count: int, path: str) -> None:
     """A sampled or prop record's ``raw`` must decode as its kind: written otherwise, the
     file would load with this record (and maybe its neighbours) damaged."""
-    from .kinds import decode_kind
+    from ..kinds import decode_kind
     try:
         decode_kind(raw, frame_count)
     except MotnError as exc:
@@ -305,7 +305,7 @@ def _check_raw_view(raw: bytes, frame_count: int, path: str) -> None:
 def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:
     """Zero name padding as given if it still ends on a 4-byte boundary, else None (the
     writer's zeros up to the boundary): renaming an entry moves where the names end."""
-    from .layout import HEADER_SIZE
+    from ..layout import HEADER_SIZE
     n = len(sequences)
     names_end = (HEADER_SIZE + 12 * n + sum(map(len, blocks))
                  + sum(len(s.name) + 1 for s in sequences))
@@ -621,9 +621,9 @@ def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
     and laid out as ``motn dump`` does, must be exactly what the document lays out; else
     DumpError names it. What is written is loaded back first: a sequence that would
     load damaged where the document says nothing of damage is a DumpError naming it."""
-    from .writer import to_bytes
-    with no_gc():
-        model, paths, conventions = _build(doc, strict)
+    from ..writer import to_bytes
+    with bulk_objects():
+        model, paths, conventions = _model_and_paths(doc, strict)
     model, paths = _keeping_raw(model, paths)
     try:
         data = to_bytes(model, strict=conventions)
@@ -643,8 +643,8 @@ def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
 def _check_original(original: bytes, laid_out: bytes) -> None:
     """Refuse a ``file.original`` that does not load, or whose layout (as ``motn dump``
     computes ``layout_sha256``) is not what the document lays out."""
-    from .dump_layout import shadow_layout
-    from .loader import load
+    from ..loader import load
+    from .document import shadow_layout
     try:
         layout = shadow_layout(load(original))
     except MotnError as exc:
@@ -658,19 +658,19 @@ def _check_original(original: bytes, laid_out: bytes) -> None:
 def _check_loads(data: bytes, doc: dict, model: MotnFile, paths: dict[int, str]) -> None:
     """Load ``data`` and decode every sequence: refuse a file that does not load or holds
     a damaged sequence the document does not say is damaged (naming its record)."""
-    from .loader import load
+    from ..loader import load
     try:
         back = load(data)
     except MotnError as exc:
         raise DumpError("", f"the packed file would not load: {exc}") from None
     damaged_ids = {r["id"] for r in doc["records"] if "error" in r}
     said = {i for i, e in enumerate(doc["sequences"]) if "error" in e or e["record"] in damaged_ids}
-    for seq, exc in back.damaged():
+    for seq, damage in back.damaged():
         if seq.index in said or seq.index >= len(model.sequences):
             continue
         where = paths.get(id(model.sequences[seq.index].record), f"sequences[{seq.index}]")
         raise DumpError(where, f"packed, sequence {model.sequences[seq.index].name!r} would "
-                        f"load damaged: {exc.reason}")
+                        f"load damaged: {damage.reason}")
 
 
 def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict[int, str]]:
@@ -722,7 +722,7 @@ def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:
 def pack_text_with_source(text: str | bytes, *, strict: bool = False) -> tuple[bytes, dict | None]:
     """The MOTN bytes of a dump given as JSON text, and the dump's ``source`` header
     (file, size, sha256) when the dump is of a whole file, else None."""
-    with no_gc():  # one pause: each re-enabling between steps cost a full collection
+    with bulk_objects():  # one pause: each re-enabling between steps cost a full collection
         doc = parse_json(text)
         data = pack_dict(doc, strict=strict)
         source = doc.get("source") if isinstance(doc, dict) and doc.get("complete") else None
