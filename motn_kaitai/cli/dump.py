@@ -58,7 +58,7 @@ MAX_DUMP = 2 << 30
 
 def cmd_pack(args: argparse.Namespace) -> int:
     from ..export.pack import DumpError, pack_text_with_source
-    out = out_arg(args)
+    out = out_arg(args, args.input)  # never over the JSON it reads (nor through a link to it)
     if args.input == "-":
         label, text = "stdin", sys.stdin.buffer.read(MAX_DUMP + 1)
     else:

@@ -235,6 +235,23 @@ def _sha256(data: bytes) -> str:
     return hashlib.sha256(data).hexdigest()
 
 
+def _write_inside(root: Path, target: Path, data: bytes) -> None:
+    """``write_atomic`` of a suite file, refusing a symbolic link that leads out of the
+    suite's folder (``write_atomic`` follows links, as ``-o`` does; ``--force`` must not
+    let a link in the folder overwrite a file elsewhere)."""
+    from ..output import write_atomic
+    _check_inside(root, target)
+    write_atomic(target, data)
+
+
+def _check_inside(root: Path, target: Path) -> None:
+    if target.is_symlink():
+        real = Path(os.path.realpath(target))
+        if not real.is_relative_to(Path(os.path.realpath(root))):
+            raise OutputError(f"refusing to write {target}: it is a link to {real}, outside "
+                              f"{root}; remove the link")
+
+
 def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[str, Any]:
     """Write the conformance suite into ``directory`` (created if missing) and return its
     manifest. A directory that is not empty is refused unless ``force``; every file is
@@ -255,13 +272,18 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
         raise OutputError(f"cannot write {root}: {exc.strerror or exc}") from None
     entries = []
     from ..loader import load
-    for f in suite_files():
+    files = list(suite_files())
+    for name in [n for f in files for n in (f.name, f.name.rsplit(".", 1)[0] + ".dump.json",
+                                              f.name.rsplit(".", 1)[0] + ".samples.json")] \
+            + ["manifest.json", "README.md"]:
+        _check_inside(root, root / name)  # all of them before the first byte is written
+    for f in files:
         motn = load(f.data)
         with np.errstate(invalid="ignore", over="ignore"):
             dump_text = to_json(dump_dict(motn))
         stem = f.name.rsplit(".", 1)[0]
-        write_atomic(root / f.name, f.data)
-        write_atomic(root / f"{stem}.dump.json", dump_text.encode("utf-8"))
+        _write_inside(root, root / f.name, f.data)
+        _write_inside(root, root / f"{stem}.dump.json", dump_text.encode("utf-8"))
         entry: dict[str, Any] = {
             "file": f.name, "bytes": len(f.data), "sha256": _sha256(f.data),
             "profile": f.profile, "seed": f.seed, "arguments": f.arguments,
@@ -272,14 +294,14 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
         }
         if f.samples:
             text = json.dumps(_samples_doc(motn), separators=(",", ":"), allow_nan=False) + "\n"
-            write_atomic(root / f"{stem}.samples.json", text.encode("utf-8"))
+            _write_inside(root, root / f"{stem}.samples.json", text.encode("utf-8"))
             entry["samples"] = f"{stem}.samples.json"
         entries.append(entry)
     manifest = {"suite": "motn-kaitai conformance suite", "version": SUITE_VERSION,
                 "made_by": f"motn-kaitai {__version__} (motn corpus)",
                 "dump_format_version": DUMP_FORMAT_VERSION, "files": entries}
-    write_atomic(root / "manifest.json", (json.dumps(manifest, indent=1) + "\n").encode("utf-8"))
-    write_atomic(root / "README.md", README.encode("utf-8"))
+    _write_inside(root, root / "manifest.json", (json.dumps(manifest, indent=1) + "\n").encode("utf-8"))
+    _write_inside(root, root / "README.md", README.encode("utf-8"))
     return manifest
 
 
