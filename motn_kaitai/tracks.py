@@ -14,6 +14,31 @@ from .decode import KeyTable
 from .encode import encode_key, track_arrays
 from .layout import SLOTS, Axis, Channel, RotationUnit, half_to_float, rotation_scale
 
+def _frame_arg(frame: object) -> int:
+    """A key's frame given to an edit: an int (numpy's too), 0 .. 0x7ffe (the last frame of
+    the longest record); TypeError or ValueError naming ``frame`` otherwise, so a float is
+    never cut to an int and a huge int never reaches numpy."""
+    if isinstance(frame, bool) or not isinstance(frame, (int, np.integer)):
+        raise TypeError(f"frame must be an int, not {type(frame).__name__}")
+    if not 0 <= frame <= MAX_FRAME:
+        raise ValueError(f"frame {frame} is outside 0..{MAX_FRAME}")
+    return int(frame)
+
+
+def _number_arg(x: object, name: str) -> float | None:
+    """A value or slope given to an edit: None (not given) or a real number (int, float,
+    numpy's); TypeError naming it otherwise (a string is not a number here)."""
+    if x is None:
+        return None
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a number, not {type(x).__name__}")
+    return float(x)
+
+
+#: The last frame a key can be at (frame counts are at most 0x7fff).
+MAX_FRAME = 0x7FFE
+
+
 class Track:
     """One animated channel of one bone: its keys as stored in the file.
 
@@ -159,17 +184,18 @@ class Track:
         code can hold the new values, else gets the smallest that can (as ``motn pack``
         does with an edited dump). Fields not given keep their decoded values."""
         j = self._check_index(j)
+        unit_scale = rotation_scale(unit)  # ValueError for a bad unit, whatever the channel
+        scale = unit_scale if self.is_rotation else 1.0
+        given_fields = [_number_arg(x, name) for x, name in
+                        ((value, "value"), (slope_in, "slope_in"), (slope_out, "slope_out"))]
         frames = np.array(self.frames, dtype=np.int64)
         codes = np.array(self.flags, dtype=np.uint8)
         key_words = self._all_key_words()
         if frame is not None:
-            if isinstance(frame, bool) or not isinstance(frame, (int, np.integer)):
-                raise TypeError(f"frame must be an int, not {type(frame).__name__}")
-            frames[j] = frame
-        if (value, slope_in, slope_out) != (None, None, None):
+            frames[j] = _frame_arg(frame)
+        if given_fields != [None, None, None]:
             old = self._key_fields(j, unit)
-            given = [old[f] if x is None else float(x) for f, x in enumerate((value, slope_in, slope_out))]
-            scale = rotation_scale(unit) if self.is_rotation else 1.0
+            given = [old[f] if x is None else x for f, x in enumerate(given_fields)]
             codes[j], key_words[j] = encode_key(*given, code=int(codes[j]), scale=scale,
                                                 keep_code=False)
         return self._rebuilt(frames, codes, key_words)
@@ -181,8 +207,12 @@ class Track:
         to ``slope_in``)."""
         j = self._check_index(j, end=True)
         scale = rotation_scale(unit) if self.is_rotation else 1.0
-        code, words = encode_key(float(value), float(slope_in),
-                                 float(slope_in if slope_out is None else slope_out),
+        frame = _frame_arg(frame)
+        v, s_in = _number_arg(value, "value"), _number_arg(slope_in, "slope_in")
+        s_out = _number_arg(slope_out, "slope_out")
+        if v is None or s_in is None:
+            raise TypeError("value and slope_in are numbers, not None")
+        code, words = encode_key(v, s_in, s_in if s_out is None else s_out,
                                  code=1, scale=scale, keep_code=False)
         frames = np.insert(np.asarray(self.frames, dtype=np.int64), j, frame)
         codes = np.insert(np.asarray(self.flags, dtype=np.uint8), j, code)

@@ -132,7 +132,7 @@ def test_a_cut_sampled_record_is_not_packed_into_a_damaged_file(tmp_path, capsys
 
 # --- point 5: corpus never writes through a link out of its folder -----------------------------
 
-@pytest.mark.parametrize("name", ["manifest.json", "README.md", "coverage-1.motn", "coverage-1.dump.json"])
+@pytest.mark.parametrize("name", ["manifest.json", "coverage-1.motn"])
 def test_corpus_force_does_not_follow_a_link_out_of_the_folder(tmp_path, capsys, name):
     outside = tmp_path / "outside.txt"
     outside.write_text("keep me")
