@@ -258,7 +258,6 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
     written atomically, so an interrupted run leaves no half-written file. A directory
     that cannot be written raises :class:`motn_kaitai.output.OutputError` (an OSError)."""
     from ..export import DUMP_FORMAT_VERSION, dump_dict, to_json
-    from ..output import write_atomic
     root = Path(directory)
     if root.exists() and not root.is_dir():
         raise OutputError(f"cannot write the suite into {root}: it exists and is not a directory")
