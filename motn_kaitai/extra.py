@@ -174,9 +174,26 @@ def decode_extra(data: bytes, *, base: int = 0) -> ExtraBlock:
     return ExtraBlock(flags, u04, u08, commands, events, None, data[pos:])
 
 
+def _check_uint(value: object, bits: int, what: str, field: str) -> None:
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TypeError(f"{what} must be an int, not {type(value).__name__}")
+    if not 0 <= value < 1 << bits:
+        raise MotnError(f"{what} {value} does not fit {bits} bits", field=field)
+
+
 def encode_extra(block: ExtraBlock) -> bytes:
     """The bytes of a block (the inverse of :func:`decode_extra`). A complete block
-    must end with the end command, or with the event-list command and its events."""
+    must end with the end command, or with the event-list command and its events.
+    A field that is not an int is TypeError; one out of its range MotnError (a ValueError)
+    naming it."""
+    for name in ("flags", "unknown_04", "unknown_08"):
+        _check_uint(getattr(block, name), 32, f"extra block {name}", "extra_block.flags")
+    for i, e in enumerate(block.events or []):
+        _check_uint(e.frame, 16, f"event #{i} frame", "extra_event.frame")
+        _check_uint(e.event_type, 8, f"event #{i} type", "extra_event.event_type")
+        _check_uint(e.param, 8, f"event #{i} param", "extra_event.param")
+        if not isinstance(e.arg, (bytes, bytearray)):
+            raise TypeError(f"event #{i} arg must be bytes, not {type(e.arg).__name__}")
     out = bytearray(struct.pack("<3I", block.flags, block.unknown_04, block.unknown_08))
     cmds = list(block.commands)
     for i, c in enumerate(cmds):

@@ -249,6 +249,13 @@ class SampledRecord:
     def __setattr__(self, name: str, value) -> None:
         _check_view_field(self, name, value)
         object.__setattr__(self, name, value)
+        if name == "rig" and self.__dict__.get("_follow_rig") is not None:
+            self.__dict__["_follow_rig"](int(value))  # the record's rig_info says it too
+
+    def follow_rig(self, callback) -> None:
+        """Call ``callback(rig)`` whenever :attr:`rig` is set (``Record`` keeps its
+        ``rig_info`` in step with the view it decoded)."""
+        self.__dict__["_follow_rig"] = callback
 
     @property
     def columns(self) -> list[Column]:

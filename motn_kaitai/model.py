@@ -264,6 +264,25 @@ def close_matches(key: str, names: list[str]) -> str:
     return f"; close matches: {', '.join(close[:5])}" if close else ""
 
 
+_BYTES = (bytes, bytearray, memoryview)
+
+
+def _check_file_field(name: str, value) -> None:
+    """The checks of :class:`MotnFile`'s file-level fields: TypeError for a wrong type,
+    ValueError for a value the header cannot hold."""
+    if name in ("trailer", "header_padding") or (name == "name_padding" and value is not None):
+        if not isinstance(value, _BYTES):
+            raise TypeError(f"MotnFile.{name} must be bytes, not {type(value).__name__}")
+        if name == "header_padding" and len(value) != 12:
+            raise ValueError(f"MotnFile.header_padding is the 12 bytes at 0x14, not {len(value)}")
+    elif name == "attributes_high":
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise TypeError(f"MotnFile.attributes_high must be an int, not {type(value).__name__}")
+        if not 0 <= value < 1 << 20:
+            raise ValueError(f"MotnFile.attributes_high = {value} does not fit bits 12-31 "
+                             "(0 .. 0xfffff)")
+
+
 @dataclass(eq=False)
 class MotnFile:
     """A whole MOTN file.
@@ -290,6 +309,10 @@ class MotnFile:
 
     #: (file bytes, layout snapshot) when loaded; see :meth:`unchanged_original`.
     _origin: tuple | None = field(default=None, init=False, repr=False, compare=False)
+
+    def __setattr__(self, name: str, value) -> None:
+        _check_file_field(name, value)  # when set, not when written
+        object.__setattr__(self, name, value)
 
     def _snapshot(self) -> tuple:
         """What decides the file's layout: entries (object, name, record object, extra

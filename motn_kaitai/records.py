@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import functools
 import hashlib
+import weakref
 from typing import Protocol
 
 import numpy as np
@@ -12,7 +13,7 @@ import numpy as np
 from . import kinds
 from .decode import KeyTable, decode_keyframed, table_from_tracks
 from .errors import MotnError
-from .layout import FRAME_COUNT_MASK, KINDS, RIG_ID_MASK, SLOT_INDEX, WIDE_COUNTS_BIT, RecordKind
+from .layout import FRAME_COUNT_MASK, KINDS, NOT_KEYFRAMED_BIT, RIG_ID_MASK, SLOT_INDEX, WIDE_COUNTS_BIT, RecordKind
 from .tracks import Track, TrackView, frame_tracks, tracks_from_table
 from .validate import check_identity, check_keys
 
@@ -358,8 +359,11 @@ class Record:
                             np.array(t.words), np.array(t.word_offsets), t.rig) for t in self.tracks]
             return Record(self.kind, self.frame_count, rig_info=self.rig_info, tracks=tracks,
                           wide_key_counts=self.wide_key_counts)
+        raw = self.raw
+        if self._view is not None and self.error is None:  # the view as edited, not the bytes read
+            raw = kinds.encode_kind(self._view)
         return Record(self.kind, self.frame_count, rig_info=self.rig_info,
-                      wide_key_counts=self.wide_key_counts, raw=self.raw, error=self.error)
+                      wide_key_counts=self.wide_key_counts, raw=raw, error=self.error)
 
     @property
     def sampled(self):
@@ -388,6 +392,8 @@ class Record:
             base = self._origin[1] if self._origin is not None else 0  # absolute offsets in errors
             try:
                 view = self._view = decode(self.raw, self.frame_count, base=base)
+                if kind == "sampled":  # the rig id is in the view and in rig_info: keep one
+                    view.follow_rig(_rig_follower(self))
             except MotnError as exc:
                 self.error = exc
                 raise
@@ -396,6 +402,18 @@ class Record:
     def __repr__(self) -> str:
         where = f" at data+0x{self.data_ofs:x}" if self.data_ofs is not None else ""
         return f"Record({self.kind}, frames={self.frame_count}, rig={self.rig}{where})"
+
+
+def _rig_follower(record: Record):
+    """A function that sets ``record.rig_info`` to a sampled rig id (weakly: the view must
+    not keep its record alive)."""
+    ref = weakref.ref(record)
+
+    def follow(rig: int) -> None:
+        rec = ref()
+        if rec is not None:
+            rec.rig_info = NOT_KEYFRAMED_BIT | rig
+    return follow
 
 
 @functools.lru_cache(maxsize=1)

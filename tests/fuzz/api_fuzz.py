@@ -33,6 +33,9 @@ import surfaces
 
 #: What a refused edit may raise.
 REFUSALS = (TypeError, ValueError, IndexError, KeyError)
+#: Whole-file rules the writer checks, which no single edit decides: an orphan record after
+#: the last record an entry uses would be read back as trailer bytes (writer.py).
+WRITE_TIME_RULES = {"data_section.records"}
 
 
 @cache
@@ -70,8 +73,9 @@ def _content(rec: motn_kaitai.Record) -> tuple:
 
 def model_canon(f: motn_kaitai.MotnFile) -> tuple:
     """What the model says about its file (see the module docstring)."""
-    from motn_kaitai.writer import _record_order
-    order = _record_order(f)
+    from motn_kaitai import writer
+    order = getattr(writer, "record_order", None) or getattr(writer, "_record_order")
+    order = order(f)
     position = {id(r): n for n, r in enumerate(order)}
     pad = _safe(bytes, f.name_padding) if f.name_padding is not None else None
     return (tuple((s.name, position[id(s.record)], _safe(bytes, s.extra)) for s in f.sequences),
@@ -130,9 +134,10 @@ def _of_kind(f, kind: str) -> list:
 
 def e_rename(f, rng):
     s = rng.choice(f.sequences)
+    old = s.name
     name = _hostile(rng, rng.choice([f"N{rng.randint(0, 999)}", s.name + "_B", "x" * 40]))
-    f.rename_sequence(s.name, name)
-    return f"rename {s.name!r} -> {name!r}"
+    f.rename_sequence(old, name)
+    return f"rename {old!r} -> {name!r}"
 
 
 def e_remove(f, rng):
@@ -332,7 +337,9 @@ def _judge(f, out: ApiOutcome, all_accepted: bool, differential: bool) -> list[s
     try:
         data = motn_kaitai.to_bytes(f, strict=False)
     except MotnError as exc:
-        return [f"write refused accepted edits: {exc.field}"] if all_accepted else []
+        if all_accepted and exc.field not in WRITE_TIME_RULES:
+            return [f"write refused accepted edits: {exc.field}"]
+        return []
     except Exception as exc:  # noqa: BLE001
         out.escape, out.signature = exc, harness.signature(exc)
         return [f"escape: {out.signature} (to_bytes)"]
