@@ -181,11 +181,9 @@ def _check_uint(value: object, bits: int, what: str, field: str) -> None:
         raise MotnError(f"{what} {value} does not fit {bits} bits", field=field)
 
 
-def encode_extra(block: ExtraBlock) -> bytes:
-    """The bytes of a block (the inverse of :func:`decode_extra`). A complete block
-    must end with the end command, or with the event-list command and its events.
-    A field that is not an int is TypeError; one out of its range MotnError (a ValueError)
-    naming it."""
+def _check_fields(block: ExtraBlock) -> None:
+    """The header words and each event's fields are ints of their widths (before
+    ``struct`` sees them: its errors name nothing)."""
     for name in ("flags", "unknown_04", "unknown_08"):
         _check_uint(getattr(block, name), 32, f"extra block {name}", "extra_block.flags")
     for i, e in enumerate(block.events or []):
@@ -194,6 +192,14 @@ def encode_extra(block: ExtraBlock) -> bytes:
         _check_uint(e.param, 8, f"event #{i} param", "extra_event.param")
         if not isinstance(e.arg, (bytes, bytearray)):
             raise TypeError(f"event #{i} arg must be bytes, not {type(e.arg).__name__}")
+
+
+def encode_extra(block: ExtraBlock) -> bytes:
+    """The bytes of a block (the inverse of :func:`decode_extra`). A complete block
+    must end with the end command, or with the event-list command and its events.
+    A field that is not an int is TypeError; one out of its range MotnError (a ValueError)
+    naming it."""
+    _check_fields(block)
     out = bytearray(struct.pack("<3I", block.flags, block.unknown_04, block.unknown_08))
     cmds = list(block.commands)
     for i, c in enumerate(cmds):

@@ -392,7 +392,7 @@ class Record:
             base = self._origin[1] if self._origin is not None else 0  # absolute offsets in errors
             try:
                 view = self._view = decode(self.raw, self.frame_count, base=base)
-                if kind == "sampled":  # the rig id is in the view and in rig_info: keep one
+                if isinstance(view, kinds.SampledRecord):  # its rig is rig_info's too: keep one
                     view.follow_rig(_rig_follower(self))
             except MotnError as exc:
                 self.error = exc
