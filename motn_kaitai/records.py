@@ -13,7 +13,8 @@ import numpy as np
 from . import kinds
 from .decode import KeyTable, decode_keyframed, table_from_tracks
 from .errors import MotnError
-from .layout import FRAME_COUNT_MASK, KINDS, NOT_KEYFRAMED_BIT, RIG_ID_MASK, SLOT_INDEX, WIDE_COUNTS_BIT, RecordKind
+from .layout import (FRAME_COUNT_MASK, KINDS, NOT_KEYFRAMED_BIT, RIG_ID_MASK, SLOT_INDEX,
+                     WIDE_COUNTS_BIT, RecordKind)
 from .tracks import Track, TrackView, frame_tracks, tracks_from_table
 from .validate import check_identity, check_keys
 

@@ -74,8 +74,7 @@ def _content(rec: motn_kaitai.Record) -> tuple:
 def model_canon(f: motn_kaitai.MotnFile) -> tuple:
     """What the model says about its file (see the module docstring)."""
     from motn_kaitai import writer
-    order = getattr(writer, "record_order", None) or getattr(writer, "_record_order")
-    order = order(f)
+    order = writer.record_order(f)
     position = {id(r): n for n, r in enumerate(order)}
     pad = _safe(bytes, f.name_padding) if f.name_padding is not None else None
     return (tuple((s.name, position[id(s.record)], _safe(bytes, s.extra)) for s in f.sequences),
