@@ -23,11 +23,11 @@ from typing import Any
 import numpy as np
 import orjson
 
-from .document import DUMP_FORMAT, DUMP_FORMAT_VERSION, bulk_objects
+from .document import DUMP_FORMAT, DUMP_FORMAT_VERSION, FRAME_RATE, bulk_objects
 from ..encode import encode_key
 from ..errors import MotnError
 from ..decode import KeyTable, decode_keyframed
-from ..layout import SLOT_INDEX, record_kind
+from ..layout import MAX_ENTRIES, SLOT_INDEX, record_kind
 from ..model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
 
 __all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
@@ -161,6 +161,7 @@ def _model_and_paths(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], 
     """The model, the JSON path of each record (by id()) and whether the retail
     conventions are to be enforced."""
     unit, conventions = _header(doc)
+    _check_informative(doc)
     scale = rotation_scale(unit)
     file = _object(doc.get("file"), "file")
     attributes_high = _int(file, "attributes_high", "file", 0, (1 << 20) - 1)
@@ -274,6 +275,73 @@ def _sequences(doc: dict, conventions: bool, records: list[Record], record_by_id
                         "place for it (it would be read back as the end of the block before "
                         "it): remove it or point an entry's \"extra\" at it")
     return sequences, used
+
+
+# --- fields pack does not read, held to the schema ----------------------------------------------
+# So that every document pack accepts is one the schema of `motn schema` accepts (issue 26).
+
+_HEX64 = re.compile(r"[0-9a-f]{64}")
+
+
+def _check_informative(doc: dict) -> None:
+    """The header fields pack does not use (tool, source, frame_rate, complete, the units'
+    slope and frame, each entry's index and error, each record's data_ofs and views, the
+    digest beside ``file.original``): checked as the schema says, naming the path."""
+    for key in ("tool", "source", "frame_rate", "complete"):
+        if key not in doc:
+            raise DumpError(key, f"missing field {key!r}")
+    tool = _object(doc["tool"], "tool")
+    for key in ("name", "version"):
+        _field(tool, key, "tool", str, what="a string")
+    if doc["source"] is not None:
+        source = _object(doc["source"], "source")
+        _field(source, "file", "source", str, what="a string")
+        _int(source, "size", "source", 0, 1 << 62)
+        if _HEX64.fullmatch(_field(source, "sha256", "source", str, what="a string")) is None:
+            raise DumpError("source.sha256", "expected 64 lowercase hex digits")
+    if doc["frame_rate"] != FRAME_RATE or type(doc["frame_rate"]) is not int:
+        raise DumpError("frame_rate", f"expected {FRAME_RATE}, got {doc['frame_rate']!r}")
+    _field(doc, "complete", "", bool, what="a boolean")
+    units = doc["units"]
+    for key, want in (("slope", "per second"), ("frame", "frame")):
+        if (key in units or key == "slope") and units.get(key) != want:
+            raise DumpError(f"units.{key}", f"expected {want!r}, got {units.get(key)!r}")
+    _check_informative_lists(doc)
+
+
+def _check_informative_lists(doc: dict) -> None:
+    """:func:`_check_informative` for the file object, the entries and the records."""
+    file = _object(doc.get("file"), "file")
+    if "name_padding" not in file:
+        raise DumpError("file", "missing field 'name_padding'")
+    if "original" in file:
+        digest = _field(file, "layout_sha256", "file", str, what="a string")
+        if _HEX64.fullmatch(digest) is None:
+            raise DumpError("file.layout_sha256", "expected 64 lowercase hex digits")
+    entries = _array(doc, "sequences", "")
+    if len(entries) > MAX_ENTRIES:
+        raise DumpError("sequences", f"{len(entries):,} entries; a file holds at most {MAX_ENTRIES:,}")
+    for i, e in enumerate(entries):
+        if isinstance(e, dict):
+            _int(e, "index", f"sequences[{i}]", 0, 1 << 62, optional=True)
+            _field(e, "error", f"sequences[{i}]", str, what="a string", optional=True)
+    for k, r in enumerate(_array(doc, "records", "")):
+        if isinstance(r, dict):
+            path = f"records[{k}]"
+            if r.get("data_ofs") is not None:
+                _int(r, "data_ofs", path, 0, 1 << 62)
+            for view in ("sampled", "prop"):
+                _field(r, view, path, dict, what="an object", optional=True)
+
+
+def _check_bone_names(track_items: list, paths: _Paths) -> None:
+    """``bone_name`` is informative (pack ignores it) but, where given, a string or null."""
+    names = [t.get("bone_name") for t in track_items if isinstance(t, dict)]
+    if not set(map(type, names)) <= {str, type(None)}:
+        i = next(i for i, t in enumerate(track_items) if isinstance(t, dict)
+                 and type(t.get("bone_name")) not in (str, type(None)))
+        raise DumpError(f"{paths.track(i)}.bone_name", "expected a string or null, got "
+                        f"{_type_name(track_items[i]['bone_name'])}")
 
 
 def _check_events(block: dict, data: bytes, path: str) -> None:
@@ -453,6 +521,7 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
     if not track_items:
         return
     paths = _Paths(keyframed, t_rec, t_local)
+    _check_bone_names(track_items, paths)
     meta = _track_meta(track_items, paths)
     keys_l = list(chain.from_iterable(m[3] for m in meta))
     counts = np.fromiter((len(m[3]) for m in meta), np.int64, len(meta))

@@ -37,6 +37,16 @@ def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
     return pack_module().pack_dict(doc, strict=strict)
 
 
+def dump_schema() -> dict:
+    """The JSON Schema ``motn schema`` prints (wherever the package keeps it)."""
+    for name in ("motn_kaitai.export.schema", "motn_kaitai.schema"):
+        try:
+            return importlib.import_module(name).dump_schema()
+        except ImportError:
+            continue
+    raise ImportError("no schema module")
+
+
 def dump_error() -> type:
     return pack_module().DumpError
 

@@ -203,7 +203,7 @@ def test_removing_every_entry_keeps_no_record_as_trailer_bytes():
     data = surfaces.orphan_record_file()
     doc = surfaces.dump(motn_kaitai.load(data), data)
     assert any(r["orphan"] for r in doc["records"])
-    doc["sequences"] = []
+    doc["sequences"], doc["extra_blocks"] = [], []  # (a block no entry uses is refused too)
     try:
         packed = pack_dict(doc)
     except MotnError as exc:
@@ -294,9 +294,8 @@ def test_pack_refuses_hex_the_schema_refuses(spelling):
     doc["file"]["trailer"] = {"spaces": " ".join(trailer[i:i + 2] for i in range(0, len(trailer), 2)),
                               "upper": trailer.upper(), "odd": trailer + "0",
                               "prefix": "0x" + trailer}[spelling]
-    from motn_kaitai.schema import dump_schema
     import jsonschema
-    valid = jsonschema.Draft202012Validator(dump_schema()).is_valid(doc)
+    valid = jsonschema.Draft202012Validator(surfaces.dump_schema()).is_valid(doc)
     try:
         pack_dict(doc)
         packed = True
