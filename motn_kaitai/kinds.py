@@ -253,7 +253,7 @@ class SampledRecord:
             self.__dict__["_follow_rig"](int(value))  # the record's rig_info says it too
 
     def follow_rig(self, callback) -> None:
-        """Call ``callback(rig)`` whenever :attr:`rig` is set (``Record`` keeps its
+        """Call ``callback(rig)`` whenever ``rig`` is set (``Record`` keeps its
         ``rig_info`` in step with the view it decoded)."""
         self.__dict__["_follow_rig"] = callback
 

@@ -25,6 +25,12 @@ MAX_PLOT_PANELS = 64
 MAX_PLOT_POINTS = 4000
 #: Characters of a sequence name shown in a plot title (names may be 1 MB long).
 MAX_TITLE_NAME = 80
+#: Sequences and target size (bytes) one ``generate`` builds at most, per profile: what
+#: runs in well under 10 s on the 2-core project machine (CPU time measured at 2,048
+#: coverage sequences: 4.5 s; 400 realistic ones: about 7 s; docs/FUZZING.md). The file
+#: format's own bound, 4,094 entries, took 9-10 s (coverage) and 68 s (realistic).
+MAX_GENERATE_SEQUENCES = {"coverage": 2048, "realistic": 400}
+MAX_GENERATE_SIZE = {"coverage": 448 << 10, "realistic": 384 << 10}
 
 
 def check(what: str, amount: int, limit: int, name: str, hint: str = "",
@@ -34,6 +40,19 @@ def check(what: str, amount: int, limit: int, name: str, hint: str = "",
         raise MotnError(f"{what}: {amount:,} is more than the limit of {limit:,} "
                         f"(motn_kaitai.limits.{name})" + (f"; {hint}" if hint else ""),
                         sequence=sequence)
+
+
+def check_generate(profile: str, sequences: int | None, target_size: int | None) -> None:
+    """Refuse up front a ``generate`` beyond :data:`MAX_GENERATE_SEQUENCES` or
+    :data:`MAX_GENERATE_SIZE` for its profile (before any sequence is built)."""
+    if profile not in MAX_GENERATE_SEQUENCES:
+        return  # the generator names the unknown profile
+    if sequences is not None:
+        check(f"{profile} sequences to generate", sequences, MAX_GENERATE_SEQUENCES[profile],
+              f"MAX_GENERATE_SEQUENCES[{profile!r}]")
+    if target_size is not None:
+        check(f"{profile} target size in bytes", target_size, MAX_GENERATE_SIZE[profile],
+              f"MAX_GENERATE_SIZE[{profile!r}]")
 
 
 def short_name(name: str, limit: int = MAX_TITLE_NAME) -> str:

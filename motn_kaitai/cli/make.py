@@ -8,6 +8,7 @@ import sys
 
 from ..errors import MotnError
 from ..layout import MAX_ENTRIES
+from ..limits import MAX_GENERATE_SEQUENCES, MAX_GENERATE_SIZE
 from ..output import emit
 from .args import (
     EXIT_DAMAGED, EXIT_OK, FILE_HELP, add_command, add_output, int_in, json_text, out_arg,
@@ -28,9 +29,9 @@ def cmd_generate(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-#: Largest --target-size: the header's entry count (at most 4,094 entries) keeps a
-#: generated file under about 4.7 MB (realistic profile), so more is never reached.
-MAX_TARGET_SIZE = 4 << 20
+#: Largest --target-size of any profile (motn_kaitai.limits.MAX_GENERATE_SIZE has each
+#: profile's; generate() refuses more before building anything).
+MAX_TARGET_SIZE = max(MAX_GENERATE_SIZE.values())
 
 
 def size_arg(text: str) -> int:
@@ -41,8 +42,8 @@ def size_arg(text: str) -> int:
     size = int(m.group(1)) << {"": 0, "k": 10, "m": 20}[m.group(2).lower()]
     if size > MAX_TARGET_SIZE:
         raise argparse.ArgumentTypeError(
-            f"{text} is more than {MAX_TARGET_SIZE >> 20}M; a MOTN file holds at most "
-            f"{MAX_ENTRIES:,} entries, so a generated file stays below about 5 MB")
+            f"{text} is more than {MAX_TARGET_SIZE >> 10}k, the most a generate runs to in "
+            "a few seconds (motn_kaitai.limits.MAX_GENERATE_SIZE)")
     return size
 
 
@@ -108,18 +109,20 @@ def add_parser(sub) -> None:
              "the statistics of the game's file (docs/WRITING.md).",
              "  motn generate --seed 1 -o random.motn\n  motn generate --seed 1 -o - | motn info -\n"
              "  motn generate --profile realistic --seed 7 --sequences 300 -o real-like.motn\n"
-             "  motn generate --profile realistic --seed 7 --target-size 2M -o big.motn\n")
+             "  motn generate --profile realistic --seed 7 --target-size 300k -o big.motn\n")
     p.add_argument("--seed", type=int_in(0), required=True, help="random seed (0 or more)")
     p.add_argument("-o", "--output", required=True, metavar="FILE",
                    help="file to write; - is stdout")
     p.add_argument("--profile", choices=("coverage", "realistic"), default="coverage",
                    help="coverage (default): every branch; realistic: looks like the game's data")
     p.add_argument("--sequences", type=int_in(1, MAX_ENTRIES), metavar="N",
-                   help="number of table entries (coverage: at least its 27 fixed ones; "
-                        "realistic default: 120)")
+                   help="number of table entries (coverage: 27 to "
+                        f"{MAX_GENERATE_SEQUENCES['coverage']:,}; realistic: 1 to "
+                        f"{MAX_GENERATE_SEQUENCES['realistic']:,}, default 120)")
     p.add_argument("--target-size", type=size_arg, metavar="SIZE",
                    help="add sequences until the file has at least SIZE bytes (k, M suffixes; "
-                        f"at most {MAX_TARGET_SIZE >> 20}M)")
+                        f"at most {MAX_GENERATE_SIZE['coverage'] >> 10}k coverage, "
+                        f"{MAX_GENERATE_SIZE['realistic'] >> 10}k realistic)")
 
     p = add_command(sub, "corpus", cmd_corpus, "write a conformance suite for MOTN readers",
              "Write files of both profiles into DIR with, for each, the expected JSON dump\n"

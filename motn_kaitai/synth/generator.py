@@ -197,6 +197,8 @@ def generate(seed: int = 0, *, num_random: int = 24, profile: str = "coverage",
     """
     if profile not in PROFILES:
         raise MotnError(f"profile must be one of {', '.join(PROFILES)}, not {profile!r}")
+    from ..limits import check_generate
+    check_generate(profile, sequences, target_size)  # up front: bounded by the options
     if profile == "realistic":
         from .realistic import generate_realistic
         return generate_realistic(seed, sequences=sequences, target_size=target_size)
