@@ -30,6 +30,7 @@ from functools import cache
 from typing import Any
 
 import numpy as np
+import orjson
 
 import motn_kaitai
 from motn_kaitai import MotnError, export
@@ -64,13 +65,24 @@ def bases() -> tuple[tuple[str, bytes], ...]:
 
 
 @cache
-def _base_doc(label: str) -> dict:
+def _base_json(label: str) -> bytes:
     data = dict(bases())[label]
-    return surfaces.dump(motn_kaitai.load(data), data, label)
+    return orjson.dumps(surfaces.dump(motn_kaitai.load(data), data, label))
 
 
 def base_doc(label: str) -> dict:
-    return copy.deepcopy(_base_doc(label))
+    """A fresh copy of the base's dump (through orjson: ten times a deepcopy's speed)."""
+    return orjson.loads(_base_json(label))
+
+
+@cache
+def _base_paths(label: str) -> tuple[tuple[str, Any], ...]:
+    """(path, value) of every mutable value of the base's dump, computed once per base:
+    a mutant's paths are the base's (a stacked mutation may find one gone: skipped)."""
+    return tuple((p, v) for p, v in leaves(base_doc(label)) if not NOT_MUTATED.search(p))
+
+
+_CURRENT: list[str] = [""]  # the base being mutated (its cached paths)
 
 
 # --- paths ----------------------------------------------------------------------------------------
@@ -120,8 +132,7 @@ class JsonMutation:
 
 
 def _targets(doc: dict, rng, want=None) -> list[str]:
-    paths = [p for p, v in leaves(doc) if not NOT_MUTATED.search(p) and (want is None or want(p, v))]
-    return paths
+    return [p for p, v in _base_paths(_CURRENT[0]) if want is None or want(p, v)]
 
 
 def _pick(doc: dict, rng, want=None) -> str | None:
@@ -256,9 +267,16 @@ MUTATORS = {"set": m_set, "nudge": m_nudge, "hex": m_hex, "delete": m_delete, "l
 def mutate(label: str, rng, name: str | None = None) -> JsonMutation:
     """One mutant of the base ``label``'s dump (``name``: a mutator, or "havoc": 2-4)."""
     doc = base_doc(label)
+    _CURRENT[0] = label
     name = name or rng.choice(sorted(MUTATORS) + ["havoc"])
-    steps = [MUTATORS[rng.choice(sorted(MUTATORS))](doc, rng) for _ in range(rng.randint(2, 4))] \
-        if name == "havoc" else [MUTATORS[name](doc, rng)]
+    names = [rng.choice(sorted(MUTATORS)) for _ in range(rng.randint(2, 4))] \
+        if name == "havoc" else [name]
+    steps = []
+    for n in names:
+        try:
+            steps.append(MUTATORS[n](doc, rng))
+        except (KeyError, IndexError, TypeError, ValueError) as exc:  # path gone by an earlier step
+            steps.append(f"{n}: skipped ({type(exc).__name__})")
     return JsonMutation(doc, f"{label}: {name}: " + "; ".join(steps), label, steps)
 
 
