@@ -27,7 +27,7 @@ from typing import BinaryIO
 import numpy as np
 
 from .errors import MotnError
-from .kinds import encode_kind
+from .kinds import decode_kind, encode_kind
 from .layout import (ATTRIBUTES_HIGH_SHIFT, BLOCK1_OFS, BONE_SHIFT, CHANNEL_BITS, ENTRY_SIZE,
                      FRAME_COUNT_MASK, HEADER_RESERVED_LEN, HEADER_SIZE,
                      MAX_BONE_ID, MAX_ENTRIES, MAX_FRAME_COUNT, MAX_U1_INNER_KEYS,
@@ -221,6 +221,8 @@ def encode_model(record: Record, *, sequence: str | int | None = None, strict: b
         if view.frame_count != frame_count:
             raise _err(f"the {record.kind} view has {view.frame_count} frames, the record says "
                        f"{frame_count}", sequence=sequence, field="record.frame_info")
+        if view.trailing:
+            raise _trailing_error(record, len(view.trailing), sequence)
         try:
             return encode_kind(view)
         except MotnError as exc:
@@ -239,7 +241,28 @@ def encode_model(record: Record, *, sequence: str | int | None = None, strict: b
             raise _err(f"raw bytes start with frame count {fc_word & FRAME_COUNT_MASK} and rig word "
                        f"0x{rig_word:04x}, but the record says {frame_count} and "
                        f"0x{record.rig_info:04x}", sequence=sequence, field="record.frame_info")
+        if record.kind != "keyframed" and record._origin is None:  # built in memory: must load
+            _check_raw_loads(record, raw, sequence)
     return raw
+
+
+def _check_raw_loads(record: Record, raw: bytes, sequence: str | int | None) -> None:
+    """A sampled or prop record's raw bytes (built in memory) decode as their kind, with
+    nothing after the record's end."""
+    try:
+        view = decode_kind(raw, record.frame_count)
+    except MotnError as exc:
+        raise exc.with_context(sequence=sequence) from None
+    if view is not None and view.trailing:
+        raise _trailing_error(record, len(view.trailing), sequence)
+
+
+def _trailing_error(record: Record, n: int, sequence: str | int | None) -> MotnError:
+    """A sampled or prop record with bytes after its end: the loader reads a record's
+    extent from its header, so they would come back as another (orphan) record."""
+    return _err(f"the {record.kind} record has {n} bytes after its end; they would be read "
+                "back as another record, not as part of this one", sequence=sequence,
+                field="record")
 
 
 def record_order(model: MotnFile) -> list[Record]:

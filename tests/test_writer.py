@@ -224,9 +224,16 @@ def test_too_many_entries():
 
 
 def test_raw_records_must_agree_with_the_model():
-    raw = struct.pack("<3HI2H", 2, 0x8000, 4, 0, 21, 0) + bytes(8)
+    raw = struct.pack("<3HI2H", 2, 0x8000, 32, 0x80000000, 21, 0) + bytes(64)
     rec = Record("sampled", 2, rig_info=0x8000, raw=raw)
     assert encode_record(rec) == raw
+    # raw that would not load back as this record is refused (issue 26): a frame length the
+    # mask does not select, and bytes after the record's end (read back as an orphan)
+    bad = struct.pack("<3HI2H", 2, 0x8000, 4, 0, 21, 0) + bytes(8)
+    with pytest.raises(MotnError, match="len_frame is 4"):
+        encode_record(Record("sampled", 2, rig_info=0x8000, raw=bad))
+    with pytest.raises(MotnError, match="2 bytes after its end"):
+        encode_record(Record("sampled", 2, rig_info=0x8000, raw=raw + b"\0\0"))
     rec.frame_count = 3
     with pytest.raises(MotnError, match="raw bytes start with frame count 2"):
         encode_record(rec)

@@ -365,9 +365,12 @@ def _check_raw_view(raw: bytes, frame_count: int, path: str) -> None:
     file would load with this record (and maybe its neighbours) damaged."""
     from ..kinds import decode_kind
     try:
-        decode_kind(raw, frame_count)
+        view = decode_kind(raw, frame_count)
     except MotnError as exc:
         raise DumpError(path, f"does not decode: {exc.reason}") from None
+    if view is not None and view.trailing:
+        raise DumpError(path, f"{len(view.trailing)} bytes after the record's end (its header "
+                        "says where it ends); they would be read back as another record")
 
 
 def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:

@@ -130,6 +130,20 @@ def test_a_cut_sampled_record_is_not_packed_into_a_damaged_file(tmp_path, capsys
         assert "SAMPLED" in err
 
 
+@pytest.mark.parametrize("kind", ["sampled", "prop"])
+@pytest.mark.parametrize("extra", ["00", "0000", "01020304"])
+def test_bytes_after_a_raw_record_are_not_packed_into_another_record(kind, extra):
+    # tools/fuzz --json (seed 26): "hex append00 records[k].raw" packed with exit 0 and
+    # the bytes came back as an orphan record (a record's extent is its header's)
+    data = surfaces.struct_built()
+    doc = surfaces.dump(motn_kaitai.load(data), data)
+    k = surfaces.record_index(doc, kind)
+    doc["records"][k]["raw"] += extra
+    with pytest.raises(MotnError) as info:
+        pack_dict(doc)
+    assert surfaces.is_refusal(info.value, f"records[{k}].raw"), str(info.value)
+
+
 # --- point 5: corpus never writes through a link out of its folder -----------------------------
 
 @pytest.mark.parametrize("name", ["manifest.json", "coverage-1.motn"])
