@@ -137,6 +137,16 @@ def _check_view_field(view, name: str, value) -> None:
     elif name == "words" and cls_name == "SampledRecord":
         if not isinstance(value, np.ndarray):
             raise TypeError(f"SampledRecord.words must be a numpy array, not {type(value).__name__}")
+        if "mask" in view.__dict__:
+            want = (view.frame_count, len(sampled_columns(view.mask)))
+            if value.shape != want:
+                raise ValueError(f"SampledRecord.words must be {want} (frames, the mask's "
+                                 f"columns), not {value.shape}; set_mask changes both")
+    if name == "mask" and cls_name == "SampledRecord" and "words" in view.__dict__:
+        n = len(sampled_columns(value))
+        if n != view.words.shape[1]:
+            raise ValueError(f"mask 0x{value:012x} selects {n} columns, the frames hold "
+                             f"{view.words.shape[1]}; set_mask(mask, words) changes both")
 
 
 #: Header fields of the views: (lowest, highest) value.
@@ -251,6 +261,18 @@ class SampledRecord:
         object.__setattr__(self, name, value)
         if name == "rig" and self.__dict__.get("_follow_rig") is not None:
             self.__dict__["_follow_rig"](int(value))  # the record's rig_info says it too
+
+    def set_mask(self, mask: int, words: np.ndarray) -> None:
+        """Change the bone mask and the frames' words together (``words``: frame_count
+        rows, one column per column of the new mask); ValueError, nothing changed, if
+        they do not fit each other."""
+        _check_int("SampledRecord", "mask", mask, *_VIEW_FIELDS["mask"])
+        words = np.asarray(words, dtype=np.uint16)
+        want = (self.frame_count, len(sampled_columns(mask)))
+        if words.shape != want:
+            raise ValueError(f"words must be {want} for mask 0x{mask:012x}, not {words.shape}")
+        object.__setattr__(self, "mask", mask)
+        object.__setattr__(self, "words", words)
 
     def follow_rig(self, callback) -> None:
         """Call ``callback(rig)`` whenever ``rig`` is set (``Record`` keeps its

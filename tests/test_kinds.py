@@ -166,9 +166,13 @@ def test_damaged_sampled_record_names_sequence_offset_and_field():
 def test_sampled_encode_checks_shapes():
     v = decode_sampled(sampled_record([[1, 2, 3, 4, 5, 6]] * 2))
     assert encode_sampled(v) == sampled_record([[1, 2, 3, 4, 5, 6]] * 2)
-    v.mask = 1 << 1  # now 9 words a frame, but the words array has 6 columns
+    with pytest.raises(ValueError, match="selects 9 columns"):
+        v.mask = 1 << 1  # 9 words a frame, but the words array has 6 columns: refused when set
+    object.__setattr__(v, "mask", 1 << 1)  # forced past the check: the encoder still refuses
     with pytest.raises(MotnError, match="words must be"):
         encode_sampled(v)
+    v.set_mask(1 << 1, np.zeros((2, 9), dtype=np.uint16))  # both at once
+    assert decode_sampled(encode_sampled(v)).mask == 1 << 1
 
 
 def test_extra_block_events_decode_and_encode():
