@@ -155,3 +155,20 @@ def test_removing_every_entry_does_not_turn_an_orphan_into_trailer_bytes():
         return
     back = motn_kaitai.load(out)
     assert bytes(back.trailer) == trailer and len(back.records) == len(f.records)
+
+
+def test_unalias_of_an_edited_sampled_record_keeps_the_edit():
+    # Found reading Record.copy (issue 26): the copy was made from the bytes read, not
+    # from the view as edited, so unalias() dropped a set_values or a rig edit.
+    import motn_struct
+    raw = seeds.sampled_record(3, 32)
+    f = motn_kaitai.load(motn_struct.motn_file([("S", 0), ("S2", 0)], [raw], extra=b"\0" * 16))
+    view = f["S"].sampled
+    view.set_values(0, [0.5, 0.25, 0.125])
+    view.rig = 7
+    copy = f.unalias("S2")
+    assert copy.rig_info == 0x8007 and copy.sampled.values()[0].tolist() == [0.5, 0.25, 0.125]
+    back = motn_kaitai.load(motn_kaitai.to_bytes(f))
+    for name in ("S", "S2"):
+        assert back[name].sampled.rig == 7 and back[name].record.rig_info == 0x8007
+        assert back[name].sampled.values()[0].tolist() == [0.5, 0.25, 0.125]
