@@ -168,9 +168,33 @@ def rotation_scale(unit: str) -> float:
         raise ValueError(f"unit must be one of {', '.join(ROTATION_UNITS)}, not {unit!r}") from None
 
 
-def half_to_float(words) -> np.ndarray:
-    """IEEE binary16 bits -> float64, exactly (subnormals included)."""
-    return np.asarray(words, dtype=np.uint16).view(np.float16).astype(np.float64)
+HalfRule = Literal["ieee", "game"]
+#: The binary16 decodings: IEEE 754 (the default) and the game's bit shift.
+HALF_RULES: Final[tuple[HalfRule, ...]] = get_args(HalfRule)
+#: The game's decoding: float32 bits = (magnitude bits << 13) + this, the sign moved to bit 31.
+GAME_HALF_BIAS: Final = 0x38000000
+#: binary16 sign bit and magnitude bits.
+HALF_SIGN_BIT: Final = 0x8000
+HALF_MAGNITUDE_MASK: Final = 0x7FFF
+
+
+def half_to_float(words, rule: HalfRule = "ieee") -> np.ndarray:
+    """binary16 bits -> float64. ``rule="ieee"``: IEEE 754, exactly (subnormals included).
+    ``rule="game"``: the game's decoding (LemonHaze420/shenmue ``F16ToF32``): the magnitude
+    bits shifted into a float32 with the exponent rebiased by addition, 0 for +-0. The two
+    agree on every normal word; on a subnormal word the game reads the exponent field 0 as
+    2^-15 with an implicit 1 (not 2^-14 without it), and Inf/NaN words become finite
+    (docs/SEMANTICS.md, "Half floats")."""
+    w = np.asarray(words, dtype=np.uint16)
+    if rule == "ieee":
+        return w.view(np.float16).astype(np.float64)
+    if rule != "game":
+        raise ValueError(f"half rule must be one of {', '.join(HALF_RULES)}, not {rule!r}")
+    magnitude = (w & HALF_MAGNITUDE_MASK).astype(np.uint32)
+    bits = ((magnitude << 13) + GAME_HALF_BIAS) | ((w & HALF_SIGN_BIT).astype(np.uint32) << 16)
+    out = bits.view(np.float32).astype(np.float64)
+    out[magnitude == 0] = 0.0
+    return out
 
 
 def float_to_half(values) -> np.ndarray:
