@@ -107,6 +107,10 @@ SLOTS: Final[tuple[tuple[Channel, Axis], ...]] = tuple((c, a) for c in CHANNELS 
 SLOT_INDEX: Final[dict[tuple[Channel, Axis], int]] = {s: i for i, s in enumerate(SLOTS)}
 #: Slots from this one on are rotations.
 FIRST_ROTATION_SLOT: Final = 3
+#: The Euler order of a bone's rotation channels: R = Rz · Ry · Rx, x applied first (motn_kaitai.rotation).
+EULER_ORDER: Final = "zyx"
+#: The axis of a sampled hinge bone's one angle (knees and elbows bend about their local z).
+HINGE_AXIS: Final[Axis] = "z"
 #: Block-1 word: the bone id is the bits from here up.
 BONE_SHIFT: Final = 9
 #: Largest bone id (7 bits).

@@ -342,10 +342,10 @@ def test_bone_names(real):
     from motn_kaitai import bones
     walk = real["A_WALK_L_02"]
     named = {t.bone_id: t.bone_name for t in walk.tracks}
-    assert named[0] == "Root" and named[29] == "RightHandIKTarget"
-    assert named[35] == "LeftHandIKTarget"      # not 33, as ShenmueDK has it
+    assert named[0] == "Root" and named[29] == "LeftHandIKTarget"   # ShenmueDK: Right
+    assert named[35] == "RightHandIKTarget"     # not 33, as ShenmueDK has it (tests/test_axes.py)
     assert bones.bone_name(33) is None and bones.bone_name(35, rig=0x10) is None
-    # The left-hand IK target carries position channels like its mirror 29 does.
+    # The right-hand IK target carries position channels like its mirror 29 does.
     assert {t.channel for t in walk.tracks if t.bone_id == 35} == {"pos"}
 
 

@@ -9,7 +9,7 @@ PACKAGE = Path(__file__).resolve().parent.parent / "motn_kaitai"
 
 #: Bottom to top. Keep in step with docs/ARCHITECTURE.md.
 LAYERS: list[set[str]] = [
-    {"errors", "layout", "limits", "output", "progress", "bones", "_generated", "_spec"},
+    {"errors", "layout", "limits", "output", "progress", "bones", "rotation", "_generated", "_spec"},
     {"spec", "checks", "decode", "filekeys", "encode", "validate", "kinds", "extra"},
     {"evaluate"},
     {"model"},

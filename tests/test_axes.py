@@ -1,0 +1,194 @@
+"""The decisions of issue 23 and the evidence that holds them: the Euler order, the hinge
+axis, which way characters face, the side names per rig and the game's binary16 decoding
+(docs/SEMANTICS.md, "Axes, sides and the Euler order"; tools/evidence sections 13-15)."""
+from __future__ import annotations
+
+import importlib.machinery
+import importlib.util
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import motn_kaitai
+from motn_kaitai import bones, layout, rotation
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def real(real_bytes):
+    return motn_kaitai.load(real_bytes)
+
+
+@pytest.fixture(scope="module")
+def evidence():
+    """tools/evidence as a module (its arm fit is the one the docs quote)."""
+    loader = importlib.machinery.SourceFileLoader("motn_evidence", str(ROOT / "tools" / "evidence"))
+    spec = importlib.util.spec_from_loader("motn_evidence", loader)
+    module = importlib.util.module_from_spec(spec)
+    loader.exec_module(module)
+    return module
+
+
+# --- rotations ----------------------------------------------------------------------------------
+
+def test_euler_matrices_are_rz_ry_rx_of_right_hand_rotations():
+    x, y, z = 0.3, -1.1, 2.0
+    rx = np.array([[1, 0, 0], [0, np.cos(x), -np.sin(x)], [0, np.sin(x), np.cos(x)]])
+    ry = np.array([[np.cos(y), 0, np.sin(y)], [0, 1, 0], [-np.sin(y), 0, np.cos(y)]])
+    rz = np.array([[np.cos(z), -np.sin(z), 0], [np.sin(z), np.cos(z), 0], [0, 0, 1]])
+    assert np.allclose(rotation.euler_matrices([x, y, z]), rz @ ry @ rx)
+    assert np.allclose(rotation.euler_matrices([x, y, z], "xyz"), rx @ ry @ rz)
+    # A quarter turn about z takes x to y (right-hand rule).
+    assert np.allclose(rotation.axis_matrices("z", np.pi / 2) @ [1, 0, 0], [0, 1, 0])
+    with pytest.raises(ValueError, match="order"):
+        rotation.euler_matrices([x, y, z], "zzx")
+
+
+def test_euler_quaternions_match_the_matrices():
+    angles = np.random.default_rng(23).uniform(-4, 4, size=(200, 3))
+    q = rotation.euler_quaternions(angles)
+    assert q.shape == (200, 4) and np.allclose(np.linalg.norm(q, axis=1), 1)
+    x, y, z, w = q.T
+    from_q = np.stack([  # the rotation matrix of a unit quaternion (x, y, z, w)
+        [1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+        [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+        [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]]).transpose(2, 0, 1)
+    assert np.allclose(from_q, rotation.euler_matrices(angles))
+    # One axis alone: the quaternion of a rotation about that axis.
+    assert np.allclose(rotation.euler_quaternions([0, 0, np.pi]), [0, 0, 1, 0])
+
+
+# --- bone names per rig --------------------------------------------------------------------------
+
+def test_side_names_per_rig():
+    # Rig 0 order: 25-30 the left arm, 31-36 the right; the legs as ShenmueDK names them.
+    assert [bones.bone_name(b, 0) for b in (29, 35, 8, 15)] == [
+        "LeftHandIKTarget", "RightHandIKTarget", "RightFootIKTarget", "LeftFootIKTarget"]
+    assert bones.bone_name(34, 0xD) == "RightElbow" and bones.bone_name(28, 0xD) == "LeftElbow"
+    # Rigs 4, 5, 7 number the arms the other way round; the legs stay.
+    for rig in (4, 5, 7):
+        assert bones.bone_name(25, rig) == "RightShoulder" and bones.bone_name(36, rig) == "LeftHand"
+        assert bones.bone_name(29, rig) == "RightHandIKTarget" and bones.bone_name(5, rig) == "RightUpperLeg"
+    # No-toe layouts: ids below 10 only; animals and unknown rigs: nothing.
+    assert bones.bone_name(8, 0xF) == "RightFootIKTarget" and bones.bone_name(12, 0xF) is None
+    assert bones.bone_name(35, 9) is None and bones.bone_name(35, 0x10) is None
+    assert bones.bone_name(0, 0x15) is None and bones.bone_name(33, 0) is None
+    assert [r for r in range(0x20) if bones.named_rig(r)] == sorted(bones.HUMAN_RIGS | bones.NO_TOE_RIGS)
+
+
+# --- half floats -----------------------------------------------------------------------------------
+
+def test_game_half_decoding_differs_from_ieee_only_off_the_normal_range():
+    words = np.arange(1 << 16, dtype=np.uint16)
+    ieee, game = layout.half_to_float(words), layout.half_to_float(words, rule="game")
+    exponent = words & layout.HALF_EXP_MASK
+    normal = (exponent != 0) & (exponent != layout.HALF_EXP_MASK)
+    assert np.array_equal(ieee[normal], game[normal])
+    assert np.all(np.isfinite(game))                      # Inf/NaN words become numbers
+    assert game[0x7C00] == 65536.0 and game[0x8000] == 0.0 and game[0x0000] == 0.0
+    # A subnormal word: IEEE 1023 * 2^-24; the game 2^-15 * (1 + 1023/1024).
+    assert ieee[0x03FF] == 1023 * 2.0 ** -24 and game[0x03FF] == 2.0 ** -15 * (1 + 1023 / 1024)
+    assert game[0x83FF] == -game[0x03FF]
+    with pytest.raises(ValueError, match="half rule"):
+        layout.half_to_float(words, rule="dc")
+
+
+def test_one_word_of_the_real_file_decodes_differently(real):
+    differing = []
+    for s in {id(s.record): s for s in real.sequences if s.kind == "keyframed"}.values():
+        for t in s.tracks:
+            w = np.asarray(t.words, dtype=np.uint16)
+            diff = layout.half_to_float(w) != layout.half_to_float(w, rule="game")
+            differing += [(s.name, t.bone_id, t.channel, t.axis, int(x)) for x in w[diff]]
+    assert differing == [("AKI_AKI_KONGO_TYUKEN_C_MID", 25, "rot", "y", 0x83FF)]
+
+
+# --- the real file holds the decisions ----------------------------------------------------------
+
+def _positions(seq, x, bone):
+    return {t.axis: x[i] for i, t in enumerate(seq.tracks) if t.bone_id == bone and t.channel == "pos"}
+
+
+def test_characters_face_minus_z(real):
+    """Forward is -z: the head-look target sits in front of the head in every base pose, and
+    forward walks move the root toward -z (backward ones toward +z)."""
+    bases = [s for s in real.sequences if s.kind == "keyframed" and s.name.endswith("_BASE")
+             and bones.bone_name(23, s.rig) == "HeadLookAtTarget"]
+    assert len(bases) >= 10
+    for s in bases:
+        head = _positions(s, s.sample(), 23)
+        assert head["z"][0] < -0.1 and abs(head["x"][0]) < 0.01, s.name
+    forward = backward = 0
+    for s in real.sequences:
+        if (s.kind == "keyframed" and bones.named_rig(s.rig) and re.search(r"WALK|RUN", s.name)
+                and not re.search(r"TURN|SIDE|\d{3}|_[LR]$", s.name)):
+            z = _positions(s, s.sample(), 0).get("z")
+            if z is not None and abs(z[-1] - z[0]) > 0.2:  # a walk, not a settling step
+                back = bool(re.search(r"_(B|LB|RB|BP|BS|BL|BR|B\d+)(_|$)", s.name))
+                if z[-1] < z[0]:
+                    forward += 1
+                    assert not back, s.name
+                else:
+                    backward += 1
+                    assert back, s.name
+    assert forward >= 60 and backward >= 10
+
+
+def test_side_names_hold_on_the_real_file(real):
+    """With forward from the chest target (20) to the head-look target (23), the bones named
+    Right... are right of the ones named Left... in the records of every named rig."""
+    held = total = 0
+    for s in {id(s.record): s for s in real.sequences if s.kind == "keyframed"}.values():
+        ids = {bones.bone_name(b, s.rig): b for b in (8, 15, 20, 23, 29, 35)}
+        need = ["RightFootIKTarget", "LeftFootIKTarget", "RightHandIKTarget", "LeftHandIKTarget",
+                "UpperTorsoIKTarget", "HeadLookAtTarget"]
+        if not set(need) <= set(ids) or s.record.error is not None:
+            continue
+        x = s.sample()
+        p = {name: _positions(s, x, ids[name]) for name in need}
+        if not all(len(v) == 3 for v in p.values()):
+            continue
+        fx = p["HeadLookAtTarget"]["x"] - p["UpperTorsoIKTarget"]["x"]
+        fz = p["HeadLookAtTarget"]["z"] - p["UpperTorsoIKTarget"]["z"]
+
+        def right_of(a: str, b: str) -> bool:
+            d = (p[a]["x"] - p[b]["x"]) * -fz + (p[a]["z"] - p[b]["z"]) * fx
+            return bool(np.median(d) > 0)
+        total += 1
+        held += right_of("RightFootIKTarget", "LeftFootIKTarget") and \
+            right_of("RightHandIKTarget", "LeftHandIKTarget")
+        if s.rig in bones.ARMS_SWAPPED_RIGS:  # few records: each one must hold
+            assert right_of("RightHandIKTarget", "LeftHandIKTarget"), s.name
+    assert total >= 1200 and held / total > 0.88   # 1,140 of 1,270 (the rest lie down)
+
+
+def test_pointing_right_moves_the_right_hand_target_to_plus_x(real):
+    angles = []
+    for a in ("00", "45", "90"):
+        twin = real[f"AKI_AKI_YS{a}_R_NEW_ST"]
+        hand = _positions(twin, twin.sample(), 35)
+        assert bones.bone_name(35, twin.rig) == "RightHandIKTarget"
+        angles.append(np.degrees(np.arctan2(hand["x"][-1], -hand["z"][-1])))
+    assert 0 < angles[0] < angles[1] < angles[2] < 90
+
+
+def test_only_rz_ry_rx_with_a_z_hinge_fits_the_pointing_arm(real, evidence):
+    """Sampled arm angles against the keyframed twins' hand IK target: a least-squares arm
+    fit has physical bone lengths under one hypothesis of 432 (tools/evidence section 13)."""
+    poses = evidence._pointing_poses(real)
+    hinges = [t for t in real["AKI_AKI_YS00_R_ST"].tracks if t.hinge]
+    assert [(t.bone_id, t.axis) for t in hinges] == [(34, layout.HINGE_AXIS)]
+    fits = []
+    for ci, chest in enumerate(evidence._axis_frames()):
+        for order in evidence.ORDERS:
+            for axis in "xyz":
+                res, sol = evidence._arm_fit(poses, chest, order, axis)
+                if 0.1 < sol[6] < 0.5 and 0.1 < sol[7] < 0.5 and np.linalg.norm(sol[3:6]) < 0.4:
+                    fits.append((order, axis, res, sol))
+    assert len(fits) == 1
+    order, axis, res, sol = fits[0]
+    assert (order, axis) == (layout.EULER_ORDER, layout.HINGE_AXIS) and res < 0.002
+    assert abs(sol[6] - 0.2425) < 0.01 and abs(sol[7] - 0.2507) < 0.01  # the arm's two lengths
