@@ -23,7 +23,8 @@ import numpy as np
 
 from .decode import KeyTable, key_slope_words, key_value_words
 from .errors import MotnError
-from .layout import FIRST_ROTATION_SLOT, FPS, TWO_PI, RotationUnit, half_to_float, rotation_scale
+from .layout import (FIRST_ROTATION_SLOT, FPS, HALF_RULES, TWO_PI, HalfRule, RotationUnit,
+                     half_to_float, rotation_scale)
 
 __all__ = ["sample_record", "sample_many", "sample_table", "sample_tables", "record_table",
            "CODE0_RULES", "METHODS", "MAX_SAMPLE_VALUES", "FPS", "Code0Rule", "Method"]
@@ -68,48 +69,53 @@ def record_table(record: Sampleable) -> KeyTable:
 
 
 def sample_record(record: Sampleable, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
-                  method: Method = "hermite") -> np.ndarray:
+                  method: Method = "hermite", half: HalfRule = "ieee") -> np.ndarray:
     """Evaluate every track of a keyframed record at frames 0 .. frame_count-1.
 
     Returns a float64 array (n_tracks, frame_count), rows in track order;
     positions in metres, rotations in ``unit`` ("rad", "deg" or "rev").
+    ``half`` is the binary16 decoding of the words: ``"ieee"`` (IEEE 754) or
+    ``"game"`` (the game's bit shift; it differs on subnormal and Inf/NaN words only,
+    docs/SEMANTICS.md "Half floats").
     Raises MotnError if the record is damaged, ValueError for a
     non-keyframed record.
     """
     if record.kind != "keyframed":
         raise ValueError(f"sample() evaluates keyframed records; this one is {record.kind}")
     return sample_table(record.key_table, record.frame_count, code0=code0, unit=unit,
-                        method=method)
+                        method=method, half=half)
 
 
 def sample_many(records: Seq[Sampleable], *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
-                method: Method = "hermite") -> list[np.ndarray]:
+                method: Method = "hermite", half: HalfRule = "ieee") -> list[np.ndarray]:
     """:func:`sample_record` for many keyframed records in one vectorized pass
     (the same results; much faster than a loop for a whole file)."""
     return sample_tables([r.key_table for r in records], [r.frame_count for r in records],
-                         code0=code0, unit=unit, method=method)
+                         code0=code0, unit=unit, method=method, half=half)
 
 
 def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: Code0Rule = "zero",
-                  unit: RotationUnit = "rad", method: Method = "hermite") -> list[np.ndarray]:
+                  unit: RotationUnit = "rad", method: Method = "hermite",
+                  half: HalfRule = "ieee") -> list[np.ndarray]:
     """:func:`sample_table` for many tables at once.
 
     Per segment the cubic's coefficients are computed once, then expanded to
     every frame the segment covers with ``np.repeat`` (no search per frame).
     Tables whose frames are not well formed (first key at 0, last at
-    frame_count - 1, never decreasing), and the ``"skip"`` code-0 rule, take
-    the general path.
+    frame_count - 1, never decreasing), the ``"skip"`` code-0 rule and the
+    ``"game"`` binary16 rule take the general path.
     """
-    _check_options(code0, unit, method)
+    _check_options(code0, unit, method, half)
     fcs = [max(int(fc), 0) for fc in frame_counts]
     for t, fc in zip(tables, fcs):
         _check_size(t.n_tracks, fc, t.start)
     out: list[np.ndarray | None] = [None] * len(tables)
     idx = []
     for i, (t, fc) in enumerate(zip(tables, fcs)):
-        if (code0 != "zero" or fc == 0 or t.n_tracks == 0 or len(t.frames) != t.key_offsets[-1]
+        if (code0 != "zero" or half != "ieee" or fc == 0 or t.n_tracks == 0
+                or len(t.frames) != t.key_offsets[-1]
                 or (t.key_offsets[1:] <= t.key_offsets[:-1]).any()):  # a track with no keys
-            out[i] = _sample_general(t, fc, code0, unit, method)
+            out[i] = _sample_general(t, fc, code0, unit, method, half)
         else:
             idx.append(i)
     if idx:
@@ -118,7 +124,7 @@ def sample_tables(tables: list[KeyTable], frame_counts: list[int], *, code0: Cod
         bad = keys.malformed_tables()
         if bad:  # frames not well formed: those tables take the general path
             for j in bad:
-                out[idx[j]] = _sample_general(chosen[j], fcs[idx[j]], code0, unit, method)
+                out[idx[j]] = _sample_general(chosen[j], fcs[idx[j]], code0, unit, method, half)
             good = [i for j, i in enumerate(idx) if j not in bad]
             rest = sample_tables([tables[i] for i in good], [fcs[i] for i in good], code0=code0,
                                  unit=unit, method=method) if good else []
@@ -244,7 +250,9 @@ class _Segments:
         return acc
 
 
-def _check_options(code0: str, unit: str, method: str) -> None:
+def _check_options(code0: str, unit: str, method: str, half: str = "ieee") -> None:
+    if half not in HALF_RULES:
+        raise ValueError(f"half must be one of {HALF_RULES}, not {half!r}")
     if code0 not in CODE0_RULES:
         raise ValueError(f"code0 must be one of {CODE0_RULES}, not {code0!r}")
     if method not in METHODS:
@@ -253,13 +261,14 @@ def _check_options(code0: str, unit: str, method: str) -> None:
 
 
 def sample_table(table: KeyTable, frame_count: int, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
-                 method: Method = "hermite") -> np.ndarray:
+                 method: Method = "hermite", half: HalfRule = "ieee") -> np.ndarray:
     """:func:`sample_record` on a :class:`KeyTable`."""
-    return sample_tables([table], [frame_count], code0=code0, unit=unit, method=method)[0]
+    return sample_tables([table], [frame_count], code0=code0, unit=unit, method=method,
+                         half=half)[0]
 
 
 def _sample_general(table: KeyTable, frame_count: int, code0: str, unit: str,
-                    method: str) -> np.ndarray:
+                    method: str, half: HalfRule = "ieee") -> np.ndarray:
     """Any table (frames in any order, any code-0 rule): one searchsorted over (track, frame)."""
     scale = rotation_scale(unit)
     n_tracks = table.n_tracks
@@ -270,9 +279,9 @@ def _sample_general(table: KeyTable, frame_count: int, code0: str, unit: str,
         return out
     flags = table.flags
     frames = table.frames.astype(np.int64)
-    values = half_to_float(key_value_words(flags, table.word_offsets, table.words))
+    values = half_to_float(key_value_words(flags, table.word_offsets, table.words), half)
     s_in_w, s_out_w = key_slope_words(flags, table.word_offsets, table.words)
-    s_in, s_out = half_to_float(s_in_w), half_to_float(s_out_w)
+    s_in, s_out = half_to_float(s_in_w, half), half_to_float(s_out_w, half)
     key_offsets = table.key_offsets
     if code0 == "skip":
         keep = flags != 0

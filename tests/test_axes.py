@@ -137,6 +137,14 @@ def test_characters_face_minus_z(real):
     assert forward >= 60 and backward >= 10
 
 
+def _right_of(p, a: str, b: str) -> bool:
+    """Is bone a right of bone b (median over frames) for the facing from the chest target
+    to the head-look target? Right of a horizontal facing (fx, fz) is (-fz, fx)."""
+    fx = p["HeadLookAtTarget"]["x"] - p["UpperTorsoIKTarget"]["x"]
+    fz = p["HeadLookAtTarget"]["z"] - p["UpperTorsoIKTarget"]["z"]
+    return bool(np.median((p[a]["x"] - p[b]["x"]) * -fz + (p[a]["z"] - p[b]["z"]) * fx) > 0)
+
+
 def test_side_names_hold_on_the_real_file(real):
     """With forward from the chest target (20) to the head-look target (23), the bones named
     Right... are right of the ones named Left... in the records of every named rig."""
@@ -151,17 +159,11 @@ def test_side_names_hold_on_the_real_file(real):
         p = {name: _positions(s, x, ids[name]) for name in need}
         if not all(len(v) == 3 for v in p.values()):
             continue
-        fx = p["HeadLookAtTarget"]["x"] - p["UpperTorsoIKTarget"]["x"]
-        fz = p["HeadLookAtTarget"]["z"] - p["UpperTorsoIKTarget"]["z"]
-
-        def right_of(a: str, b: str) -> bool:
-            d = (p[a]["x"] - p[b]["x"]) * -fz + (p[a]["z"] - p[b]["z"]) * fx
-            return bool(np.median(d) > 0)
         total += 1
-        held += right_of("RightFootIKTarget", "LeftFootIKTarget") and \
-            right_of("RightHandIKTarget", "LeftHandIKTarget")
+        held += _right_of(p, "RightFootIKTarget", "LeftFootIKTarget") and \
+            _right_of(p, "RightHandIKTarget", "LeftHandIKTarget")
         if s.rig in bones.ARMS_SWAPPED_RIGS:  # few records: each one must hold
-            assert right_of("RightHandIKTarget", "LeftHandIKTarget"), s.name
+            assert _right_of(p, "RightHandIKTarget", "LeftHandIKTarget"), s.name
     assert total >= 1200 and held / total > 0.88   # 1,140 of 1,270 (the rest lie down)
 
 
@@ -182,7 +184,7 @@ def test_only_rz_ry_rx_with_a_z_hinge_fits_the_pointing_arm(real, evidence):
     hinges = [t for t in real["AKI_AKI_YS00_R_ST"].tracks if t.hinge]
     assert [(t.bone_id, t.axis) for t in hinges] == [(34, layout.HINGE_AXIS)]
     fits = []
-    for ci, chest in enumerate(evidence._axis_frames()):
+    for chest in evidence._axis_frames():
         for order in evidence.ORDERS:
             for axis in "xyz":
                 res, sol = evidence._arm_fit(poses, chest, order, axis)
@@ -192,3 +194,20 @@ def test_only_rz_ry_rx_with_a_z_hinge_fits_the_pointing_arm(real, evidence):
     order, axis, res, sol = fits[0]
     assert (order, axis) == (layout.EULER_ORDER, layout.HINGE_AXIS) and res < 0.002
     assert abs(sol[6] - 0.2425) < 0.01 and abs(sol[7] - 0.2507) < 0.01  # the arm's two lengths
+
+
+def test_sampling_with_the_game_half_rule(real):
+    """``half="game"`` samples through the game's decoding: the same curves wherever no word is
+    subnormal, and the one subnormal value word of the real file moves by ~2e-7 rad."""
+    from motn_kaitai import evaluate
+    walk = real["A_WALK_L_02"].record
+    assert np.allclose(evaluate.sample_record(walk, half="game"), evaluate.sample_record(walk),
+                       rtol=0, atol=1e-12)
+    seq = real["AKI_AKI_KONGO_TYUKEN_C_MID"]
+    ieee, game = evaluate.sample_record(seq.record), evaluate.sample_record(seq.record, half="game")
+    row = next(i for i, t in enumerate(seq.tracks) if (t.bone_id, t.channel, t.axis) == (25, "rot", "y"))
+    diff = np.abs(game - ieee)
+    assert np.all(np.delete(diff, row, axis=0) < 1e-12)
+    assert 1e-7 < diff[row, 1] < 3e-7 and diff[row].argmax() == 1   # the key at frame 1
+    with pytest.raises(ValueError, match="half"):
+        evaluate.sample_record(walk, half="dc")
