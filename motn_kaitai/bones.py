@@ -8,10 +8,12 @@ and the real file bears out each fact used here (docs/SEMANTICS.md, "Bone names"
 ``tools/evidence`` sections 8, 12-14):
 
 - the 37-node human layout of rig 0 (rigs 0-3, 6, 8, 0xA, 0xC, 0xD): :data:`HUMAN_BONES`;
-- the same layout with the two arm chains the other way round (rigs 4, 5, 7:
-  :data:`ARMS_SWAPPED_RIGS`): ids 25-30 are the right arm there, 31-36 the left;
-- a 35-node layout without toe nodes (rigs 9, 0xB, 0xE, 0xF, 0x13): ids 0-9 are
-  the same bones, every id from 10 up is another node, so only ids 0-9 are named.
+- a 35-node layout without the two toe nodes (rigs 9, 0xB, 0xE, 0xF, 0x13:
+  :data:`NO_TOE_RIGS`): ids 0-9 are the same bones, 10-15 are rig 0's 11-16 and
+  16-34 are rig 0's 18-36 (the real file's SIN and PNW records carry their IK
+  targets at 8, 14, 18, 21, 27 and 33);
+- on rigs 4, 5, 7 and 0x13 (:data:`ARMS_SWAPPED_RIGS`) the two arm chains are
+  numbered the other way round: the right arm comes first.
 
 Other rigs (cat, dog, ...) have layouts this module does not name.
 
@@ -66,25 +68,36 @@ HUMAN_BONES: dict[int, str] = {
 
 #: Rigs with the 37-node human layout (the arms in either order).
 HUMAN_RIGS = frozenset({0x0, 0x1, 0x2, 0x3, 0x4, 0x5, 0x6, 0x7, 0x8, 0xA, 0xC, 0xD})
-#: Rigs of the 37-node layout whose arm ids are the other way round: 25-30 right, 31-36 left.
-ARMS_SWAPPED_RIGS = frozenset({0x4, 0x5, 0x7})
-#: Rigs with the 35-node human layout (no toe nodes): only ids below 10 mean the same bones.
+#: Rigs with the 35-node human layout (no toe nodes).
 NO_TOE_RIGS = frozenset({0x9, 0xB, 0xE, 0xF, 0x13})
-#: The arm ids, two chains of six: id and id + 6 are the same bone on the two sides.
+#: Rigs whose arm chains are numbered the other way round (the right arm first).
+ARMS_SWAPPED_RIGS = frozenset({0x4, 0x5, 0x7, 0x13})
+#: The arm ids on the rig-0 layout, two chains of six: id and id + 6 are the same bone.
 ARM_IDS = range(25, 37)
-#: On the no-toe layout, ids from here up are other nodes than on the 37-node one.
-NO_TOE_FIRST_SHIFTED_ID = 10
+#: Where the no-toe layout's ids fall one behind rig 0's: from 10 (no right toe) and again
+#: from 16 (no left toe). It has 35 nodes.
+NO_TOE_GAPS = (10, 16)
+NO_TOE_NODES = 35
+
+
+def rig0_bone_id(bone_id: int, rig: int) -> int | None:
+    """The id on the rig-0 layout of the bone ``bone_id`` is on ``rig``, or None where the
+    rig's layout is not known here (or has no such node)."""
+    if rig in NO_TOE_RIGS:
+        if not 0 <= bone_id < NO_TOE_NODES:
+            return None
+        bone_id += sum(bone_id >= gap for gap in NO_TOE_GAPS)
+    elif rig not in HUMAN_RIGS:
+        return None
+    if rig in ARMS_SWAPPED_RIGS and bone_id in ARM_IDS:
+        bone_id += 6 if bone_id < 31 else -6  # the same bone of the other chain
+    return bone_id
 
 
 def bone_name(bone_id: int, rig: int = 0) -> str | None:
     """The name of ``bone_id`` on rig ``rig``, or None where no layout here names it."""
-    if rig in NO_TOE_RIGS:
-        return HUMAN_BONES.get(bone_id) if bone_id < NO_TOE_FIRST_SHIFTED_ID else None
-    if rig not in HUMAN_RIGS:
-        return None
-    if rig in ARMS_SWAPPED_RIGS and bone_id in ARM_IDS:
-        bone_id += 6 if bone_id < 31 else -6  # the same bone of the other chain
-    return HUMAN_BONES.get(bone_id)
+    same = rig0_bone_id(bone_id, rig)
+    return None if same is None else HUMAN_BONES.get(same)
 
 
 def named_rig(rig: int) -> bool:

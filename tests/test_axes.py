@@ -72,9 +72,12 @@ def test_side_names_per_rig():
     for rig in (4, 5, 7):
         assert bones.bone_name(25, rig) == "RightShoulder" and bones.bone_name(36, rig) == "LeftHand"
         assert bones.bone_name(29, rig) == "RightHandIKTarget" and bones.bone_name(5, rig) == "RightUpperLeg"
-    # No-toe layouts: ids below 10 only; animals and unknown rigs: nothing.
-    assert bones.bone_name(8, 0xF) == "RightFootIKTarget" and bones.bone_name(12, 0xF) is None
-    assert bones.bone_name(35, 9) is None and bones.bone_name(35, 0x10) is None
+    # No-toe layouts: rig 0's ids less one from 10, less two from 16; 0x13 with swapped arms.
+    assert [bones.bone_name(b, 0xF) for b in (8, 9, 14, 15, 18, 21, 27, 33)] == [
+        "RightFootIKTarget", "RightFoot", "LeftFootIKTarget", "LeftFoot", "UpperTorsoIKTarget",
+        "HeadLookAtTarget", "LeftHandIKTarget", "RightHandIKTarget"]
+    assert bones.bone_name(33, 0x13) == "LeftHandIKTarget" and bones.bone_name(35, 9) is None
+    assert bones.bone_name(10, 0xB) is None and bones.bone_name(35, 0x10) is None
     assert bones.bone_name(0, 0x15) is None and bones.bone_name(33, 0) is None
     assert [r for r in range(0x20) if bones.named_rig(r)] == sorted(bones.HUMAN_RIGS | bones.NO_TOE_RIGS)
 
@@ -167,12 +170,15 @@ def test_side_names_hold_on_the_real_file(real):
     assert total >= 1200 and held / total > 0.88   # 1,140 of 1,270 (the rest lie down)
 
 
-def test_pointing_right_moves_the_right_hand_target_to_plus_x(real):
+@pytest.mark.parametrize("pattern, bone", [("AKI_AKI_YS{}_R_NEW_ST", 35), ("SIN_NOZ_YS{}_R_ST", 33)])
+def test_pointing_right_moves_the_right_hand_target_to_plus_x(real, pattern, bone):
+    """The pointing poses YS00/45/90_R of rig 0 and of rig 0xF (the no-toe layout): the
+    target named RightHandIKTarget turns from ahead (-z) toward +x as the angle grows."""
     angles = []
     for a in ("00", "45", "90"):
-        twin = real[f"AKI_AKI_YS{a}_R_NEW_ST"]
-        hand = _positions(twin, twin.sample(), 35)
-        assert bones.bone_name(35, twin.rig) == "RightHandIKTarget"
+        seq = real[pattern.format(a)]
+        hand = _positions(seq, seq.sample(), bone)
+        assert bones.bone_name(bone, seq.rig) == "RightHandIKTarget"
         angles.append(np.degrees(np.arctan2(hand["x"][-1], -hand["z"][-1])))
     assert 0 < angles[0] < angles[1] < angles[2] < 90
 
