@@ -21,13 +21,13 @@ Units: int16 angles are 16-bit turns (0x10000 = 360 degrees); binary16 words
 are floats (scales as factors, positions in metres). Like keyframed tracks,
 angles come in radians unless a ``unit`` ("rad", "deg", "rev") says otherwise.
 
+A sampled hinge bone (7, 14, 28, 34 store one angle) turns about its local z:
+its column has ``axis="z"`` (``layout.HINGE_AXIS``) and ``hinge=True``. Angle
+triples compose as R = Rz·Ry·Rx, as in keyframed records (docs/SEMANTICS.md,
+"Rotations, axes and sides"; ``tools/evidence`` section 13).
+
 Not decided by the file (and so not guessed silently):
 
-- the axis of a sampled hinge bone (7, 14, 28, 34 store one angle): reported
-  as ``axis="x"`` with ``hinge=True``; x is a guess (the keyframed foot pitch,
-  in the same leg plane, is rx);
-- the Euler order of the angle triples (the keyframed records' order is not
-  known either);
 - whether the sampled word at 0x0C holds mask bits 48-63 (0 in the retail
   file; the frame layout does not read it).
 """
@@ -42,6 +42,8 @@ import numpy as np
 from .errors import MotnError
 from .layout import (
     FRAME_COUNT_MASK,
+    HINGE_AXIS,
+    HalfRule,
     NOT_KEYFRAMED_BIT,
     PROP_RIG_WORD,
     RIG_ID_MASK,
@@ -70,9 +72,10 @@ MASK_BONES = 48
 ENCODINGS = ("angle16", "binary16")
 
 
-def _half(words) -> np.ndarray:
-    """binary16 bit patterns (any int sequence) as float64 values."""
-    return half_to_float(words)
+def _half(words, half: HalfRule = "ieee") -> np.ndarray:
+    """binary16 bit patterns (any int sequence) as float64 values (``half``: the decoding,
+    :func:`motn_kaitai.layout.half_to_float`)."""
+    return half_to_float(words, half)
 
 
 def half_words(values) -> np.ndarray:
@@ -99,13 +102,13 @@ def _check_unit(unit: str) -> float:
     return rotation_scale(unit) / (2.0 * math.pi)  # radians -> unit
 
 
-def decode_words(words, encoding: str, unit: str = "rad") -> np.ndarray:
+def decode_words(words, encoding: str, unit: str = "rad", half: HalfRule = "ieee") -> np.ndarray:
     """Per-frame words as values: ``"angle16"`` int16 angles in ``unit`` ("rad", "deg",
-    "rev"), ``"binary16"`` floats as they are (metres, scale factors)."""
+    "rev"), ``"binary16"`` floats (metres, scale factors) decoded by ``half``."""
     factor = rotation_scale(unit)
     if encoding == "angle16":
         return np.asarray(words, dtype=np.uint16).view(np.int16).astype(np.float64) * (factor / 65536.0)
-    return _half(words)
+    return _half(words, half)
 
 
 def _repeated(word: int, n: int) -> np.ndarray:
@@ -125,11 +128,11 @@ class Channel:
     Attributes:
         bone_id:    the bone (sampled), or -1 (prop: see ``node_index``).
         channel:    ``"pos"``, ``"rot"`` or (prop) ``"scale"``.
-        axis:       ``"x"``, ``"y"`` or ``"z"`` (``"x"`` by convention for a hinge).
+        axis:       ``"x"``, ``"y"`` or ``"z"`` (``"z"`` for a hinge: its rotation axis).
         words:      uint16 array, one word per sample (for a sampled record a view of
                     the record's words: writing into it changes the record).
         encoding:   ``"angle16"`` or ``"binary16"``.
-        hinge:      a sampled hinge bone's one angle (axis not decided by the file).
+        hinge:      a sampled hinge bone's one angle (a rotation about z).
         node_index: the prop node, or None.
         constant:   a prop channel stored as one constant (its word repeated here).
     """
@@ -151,7 +154,7 @@ class Column:
     """One 16-bit word of a sampled frame: which bone, channel and axis it is.
 
     ``encoding`` is "binary16" for the root position and "angle16" otherwise;
-    ``hinge`` marks the one-angle bones (axis undecided, reported as "x")."""
+    ``hinge`` marks the one-angle bones (a rotation about z, ``layout.HINGE_AXIS``)."""
 
     bone_id: int
     channel: str
@@ -169,7 +172,7 @@ def sampled_columns(mask: int) -> list[Column]:
     for bone in range(MASK_BONES):
         if mask >> bone & 1:
             if bone in HINGE_BONES:
-                cols.append(Column(bone, "rot", "x", "angle16", hinge=True))
+                cols.append(Column(bone, "rot", HINGE_AXIS, "angle16", hinge=True))
             else:
                 cols += [Column(bone, "rot", a, "angle16") for a in "xyz"]
     return cols
@@ -230,11 +233,12 @@ class SampledRecord:
         return [Channel(c.bone_id, c.channel, c.axis, self.words[:, j], c.encoding, hinge=c.hinge)
                 for j, c in enumerate(self.columns)]
 
-    def values(self, unit: str = "rad") -> np.ndarray:
-        """(n_columns, frame_count) float array: positions in metres, angles in ``unit``."""
+    def values(self, unit: str = "rad", half: HalfRule = "ieee") -> np.ndarray:
+        """(n_columns, frame_count) float array: positions in metres (binary16, decoded by
+        ``half``), angles in ``unit``."""
         factor = rotation_scale(unit)
         out = self.words.view(np.int16).astype(np.float64).T * (factor / 65536.0)
-        out[:3] = _half(self.words[:, :3]).T
+        out[:3] = _half(self.words[:, :3], half).T
         return out
 
     def set_values(self, column: int, values, unit: str = "rad") -> None:
@@ -450,12 +454,13 @@ class PropRecord:
                                        node_index=i, constant=const))
         return out
 
-    def values(self, unit: str = "rad") -> np.ndarray:
-        """(9 * n_nodes, num_samples) float array in channel order (see :meth:`channels`)."""
+    def values(self, unit: str = "rad", half: HalfRule = "ieee") -> np.ndarray:
+        """(9 * n_nodes, num_samples) float array in channel order (see :meth:`channels`);
+        binary16 words decoded by ``half``."""
         chans = self.channels()
         if not chans:
             return np.zeros((0, self.num_samples))
-        return np.stack([decode_words(c.words, c.encoding, unit) for c in chans])
+        return np.stack([decode_words(c.words, c.encoding, unit, half) for c in chans])
 
     def set_values(self, node: int, channel: str, axis: str, values, unit: str = "rad") -> None:
         """Set one channel of node ``node`` to ``values`` (``num_samples`` of them):

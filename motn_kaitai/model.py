@@ -23,8 +23,8 @@ from .bones import bone_name
 from .errors import MotnError
 from .evaluate import Code0Rule
 from .extra import ExtraBlock, ExtraEvent, decode_extra, encode_extra
-from .layout import (AXES, CHANNEL_BITS, CHANNELS, KINDS, ROTATION_UNITS, TRAILER_LEN, RecordKind,
-                     RotationUnit, rotation_scale)
+from .layout import (AXES, CHANNEL_BITS, CHANNELS, HALF_RULES, KINDS, ROTATION_UNITS, TRAILER_LEN,
+                     HalfRule, RecordKind, RotationUnit, rotation_scale)
 from .records import KeySource, Record
 from .tracks import FrameTrack, Track, TrackView, frame_tracks, tracks_from_table
 
@@ -121,7 +121,8 @@ class Sequence:
         except MotnError as exc:
             raise exc.with_context(sequence=self.name) from None
 
-    def sample(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad") -> np.ndarray:
+    def sample(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
+               half: HalfRule = "ieee") -> np.ndarray:
         """Every track at every frame: a float array (n_tracks, frame_count), rows in
         :attr:`tracks` order; positions in metres, rotations in ``unit`` ("rad",
         "deg", "rev"), prop scales as factors.
@@ -131,9 +132,11 @@ class Sequence:
         :func:`motn_kaitai.evaluate.sample_record` for ``code0`` ("zero" or "skip").
         Sampled and prop records store every frame, so this is their stored
         values (``code0`` does not apply). A prop array has one sample more
-        (frame ``frame_count``), which is in its tracks but not here. Not decided
-        by the file for sampled records: the axis of a hinge bone's one angle
-        (row axis "x", track ``hinge=True``) and the Euler order of the triples.
+        (frame ``frame_count``), which is in its tracks but not here. A sampled
+        hinge bone's one angle is a rotation about z (row axis "z", track
+        ``hinge=True``); triples compose as Rz·Ry·Rx (docs/SEMANTICS.md).
+        ``half`` is the binary16 decoding: ``"ieee"`` (default) or the game's
+        ``"game"``, which differs on subnormal and Inf/NaN words only.
         Row i is ``tracks[i]``; :meth:`sample_table` gives the same values with
         their labels.
         """
@@ -141,11 +144,13 @@ class Sequence:
             raise self.error
         try:
             if self.kind == "keyframed":
-                return evaluate.sample_record(self.record, code0=code0, unit=unit)
+                return evaluate.sample_record(self.record, code0=code0, unit=unit, half=half)
             if code0 not in evaluate.CODE0_RULES:
                 raise ValueError(f"code0 must be one of {evaluate.CODE0_RULES}, not {code0!r}")
+            if half not in HALF_RULES:
+                raise ValueError(f"half must be one of {HALF_RULES}, not {half!r}")
             view = self.sampled if self.kind == "sampled" else self.prop
-            return view.values(unit)[:, :self.frame_count]
+            return view.values(unit, half)[:, :self.frame_count]
         except MotnError as exc:
             raise exc.with_context(sequence=self.name) from None
 
@@ -187,10 +192,11 @@ class Sequence:
                 return t
         raise KeyError(f"{self.name} has no {channel}.{axis} track for bone {bone_id}")
 
-    def sample_table(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad") -> SampleTable:
+    def sample_table(self, *, code0: Code0Rule = "zero", unit: RotationUnit = "rad",
+                     half: HalfRule = "ieee") -> SampleTable:
         """:meth:`sample` with its labels: a :class:`SampleTable` whose ``values`` row i
         is ``tracks[i]`` labelled ``labels[i]`` (``"9:RightFoot.rot.x"``)."""
-        values = self.sample(code0=code0, unit=unit)
+        values = self.sample(code0=code0, unit=unit, half=half)
         tracks = list(self.tracks)
         return SampleTable(self.name, unit, tracks, [track_label(t) for t in tracks],
                            np.arange(self.frame_count), values)

@@ -106,7 +106,7 @@ def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 1
         for i in idx:
             t = tracks[i]
             colour = AXIS_COLOURS[t.axis]
-            axis_label = t.axis + (" (hinge: axis undecided)" if getattr(t, "hinge", False) else "")
+            axis_label = t.axis + (" (hinge)" if getattr(t, "hinge", False) else "")
             ax.plot(frames, curves[:, i], color=colour, lw=1.4, label=axis_label)
             if not keyed:
                 continue

@@ -12,7 +12,7 @@ from . import kinds
 from .bones import bone_name
 from .decode import KeyTable
 from .encode import encode_key, track_arrays
-from .layout import SLOTS, Axis, Channel, RotationUnit, half_to_float, rotation_scale
+from .layout import SLOTS, Axis, Channel, HalfRule, RotationUnit, half_to_float, rotation_scale
 
 class Track:
     """One animated channel of one bone: its keys as stored in the file.
@@ -90,9 +90,10 @@ class Track:
         """Per key, the outgoing slope per second (metres/s or radians/s); 0 for codes 0 and 1."""
         return self.slopes_in()[1]
 
-    def values_in(self, unit: RotationUnit = "rad") -> np.ndarray:
+    def values_in(self, unit: RotationUnit = "rad", half: HalfRule = "ieee") -> np.ndarray:
         """Per-key values with rotations in ``unit``: ``"rad"``, ``"deg"`` or ``"rev"``
-        (revolutions, the file's unit). Positions are always metres."""
+        (revolutions, the file's unit). Positions are always metres. ``half`` is the
+        binary16 decoding: ``"ieee"`` or the game's ``"game"`` (docs/SEMANTICS.md)."""
         factor = rotation_scale(unit)  # checks the unit on position tracks too
         scale = factor if self.is_rotation else 1.0
         words = np.asarray(self.words, dtype=np.uint16)
@@ -100,16 +101,18 @@ class Track:
         if len(words) == 0:
             return np.zeros(len(flags))
         # The value is the last word of each key; keys without words (code 0) give 0.
-        raw = half_to_float(words[np.maximum(np.asarray(self.word_offsets[1:]) - 1, 0)])
+        raw = half_to_float(words[np.maximum(np.asarray(self.word_offsets[1:]) - 1, 0)], half)
         raw[flags == 0] = 0.0
         return raw * scale if scale != 1.0 else raw
 
-    def slopes_in(self, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray]:
-        """Per-key (slope_in, slope_out) per second, rotations in ``unit`` (see :meth:`values_in`).
-        Code 3 stores [in, out, value], code 2 [slope, value] (both sides); codes 0 and 1 are flat."""
+    def slopes_in(self, unit: RotationUnit = "rad", half: HalfRule = "ieee"
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """Per-key (slope_in, slope_out) per second, rotations in ``unit``, words decoded by
+        ``half`` (see :meth:`values_in`). Code 3 stores [in, out, value], code 2 [slope,
+        value] (both sides); codes 0 and 1 are flat."""
         factor = rotation_scale(unit)  # checks the unit on position tracks too
         scale = factor if self.is_rotation else 1.0
-        words = half_to_float(self.words)
+        words = half_to_float(self.words, half)
         flags = np.asarray(self.flags)
         start = np.asarray(self.word_offsets[:-1])
         s_in = np.zeros(len(flags))
@@ -350,13 +353,18 @@ class TrackView(Track):
             s = r.read_slopes()[1]
         return s[r.keys[i]:r.keys[i + 1]]
 
-    def values_in(self, unit: RotationUnit = "rad") -> np.ndarray:
+    def values_in(self, unit: RotationUnit = "rad", half: HalfRule = "ieee") -> np.ndarray:
         """Per-key values with rotations in ``unit`` (see :meth:`Track.values_in`)."""
-        return self.values if unit == "rad" else super().values_in(unit)
+        if unit == "rad" and half == "ieee":
+            return self.values
+        return super().values_in(unit, half)
 
-    def slopes_in(self, unit: RotationUnit = "rad") -> tuple[np.ndarray, np.ndarray]:
+    def slopes_in(self, unit: RotationUnit = "rad", half: HalfRule = "ieee"
+                  ) -> tuple[np.ndarray, np.ndarray]:
         """Per-key (slope_in, slope_out) per second (see :meth:`Track.slopes_in`)."""
-        return (self.slope_in, self.slope_out) if unit == "rad" else super().slopes_in(unit)
+        if unit == "rad" and half == "ieee":
+            return self.slope_in, self.slope_out
+        return super().slopes_in(unit, half)
 
     def _own(self) -> None:
         """Become a plain Track holding (copies of) the arrays it viewed."""
@@ -410,8 +418,8 @@ class FrameTrack(Track):
 
     Extra attributes:
         encoding:   ``"angle16"`` or ``"binary16"``.
-        hinge:      a sampled hinge bone (7, 14, 28, 34): one angle whose axis the
-                    file does not decide; ``axis`` is ``"x"`` by convention.
+        hinge:      a sampled hinge bone (7, 14, 28, 34): one angle, a rotation
+                    about the bone's z (``axis`` is ``"z"``, ``layout.HINGE_AXIS``).
         node_index: for prop records, the node's index in the record (then
                     ``bone_id`` is -1: prop nodes are not skeleton bones); None
                     for sampled records.
@@ -434,12 +442,12 @@ class FrameTrack(Track):
     def bone_name(self) -> str | None:
         return None if self.node_index is not None else bone_name(self.bone_id, self.rig)
 
-    def values_in(self, unit: str = "rad") -> np.ndarray:
+    def values_in(self, unit: str = "rad", half: HalfRule = "ieee") -> np.ndarray:
         """Per-key values: rotations in ``unit`` ("rad", "deg", "rev"), positions in
-        metres, scales as factors."""
-        return kinds.decode_words(self.words, self.encoding, unit)
+        metres, scales as factors (binary16 words decoded by ``half``)."""
+        return kinds.decode_words(self.words, self.encoding, unit, half)
 
-    def slopes_in(self, unit: str = "rad") -> tuple[np.ndarray, np.ndarray]:
+    def slopes_in(self, unit: str = "rad", half: HalfRule = "ieee") -> tuple[np.ndarray, np.ndarray]:
         """Zero slopes (a per-frame channel has none)."""
         rotation_scale(unit)
         n = len(self.frames)

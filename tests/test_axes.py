@@ -217,3 +217,23 @@ def test_sampling_with_the_game_half_rule(real):
     assert 1e-7 < diff[row, 1] < 3e-7 and diff[row].argmax() == 1   # the key at frame 1
     with pytest.raises(ValueError, match="half"):
         evaluate.sample_record(walk, half="dc")
+
+
+def test_sequences_and_tracks_take_the_half_rule(real):
+    seq = real["AKI_AKI_KONGO_TYUKEN_C_MID"]
+    track = next(t for t in seq.tracks if (t.bone_id, t.channel, t.axis) == (25, "rot", "y"))
+    ieee, game = track.values_in("rev"), track.values_in("rev", half="game")
+    assert ieee[1] == -1023 * 2.0 ** -24 and game[1] == -(2.0 ** -15) * (1 + 1023 / 1024)
+    assert np.array_equal(np.delete(ieee, 1), np.delete(game, 1))
+    assert np.array_equal(track.values_in(half="game"), track.values_in("rad", half="game"))
+    assert np.array_equal(seq.sample(half="game"), evaluate_game(seq))
+    # Sampled records: the root position words are binary16 and follow the rule too.
+    sampled = real["EXB_YKI_AKI_STANDBY1"]
+    assert np.array_equal(sampled.sample(half="game"), sampled.sample())  # no subnormal there
+    with pytest.raises(ValueError, match="half"):
+        sampled.sample(half="dc")
+
+
+def evaluate_game(seq):
+    from motn_kaitai import evaluate
+    return evaluate.sample_record(seq.record, half="game")

@@ -116,7 +116,7 @@ def test_dump_json_layout_and_values(small):
     assert r.returncode == 0, r.stderr
     doc = json.loads(r.stdout)
     assert list(doc)[:2] == ["format", "dump_format_version"]
-    assert (doc["format"], doc["dump_format_version"], doc["frame_rate"]) == ("motn-dump", 2, 30)
+    assert (doc["format"], doc["dump_format_version"], doc["frame_rate"]) == ("motn-dump", 3, 30)
     data = small.read_bytes()
     assert doc["source"] == {"file": "small.motn", "size": len(data),
                              "sha256": hashlib.sha256(data).hexdigest()}

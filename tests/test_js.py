@@ -81,7 +81,7 @@ def _spec_sampled_tracks(record) -> list[dict[str, Any]]:
     cols += [(0, "rot", a, lambda f, i=i: f.root_rotation[i]) for i, a in enumerate("xyz")]
     for slot in frames[0].bones if frames else []:
         if slot.mask.is_present:
-            axes = "x" if slot.mask.is_hinge else "xyz"
+            axes = "z" if slot.mask.is_hinge else "xyz"
             cols += [(slot.bone_id, "rot", a, lambda f, n=slot.bone_id, i=i: f.bones[n].angles[i])
                      for i, a in enumerate(axes)]
     return [{"bone_id": b, "channel": c, "axis": a, "keyframes": _per_frame([get(f) for f in frames])}

@@ -72,7 +72,7 @@ def test_sampled_values_match_the_keyframed_twin(real_path):
         if t.bone_id in (31, 36):
             assert abs(x[i] - twin[(t.bone_id, t.axis)]) < 0.5, t
     hinge = [t for t in s.tracks if t.hinge]
-    assert [(t.bone_id, t.axis) for t in hinge] == [(34, "x")]
+    assert [(t.bone_id, t.axis) for t in hinge] == [(34, "z")]
 
 
 def test_real_file_rebuilds_exactly_after_every_kind_is_decoded(real_path, real_bytes):

@@ -358,3 +358,21 @@ def test_model_from_dump_gives_the_loaded_tracks(sample_doc):
     rec.tracks[0].words[-1] ^= 1  # an edit in the last word: the writer lays it out from tracks
     assert load(writer.to_bytes(model)).records[model.records.index(rec)].tracks[0].words[-1] \
         == rec.tracks[0].words[-1]
+
+
+def test_a_version_2_dump_packs_to_the_same_bytes():
+    """Version 2 labelled a sampled hinge bone's angle axis "x" (3 says "z", the axis it turns
+    about); pack reads neither label, so an old dump still packs to the very same file."""
+    doc = dump(load(sample_path()))
+    hinges = [t for r in doc["records"] for t in r.get("frame_tracks", []) if t.get("hinge")]
+    assert hinges and {t["axis"] for t in hinges} == {"z"}
+    old = copy.deepcopy(doc)
+    old["dump_format_version"] = 2
+    for r in old["records"]:
+        for t in r.get("frame_tracks", []):
+            if t.get("hinge"):
+                t["axis"] = "x"
+    assert pack.pack_dict(old) == pack.pack_dict(doc) == Path(sample_path()).read_bytes()
+    old["dump_format_version"] = 1
+    with pytest.raises(DumpError, match="versions 2 to 3"):
+        pack.pack_dict(old)

@@ -85,8 +85,8 @@ function sampledTracks(record) {
   for (const slot of frames.length ? frames[0].bones : []) {
     if (!slot.mask.isPresent) continue;
     const n = slot.boneId;
-    // A hinge bone's one angle: its axis is not decided by the file; x by convention.
-    const axes = slot.mask.isHinge ? ["x"] : ["x", "y", "z"];
+    // A hinge bone's one angle is a rotation about z (docs/SEMANTICS.md).
+    const axes = slot.mask.isHinge ? ["z"] : ["x", "y", "z"];
     axes.forEach((a, i) => columns.push([n, "rot", a, (f) => f.bones[n].angles[i]]));
   }
   return columns.map(([bone, channel, axis, get]) => ({

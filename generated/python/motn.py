@@ -1677,9 +1677,9 @@ class Motn(KaitaiStruct):
         and 34. This layout consumes every frame of the retail file exactly
         (`check_len_frame`), and the angles of the standard-rig records equal
         those of their keyframed `*_NEW_ST` counterparts (docs/SEMANTICS.md has
-        the figures). Not decided by the file: which axis a hinge angle turns
-        about, the Euler order of the triples, and whether `unknown_0c` holds
-        mask bits 48-63.
+        the figures). A hinge angle turns about the bone's z axis and a triple
+        composes as Rz * Ry * Rx (docs/SEMANTICS.md, "Rotations, axes and sides").
+        Not decided by the file: whether `unknown_0c` holds mask bits 48-63.
         """
         def __init__(self, _io, _parent=None, _root=None):
             super(Motn.SampledBody, self).__init__(_io)

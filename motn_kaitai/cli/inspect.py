@@ -150,8 +150,8 @@ def _info_sequence(inp: Input, key: str, unit: RotationUnit, as_json: bool) -> i
         doc["sampled"] = {"frame_count": view.frame_count, "len_frame": view.len_frame,
                           "bone_ids": view.bone_ids}
         lines.append(f"a sampled record: one {view.len_frame}-byte frame per frame, bones "
-                     f"{', '.join(map(str, view.bone_ids))} (hinge bones: one angle, axis "
-                     f"undecided, shown as x; see docs/SEMANTICS.md); "
+                     f"{', '.join(map(str, view.bone_ids))} (hinge bones: one angle "
+                     f"about z; see docs/SEMANTICS.md); "
                      f"`{inp.command('sample', seq.name)}` prints every frame")
     elif seq.kind == "prop":
         view = seq.prop

@@ -36,7 +36,7 @@ __all__ = ["DUMP_FORMAT", "DUMP_FORMAT_VERSION", "FRAME_RATE", "Source", "build"
 #: The ``"format"`` field: what the document is.
 DUMP_FORMAT = "motn-dump"
 #: Bumped when the layout changes incompatibly (2: records and extra blocks by id).
-DUMP_FORMAT_VERSION = 2
+DUMP_FORMAT_VERSION = 3
 #: Frames per second of every MOTN animation (the unit of the slopes' "per second").
 FRAME_RATE = 30
 

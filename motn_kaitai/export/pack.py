@@ -119,6 +119,11 @@ def _array(obj: dict, key: str, path: str) -> list:
 
 # --- the document -------------------------------------------------------------------------------
 
+#: Dump versions pack reads: version 2 differs from 3 only in labels pack does not read
+#: (a sampled hinge bone's axis, "x" then; bone names), so it packs to the same bytes.
+PACKABLE_VERSIONS = (2, DUMP_FORMAT_VERSION)
+
+
 def _header(doc: Any) -> tuple[str, bool]:
     doc = _object(doc, "")
     if "sequences" in doc and "format" not in doc:
@@ -128,9 +133,10 @@ def _header(doc: Any) -> tuple[str, bool]:
     if fmt != DUMP_FORMAT:
         raise DumpError("format", f"expected {DUMP_FORMAT!r}, got {fmt!r}")
     version = _field(doc, "dump_format_version", "", int, what="an integer")
-    if version != DUMP_FORMAT_VERSION:
+    if version not in PACKABLE_VERSIONS:
         raise DumpError("dump_format_version", f"version {version} is not supported (this tool "
-                                               f"reads version {DUMP_FORMAT_VERSION})")
+                                               f"reads versions {PACKABLE_VERSIONS[0]} to "
+                                               f"{DUMP_FORMAT_VERSION})")
     units = _object(doc.get("units"), "units")
     unit = _field(units, "rotation", "units", str, what="a string")
     try:

@@ -61,7 +61,7 @@ def _track() -> dict[str, Any]:
             "encoding": {"enum": ["angle16", "binary16"],
                          "description": "sampled and prop tracks: what each key's one word is"},
             "hinge": {"type": "boolean",
-                      "description": "sampled hinge bone: one angle, axis not decided (x)"},
+                      "description": "sampled hinge bone: one angle, a rotation about z"},
             "keyframes": {"type": "array", "minItems": 2, "items": {"$ref": "#/$defs/keyframe"}},
         },
     }
