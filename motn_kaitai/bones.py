@@ -103,3 +103,17 @@ def bone_name(bone_id: int, rig: int = 0) -> str | None:
 def named_rig(rig: int) -> bool:
     """True when :func:`bone_name` names bones of ``rig`` (a human layout known here)."""
     return rig in HUMAN_RIGS or rig in NO_TOE_RIGS
+
+
+#: Ids a layout here can name (the 37-node layout's 0-36).
+NAMED_IDS = range(37)
+
+
+def bone_id(name: str, rig: int = 0) -> int | None:
+    """The id of the bone called ``name`` (any case) on rig ``rig``, or None."""
+    wanted = name.lower()
+    for i in NAMED_IDS:
+        found = bone_name(i, rig)
+        if found is not None and found.lower() == wanted:
+            return i
+    return None

@@ -19,7 +19,7 @@ from collections.abc import Iterable, Iterator
 import numpy as np
 
 from . import evaluate
-from .bones import bone_name
+from .bones import bone_id
 from .errors import MotnError
 from .evaluate import Code0Rule
 from .extra import ExtraBlock, ExtraEvent, decode_extra, encode_extra
@@ -215,16 +215,14 @@ def track_label(track: Track) -> str:
 
 def resolve_bone(bone: int | str, rig: int = 0) -> int:
     """A bone id from an id (int or digit string) or a bone name of ``rig`` in any case."""
-    from .bones import HUMAN_BONES
     if isinstance(bone, bool) or not isinstance(bone, (int, str)):
         raise TypeError(f"bone must be an id or a name, not {type(bone).__name__}")
     if isinstance(bone, int) or bone.isdigit():
         return int(bone)
-    for bone_id in HUMAN_BONES:
-        name = bone_name(bone_id, rig)
-        if name is not None and name.lower() == bone.lower():
-            return bone_id
-    raise KeyError(f"no bone named {bone!r} on rig {rig}")
+    found = bone_id(bone, rig)
+    if found is None:
+        raise KeyError(f"no bone named {bone!r} on rig {rig}")
+    return found
 
 
 @dataclass(eq=False)

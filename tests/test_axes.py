@@ -80,6 +80,8 @@ def test_side_names_per_rig():
     assert bones.bone_name(10, 0xB) is None and bones.bone_name(35, 0x10) is None
     assert bones.bone_name(0, 0x15) is None and bones.bone_name(33, 0) is None
     assert [r for r in range(0x20) if bones.named_rig(r)] == sorted(bones.HUMAN_RIGS | bones.NO_TOE_RIGS)
+    # Names back to ids, per rig.
+    assert [bones.bone_id("righthandiktarget", r) for r in (0, 4, 0xF, 0x13, 0x10)] == [35, 29, 33, 27, None]
 
 
 # --- half floats -----------------------------------------------------------------------------------
