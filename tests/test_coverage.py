@@ -245,7 +245,7 @@ def test_sampled_record_decodes_struct_built():
     assert (v.frame_count, v.rig, v.len_frame, v.mask, v.bone_ids) == (2, 0xD, 20, mask, [5, 7])
     assert [(c.bone_id, c.channel, c.axis, c.hinge) for c in v.columns][5:] == [
         (0, "rot", "z", False), (5, "rot", "x", False), (5, "rot", "y", False), (5, "rot", "z", False),
-        (7, "rot", "x", True)]
+        (7, "rot", "z", True)]
     assert v.root_position.tolist() == [[0.5, 1.25, -2.0], [0.0, 1.0, 3.0]]
     deg = v.values("deg")
     assert deg[3:6, 0].tolist() == [90.0, 0.0, -90.0] and deg[9].tolist() == [45.0, -45.0]
