@@ -19,6 +19,7 @@ MIRRORS = [
     ("dump", "unit", dump_dict, "unit"),
     ("dump", "unit", csv_chunks, "unit"),
     ("sample", "unit", Sequence.sample, "unit"),
+    ("sample", "half", Sequence.sample, "half"),
     ("plot", "unit", plot.render, "unit"),
     ("plot", "dpi", plot.render, "dpi"),
     ("pack", "strict", pack.pack_text_with_source, "strict"),

@@ -239,3 +239,17 @@ def test_sequences_and_tracks_take_the_half_rule(real):
 def evaluate_game(seq):
     from motn_kaitai import evaluate
     return evaluate.sample_record(seq.record, half="game")
+
+
+def test_motn_sample_takes_the_half_rule(real_path, capsys):
+    from motn_kaitai.cli import main
+    name = "AKI_AKI_KONGO_TYUKEN_C_MID"
+    outs = []
+    for extra in ([], ["--half", "game"]):
+        assert main(["sample", str(real_path), name, "--bone", "25", "--channel", "rot",
+                     "--axis", "y", "--unit", "rev", "--csv", *extra]) == 0
+        outs.append(capsys.readouterr().out.splitlines())
+    assert outs[0][0] == outs[1][0] and outs[0][1:] != outs[1][1:]
+    changed = [i for i, (a, b) in enumerate(zip(outs[0], outs[1])) if a != b]
+    assert changed and all(abs(float(outs[0][i].split(",")[-1]) - float(outs[1][i].split(",")[-1]))
+                           < 1e-7 for i in changed)

@@ -6,6 +6,7 @@ import re
 import shutil
 
 from ..errors import MotnError
+from ..layout import HALF_RULES
 from ..model import UNIT_NAMES
 from ..plot import DPI_RANGE
 from ..output import check_writable, emit
@@ -73,7 +74,7 @@ def cmd_sample(args: argparse.Namespace) -> int:
                  len(chosen) * seq.frame_count, limits.MAX_PRINTED_VALUES, "MAX_PRINTED_VALUES",
                  "select tracks with --bone/--channel/--axis, or use Sequence.sample() in Python",
                  sequence=seq.name)
-    table = seq.sample_table(unit=args.unit)
+    table = seq.sample_table(unit=args.unit, half=args.half)
     labels = [f"{table.labels[i]} ({value_unit(table.tracks[i].channel, args.unit)})"
               for i in chosen]
     values = table.values[chosen]
@@ -159,12 +160,15 @@ def add_parser(sub) -> None:
              "  motn sample 0\n  motn sample motion.bin A_WALK_L_02 --bone RightFoot --channel rot\n"
              "  motn sample motion.bin A_WALK_L_02 --csv --unit deg -o walk.csv\n",
              usage="motn sample [-h] [FILE] SEQ [--bone B] [--channel {pos,rot}] [--axis {x,y,z}] "
-                   "[--unit {rad,deg,rev}] [--csv] [--width N] [-o OUT]")
+                   "[--unit {rad,deg,rev}] [--half {ieee,game}] [--csv] [--width N] [-o OUT]")
     p.add_argument("items", nargs="+", metavar="FILE|SEQ", help=FILE_HELP + "; sequence")
     p.add_argument("--bone", type=bone_arg, metavar="B", help="only bone B (an id or a name)")
     p.add_argument("--channel", choices=("pos", "rot"), help="only this channel")
     p.add_argument("--axis", choices=("x", "y", "z"), help="only this axis")
     add_unit(p)
+    p.add_argument("--half", choices=HALF_RULES, default="ieee",
+                   help="binary16 decoding: IEEE 754 (default) or the game's bit shift, which "
+                        "differs on subnormal words only (docs/SEMANTICS.md)")
     p.add_argument("--csv", action="store_true", help="CSV instead of an aligned table")
     p.add_argument("--width", type=int_in(40, 100000), metavar="N",
                    help=f"table width in characters (default: the terminal's, else {DEFAULT_WIDTH})")
