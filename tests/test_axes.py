@@ -253,3 +253,20 @@ def test_motn_sample_takes_the_half_rule(real_path, capsys):
     changed = [i for i, (a, b) in enumerate(zip(outs[0], outs[1])) if a != b]
     assert changed and all(abs(float(outs[0][i].split(",")[-1]) - float(outs[1][i].split(",")[-1]))
                            < 1e-7 for i in changed)
+
+
+def test_targets_turn_with_the_root_by_the_right_hand_rule(real):
+    """IK targets are in the motion's space: after a left turn by ry they keep their offsets
+    along the root's turned right, Ry(ry)·x, and not along Ry(-ry)·x."""
+    offsets = {1: [], -1: []}
+    for name in ("AKI_AKI_TURN045_L", "AKI_AKI_TURN090_L", "AKI_AKI_TURN180_L"):
+        s = real[name]
+        last = {(t.bone_id, t.channel, t.axis): row[-1] for t, row in zip(s.tracks, s.sample())}
+        assert last[0, "rot", "y"] > 0.5   # a left turn is a positive ry
+        for sign in offsets:
+            right = rotation.euler_matrices([0, sign * last[0, "rot", "y"], 0]) @ [1, 0, 0]
+            offsets[sign].append([np.dot([last[b, "pos", a] - last[0, "pos", a] for a in "xyz"], right)
+                                  for b in (8, 15, 29, 35)])
+    kept, transposed = np.array(offsets[1]), np.array(offsets[-1])
+    assert np.ptp(kept, axis=0).max() < 0.01 and np.all(np.sign(kept) == [1, -1, -1, 1])
+    assert np.ptp(transposed, axis=0).max() > 0.2
