@@ -169,7 +169,7 @@ def test_side_names_hold_on_the_real_file(real):
             _right_of(p, "RightHandIKTarget", "LeftHandIKTarget")
         if s.rig in bones.ARMS_SWAPPED_RIGS:  # few records: each one must hold
             assert _right_of(p, "RightHandIKTarget", "LeftHandIKTarget"), s.name
-    assert total >= 1200 and held / total > 0.88   # 1,140 of 1,270 (the rest lie down)
+    assert total >= 1200 and held / total > 0.88   # 1,143 of 1,273 (most of the rest lie down)
 
 
 @pytest.mark.parametrize("pattern, bone", [("AKI_AKI_YS{}_R_NEW_ST", 35), ("SIN_NOZ_YS{}_R_ST", 33)])
