@@ -972,7 +972,7 @@ types:
         doc: The events, up to the zero word that ends them.
       - id: check_tail_start
         size: 0
-        if: has_tail and _io.pos > ofs_next_block
+        if: 'has_tail ? _io.pos > ofs_next_block : false'
         valid:
           eq: '[0]'
         doc: Never valid; present only when an unknown opcode or event type lies past the next block.
@@ -985,8 +985,12 @@ types:
           next block; not decoded.
     instances:
       has_tail:
-        value: not commands.last.is_known or (commands.last.is_event_list and not events.last.is_terminator)
-        doc: The block contains something of unknown size, so its end comes from the next block.
+        value: 'commands.last.is_event_list ? not events.last.is_terminator : not commands.last.is_known'
+        doc: |
+          The block contains something of unknown size, so its end comes from the next block.
+          (This and `check_tail_start` are ternaries rather than `and`/`or`: the compiler's
+          Go backend evaluates every operand of `and`/`or`, and `events` is absent when the
+          block has no event list.)
       ofs_next_block:
         value: next_block.best
         doc: |

@@ -659,7 +659,7 @@ class Motn(KaitaiStruct):
                         break
                     i += 1
 
-            if  ((self.has_tail) and (self._io.pos() > self.ofs_next_block)) :
+            if (self._io.pos() > self.ofs_next_block if self.has_tail else False):
                 pass
                 self.check_tail_start = self._io.read_bytes(0)
                 if not self.check_tail_start == b"\x00":
@@ -684,7 +684,7 @@ class Motn(KaitaiStruct):
                     self.events[i]._fetch_instances()
 
 
-            if  ((self.has_tail) and (self._io.pos() > self.ofs_next_block)) :
+            if (self._io.pos() > self.ofs_next_block if self.has_tail else False):
                 pass
 
             if self.has_tail:
@@ -698,11 +698,15 @@ class Motn(KaitaiStruct):
 
         @property
         def has_tail(self):
-            """The block contains something of unknown size, so its end comes from the next block."""
+            """The block contains something of unknown size, so its end comes from the next block.
+            (This and `check_tail_start` are ternaries rather than `and`/`or`: the compiler's
+            Go backend evaluates every operand of `and`/`or`, and `events` is absent when the
+            block has no event list.)
+            """
             if hasattr(self, '_m_has_tail'):
                 return self._m_has_tail
 
-            self._m_has_tail =  (((not (self.commands[-1].is_known))) or ( ((self.commands[-1].is_event_list) and ((not (self.events[-1].is_terminator)))) )) 
+            self._m_has_tail = ((not (self.events[-1].is_terminator)) if self.commands[-1].is_event_list else (not (self.commands[-1].is_known)))
             return getattr(self, '_m_has_tail', None)
 
         @property

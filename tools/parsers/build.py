@@ -141,7 +141,10 @@ def go_driver() -> list[str]:
         src.mkdir(parents=True)
         for file in ("go.mod", "go.sum", "main.go"):
             shutil.copy2(module / file, src / file)
+        shutil.copytree(module / "fixtypes", src / "fixtypes")
         ksc_jvm("-t", "go", "--go-package", "motn", "-d", str(src))
+        # compiler 0.11's Go output does not compile as it is: integer conversions only
+        (out / "fixtypes.log").write_text(_run(["go", "run", "./fixtypes", "motn/motn.go"], cwd=src))
         _run(["go", "build", "-o", str(exe), "."], cwd=src)
         _mark(out, stamp)
     return [str(exe)]

@@ -113,6 +113,9 @@ func errorName(err error) string {
 	if errors.Is(err, io.EOF) || errors.Is(err, io.ErrUnexpectedEOF) || errors.As(err, &eos) {
 		return "(end of stream)"
 	}
+	if _, ok := err.(panicError); ok {
+		return "(panic)"
+	}
 	return fmt.Sprintf("(%T)", err)
 }
 
@@ -250,6 +253,21 @@ func prop(j *jsonWriter, body *motn.Motn_PropBody) error {
 	return nil
 }
 
+// guarded runs fn, turning a panic of the generated code (an index out of range on hostile
+// input, where other runtimes raise an exception) into an error.
+func guarded(fn func() error) (err error) {
+	defer func() {
+		if p := recover(); p != nil {
+			err = panicError{p}
+		}
+	}()
+	return fn()
+}
+
+type panicError struct{ value any }
+
+func (p panicError) Error() string { return fmt.Sprint(p.value) }
+
 func recordBody(r *jsonWriter, entry *motn.Motn_Entry) error {
 	rec, err := entry.Record()
 	if err != nil {
@@ -273,7 +291,7 @@ func recordBody(r *jsonWriter, entry *motn.Motn_Entry) error {
 func record(j *jsonWriter, entry *motn.Motn_Entry, data []byte) {
 	r := &jsonWriter{}
 	r.open()
-	if err := recordBody(r, entry); err != nil {
+	if err := guarded(func() error { return recordBody(r, entry) }); err != nil {
 		// A record failing half-way leaves nothing of it in the line.
 		r = &jsonWriter{}
 		r.open()
@@ -354,7 +372,7 @@ func extraBody(x *jsonWriter, entry *motn.Motn_Entry) error {
 func extra(j *jsonWriter, entry *motn.Motn_Entry) {
 	x := &jsonWriter{}
 	x.open()
-	if err := extraBody(x, entry); err != nil {
+	if err := guarded(func() error { return extraBody(x, entry) }); err != nil {
 		x = &jsonWriter{}
 		x.open().key("error").str(errorName(err))
 	}
