@@ -129,6 +129,33 @@ def java_driver(read_write: bool = False) -> list[str]:
     return ["java", "-Xss16m", "-cp", cp, main]
 
 
+def python_rw_module() -> Path:
+    """Generate the read-write Python parser (JVM compiler, --read-write) and return its path."""
+    out = BUILD / "python-rw"
+    stamp = _stamp(SPEC, HERE / "ksc-jvm" / "pom.xml")
+    module = out / "motn.py"
+    if not (_fresh(out, stamp) and module.is_file()):
+        shutil.rmtree(out, ignore_errors=True)
+        out.mkdir(parents=True)
+        ksc_jvm("-t", "python", "--read-write", "-d", str(out))
+        _mark(out, stamp)
+    return module
+
+
+def rebuild_driver(lang: str) -> list[str]:
+    """The command that reads FILE with LANG's read-write generated code and writes it back
+    with the generated serializer (append FILE OUT), building it first."""
+    if lang == "python":
+        return [sys.executable, str(HERE / "python" / "spec_rebuild.py"), str(python_rw_module())]
+    if lang == "java":
+        return java_driver(read_write=True)
+    raise BuildError(f"no read-write code for {lang!r}: the compiler's --read-write mode "
+                     "serves Python and Java only")
+
+
+REBUILD_LANGUAGES = ("python", "java")
+
+
 def go_driver() -> list[str]:
     """Build the Go driver and return the command that runs it, less its arguments."""
     module = HERE / "go"
