@@ -34,7 +34,8 @@ def test_manifest_describes_every_file(suite):
     files = manifest["files"]
     assert {f["profile"] for f in files} == {"coverage", "realistic", "damaged"}
     listed = {f["file"] for f in files} | {f["dump"] for f in files} \
-        | {f["samples"] for f in files if "samples" in f} | {"manifest.json", "README.md"}
+        | {f["spec_dump"] for f in files} \
+        | {f["samples"] for f in files if "samples" in f} | {"manifest.json", "README.md", "check.py"}
     assert listed == {p.name for p in root.iterdir()}
     for f in files:
         data = (root / f["file"]).read_bytes()

@@ -13,7 +13,8 @@ PACKAGE = Path(__file__).resolve().parent.parent / "motn_kaitai"
 #: own. Keep in step with docs/ARCHITECTURE.md.
 LAYERS: list[set[str]] = [
     {"errors", "layout", "limits", "output", "progress", "bones", "_version", "_generated", "_spec"},
-    {"spec", "checks", "decode", "filekeys", "encode", "validate", "kinds", "extra", "audit"},
+    {"spec", "spec_dump", "checks", "decode", "filekeys", "encode", "validate", "kinds", "extra",
+     "audit"},
     {"evaluate"},
     {"tracks", "records", "model"},
     {"loader", "writer", "authoring"},

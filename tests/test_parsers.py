@@ -101,7 +101,7 @@ def test_every_language_prints_the_expected_dump_of_every_file(lang, suite):
         got = dump(lang, root / f["file"])
         want = (root / f["spec_dump"]).read_text()
         if got != want:  # name the first differing entry and field
-            from motn_kaitai.spec_check import compare_dumps
+            from motn_kaitai.synth.checker import compare_dumps
             _, report = compare_dumps(got, want, f["damaged_sequences"])
             raise AssertionError(f"{lang} on {f['file']}:\n" + "\n".join(report))
         for entry in lines(got)[1:]:

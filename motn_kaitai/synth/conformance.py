@@ -30,7 +30,7 @@ from ..output import OutputError
 __all__ = ["write_suite", "suite_files", "exercises", "SUITE_VERSION", "SuiteFile"]
 
 #: Version of the suite's layout (manifest fields, file naming).
-SUITE_VERSION = 1
+SUITE_VERSION = 2
 #: Sequences whose per-frame samples a file's ``.samples.json`` holds, at most.
 SAMPLED_SEQUENCES = 3
 #: Longest sequence sampled (frames), so that samples files stay small.
@@ -242,6 +242,9 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
     that cannot be written raises :class:`motn_kaitai.output.OutputError` (an OSError)."""
     from ..export import DUMP_FORMAT_VERSION, dump_dict, to_json
     from ..output import write_atomic
+    from ..spec_dump import VERSION as SPEC_DUMP_VERSION
+    from ..spec_dump import spec_dump_text
+    from . import checker
     root = Path(directory)
     if root.exists() and not root.is_dir():
         raise OutputError(f"cannot write the suite into {root}: it exists and is not a directory")
@@ -260,14 +263,17 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
         with np.errstate(invalid="ignore", over="ignore"):
             dump_text = to_json(dump_dict(motn))
         stem = f.name.rsplit(".", 1)[0]
+        spec_text = spec_dump_text(f.data).encode("ascii")
         write_atomic(root / f.name, f.data)
         write_atomic(root / f"{stem}.dump.json", dump_text.encode("utf-8"))
+        write_atomic(root / f"{stem}.spec.jsonl", spec_text)
         entry: dict[str, Any] = {
             "file": f.name, "bytes": len(f.data), "sha256": _sha256(f.data),
             "profile": f.profile, "seed": f.seed, "arguments": f.arguments,
             "description": f.description, "exercises": exercises(motn),
             "sequences": len(motn.sequences),
             "dump": f"{stem}.dump.json", "dump_sha256": _sha256(dump_text.encode("utf-8")),
+            "spec_dump": f"{stem}.spec.jsonl", "spec_dump_sha256": _sha256(spec_text),
             "damaged_sequences": f.damaged,
         }
         if f.samples:
@@ -277,9 +283,12 @@ def write_suite(directory: str | os.PathLike, *, force: bool = False) -> dict[st
         entries.append(entry)
     manifest = {"suite": "motn-kaitai conformance suite", "version": SUITE_VERSION,
                 "made_by": f"motn-kaitai {__version__} (motn corpus)",
-                "dump_format_version": DUMP_FORMAT_VERSION, "files": entries}
+                "dump_format_version": DUMP_FORMAT_VERSION,
+                "spec_dump_version": SPEC_DUMP_VERSION, "files": entries}
     write_atomic(root / "manifest.json", (json.dumps(manifest, indent=1) + "\n").encode("utf-8"))
     write_atomic(root / "README.md", README.encode("utf-8"))
+    write_atomic(root / "check.py", Path(checker.__file__).read_bytes())
+    os.chmod(root / "check.py", 0o755)  # a script: `./check.py CMD` works too
     return manifest
 
 
@@ -304,13 +313,42 @@ format (`motion.bin`), in any language, against the reference reader.
   second). A damaged record has `"error"` (and its `"raw"` bytes) instead of `"tracks"`.
   The layout is described in the project's docs/DUMP-JSON.md; `motn schema` prints its
   JSON Schema.
+- `*.spec.jsonl`: for each file, the spec-level dump: what `motn.ksy` itself reads, the
+  dump every parser generated from the spec (or written by hand after it) can print. JSON
+  Lines: a header line (`format`, `version`, `size`, `header`, `num_entries`), then one line
+  per entry: `index`, `name`, `ofs_record_rel`, `ofs_extra`, its `record` (`kind`,
+  `frame_info`, `rig_info`, `frame_count`, `rig`, then per kind the spec's fields:
+  keyframed `ofs_blocks` and `tracks` with `bone_id`, `channel`, `axis` and `keyframes`
+  {`frame`, `flags`, `words`}; sampled `len_frame`, the masks, `unknown_0c` and `frames`;
+  prop the header words and `nodes` with their arrays) and its `extra` block (`flags`,
+  `unknown_04`, `unknown_08`, `commands`, `events`, `tail`; bytes as hex). A record or
+  block the spec rejects has `"error"`: the spec field whose check failed
+  (`keyframed_body.check_block3_end`), or `(end of stream)`. Every number is an integer;
+  the exact layout is in the project's docs/CONFORMANCE.md.
+- `check.py`: the checker (Python 3.8+, standard library only), see below.
 - `*.samples.json` (some files): every track of a few sequences evaluated at every frame
   (cubic Hermite with the stored slopes, code-0 keys read as 0, radians).
 - `manifest.json`: per file its size, sha256, profile, seed and generator arguments, what it
   exercises, and `damaged_sequences` (sequence name -> the spec field a reader must
   reject it at, named as in `motn.ksy`).
 
-## Checking a reader
+## Checking a parser with check.py
+
+Make your parser print the spec-level dump of the file it is given (one JSON line for the
+header, one per entry, as `*.spec.jsonl`), then run
+
+    python3 check.py CMD [ARG...]
+
+which runs `CMD ARG... FILE` for every file of the manifest and compares what it prints
+with the expected `*.spec.jsonl`, entry by entry and field by field. It prints `ok` or
+`FAIL` per file, and for each differing entry its index, its name and the first fields
+that differ (`record.tracks[3].keyframes[2].words: [15360] != [15361] expected`); a damaged
+entry passes when it fails at the field `damaged_sequences` names. `--only WORD` checks the
+files whose name contains WORD, `--show N` shows more. Exit status 0 when every file
+matches. With motn-kaitai's own drivers: `python3 check.py tools/parse java` (or `go`,
+`javascript`, `python`).
+
+## Checking a reader by hand
 
 1. Check each file's sha256 against the manifest (the suite is reproducible: the same
    motn-kaitai version writes the same bytes).
@@ -325,6 +363,7 @@ format (`motion.bin`), in any language, against the reference reader.
    reference evaluates in float64).
 5. If your reader writes MOTN, writing a parsed valid file back must give the same bytes.
 
-The project's own test suite runs this check for the JavaScript parser generated from
-`motn.ksy` (tests/test_conformance.py, with tools/dump.js).
+The project's own test suite runs these checks for the Python, JavaScript, Java and Go
+parsers generated from `motn.ksy` (tests/test_parsers.py with tools/parse, and
+tests/test_conformance.py with tools/dump.js).
 """

@@ -13,7 +13,7 @@ fail at the field the manifest names (`damaged_sequences`), and it is reported a
 
 Exit status: 0 when every file matches, 1 when some differ or the command failed, 2 on a
 usage error. Needs only Python 3.8+; `motn corpus DIR` writes this script as DIR/check.py
-(it is motn_kaitai/spec_check.py of motn-kaitai).
+(it is motn_kaitai/synth/checker.py of motn-kaitai).
 
 Example, with the drivers of motn-kaitai:  python3 check.py tools/parse java
 """
