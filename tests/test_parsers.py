@@ -108,26 +108,13 @@ def test_every_language_prints_the_expected_dump_of_every_file(lang, suite):
             kinds.add(entry["record"]["kind"])
             if "error" in entry["record"]:
                 errors[(f["file"], entry["name"])] = entry["record"]["error"]
-    # the suite exercises what it claims: every kind, and only the damaged entries fail
+    # The suite exercises what it claims: every kind, and only the damaged entries fail, each
+    # at the field the manifest names: so every language fails the same entries at the same
+    # field (the test runs once per language).
     assert kinds == {"keyframed", "sampled", "prop"}
     assert errors == {(f["file"], name): field for f in manifest["files"]
                       for name, field in f["damaged_sequences"].items()}
     assert len(set(errors.values())) == len(errors) >= 6  # one spec rule per damaged file
-
-
-def test_damaged_entries_fail_at_the_same_field_in_every_language(suite):
-    """The damaged files, all four languages side by side (where each builds)."""
-    root, manifest = suite
-    langs = [lang for lang in build.LANGUAGES
-             if TOOLCHAINS[lang] is None or shutil.which(TOOLCHAINS[lang])]
-    if len(langs) < len(build.LANGUAGES):
-        _missing(f"only {', '.join(langs)} can be built here")
-    for f in (f for f in manifest["files"] if f["damaged_sequences"]):
-        failed = {}
-        for lang in langs:
-            failed[lang] = {e["name"]: e["record"]["error"] for e in lines(dump(lang, root / f["file"]))[1:]
-                            if "error" in e["record"]}
-        assert all(v == f["damaged_sequences"] for v in failed.values()), (f["file"], failed)
 
 
 # ---- the checker -------------------------------------------------------------------------

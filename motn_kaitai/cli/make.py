@@ -49,7 +49,7 @@ def size_arg(text: str) -> int:
 def cmd_corpus(args: argparse.Namespace) -> int:
     from ..synth.conformance import write_suite
     manifest = write_suite(args.directory, force=args.force)
-    print(f"wrote {args.directory}: {len(manifest['files'])} files, manifest.json and README.md",
+    print(f"wrote {args.directory}: {len(manifest['files'])} files, manifest.json, README.md and check.py",
           file=sys.stderr)
     return EXIT_OK
 

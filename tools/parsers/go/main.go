@@ -2,6 +2,9 @@
 //
 //	spec-dump FIELDS.tsv FILE      (tools/parse go FILE runs this)
 //
+//	spec-dump FIELDS.tsv --walk N FILE   parse FILE and walk every entry's keys N times (tools/bench);
+//	                                     prints {"keys": K, "seconds": least process CPU seconds of a walk}
+//
 // FIELDS.tsv maps the generated code's spec paths ("/types/keyframed_body/seq/7") to field
 // names ("keyframed_body.check_block3_end"); tools/parsers/build.py writes it from motn.ksy
 // and puts the generated package in ./motn beside this file in the build folder.
@@ -18,6 +21,7 @@ import (
 	"os"
 	"strconv"
 	"strings"
+	"syscall"
 
 	"github.com/kaitai-io/kaitai_struct_go_runtime/kaitai"
 
@@ -397,7 +401,103 @@ func entryLine(entry *motn.Motn_Entry, data []byte) []byte {
 	return j.b.Bytes()
 }
 
+// walk touches every entry's keys (frame, code, words), or the per-frame words of sampled and
+// prop records, and returns the number of keyframed keys.
+func walk(data []byte) (int, error) {
+	root := motn.NewMotn()
+	if err := root.Read(kaitai.NewStream(bytes.NewReader(data)), nil, root); err != nil {
+		return 0, err
+	}
+	entries, err := root.Entries()
+	if err != nil {
+		return 0, err
+	}
+	n, sink := 0, 0
+	for _, entry := range entries {
+		rec, err := entry.Record()
+		if err != nil {
+			return 0, err
+		}
+		switch body := rec.Body.(type) {
+		case *motn.Motn_KeyframedBody:
+			for _, set := range body.Block1.ChannelSets {
+				chans, err := set.Channels()
+				if err != nil {
+					return 0, err
+				}
+				for _, ch := range chans {
+					keys, err := ch.Keys()
+					if err != nil {
+						return 0, err
+					}
+					for _, k := range keys {
+						frame, err := k.Frame()
+						if err != nil {
+							return 0, err
+						}
+						code, err := k.Code()
+						if err != nil {
+							return 0, err
+						}
+						sink += frame + code + len(k.Words)
+						n++
+					}
+				}
+			}
+		case *motn.Motn_SampledBody:
+			for _, f := range body.Frames {
+				for _, b := range f.Bones {
+					sink += len(b.Angles)
+				}
+			}
+		case *motn.Motn_PropBody:
+			for _, a := range body.Arrays {
+				for _, x := range a.Angles {
+					sink += len(x.Samples)
+				}
+			}
+		}
+	}
+	if sink < 0 {
+		return -1, nil
+	}
+	return n, nil
+}
+
+func cpuSeconds() float64 {
+	var ru syscall.Rusage
+	syscall.Getrusage(syscall.RUSAGE_SELF, &ru)
+	return float64(ru.Utime.Nano()+ru.Stime.Nano()) / 1e9
+}
+
+func timedWalks(data []byte, repeat int) {
+	best, keys := 1e300, 0
+	for i := 0; i < repeat; i++ {
+		t := cpuSeconds()
+		n, err := walk(data)
+		if err != nil {
+			fmt.Fprintf(os.Stderr, "spec-dump: error: %v\n", err)
+			os.Exit(2)
+		}
+		keys = n
+		if d := cpuSeconds() - t; d < best {
+			best = d
+		}
+	}
+	fmt.Printf("{\"keys\": %d, \"seconds\": %g}\n", keys, best)
+}
+
 func main() {
+	if len(os.Args) == 5 && os.Args[2] == "--walk" {
+		data, err := os.ReadFile(os.Args[4])
+		if err != nil {
+			fmt.Fprintf(os.Stderr, "spec-dump: error: %v\n", err)
+			os.Exit(2)
+		}
+		repeat, _ := strconv.Atoi(os.Args[3])
+		timedWalks(data, repeat)
+		return
+	}
 	if len(os.Args) != 3 {
 		fmt.Fprintln(os.Stderr, "usage: spec-dump FIELDS.tsv FILE")
 		os.Exit(2)

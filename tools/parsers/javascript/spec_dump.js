@@ -1,6 +1,8 @@
 #!/usr/bin/env node
 // The spec-level dump (docs/CONFORMANCE.md) with the JavaScript parser generated from motn.ksy.
 //   node tools/parsers/javascript/spec_dump.js FILE      (tools/parse javascript FILE runs this)
+//   node tools/parsers/javascript/spec_dump.js --walk N FILE   parse FILE and walk every entry's
+//        keys N times (tools/bench); prints {"keys": K, "seconds": least CPU seconds of a walk}
 // One JSON line for the header, then one per entry; exit 0 when the dump was printed,
 // 2 when FILE cannot be read.
 "use strict";
@@ -172,8 +174,49 @@ function entryLine(entry, bytes) {
   return json(out);
 }
 
+// Touch every entry's keys (frame, code, words), or the per-frame words of sampled and prop records.
+function walk(Motn, bytes) {
+  let n = 0;
+  for (const entry of new Motn(new KaitaiStream(bytes)).entries) {
+    const rec = entry.record;
+    const body = rec.body;
+    if (rec.kind === Motn.RecordKind.KEYFRAMED) {
+      for (const set of body.block1.channelSets) {
+        for (const ch of set.channels) {
+          for (const k of ch.keys) {
+            k.frame; k.code; k.words;
+            n++;
+          }
+        }
+      }
+    } else if (rec.kind === Motn.RecordKind.SAMPLED) {
+      for (const f of body.frames) for (const b of f.bones) if (b.mask.isPresent) b.angles;
+    } else {
+      for (const a of body.arrays) for (const x of a.angles) if (x.ofsAngles) x.samples;
+    }
+  }
+  return n;
+}
+
+function timedWalks(bytes, repeat) {
+  const Motn = loadParser();
+  let best = Infinity;
+  let keys = 0;
+  for (let i = 0; i < repeat; i++) {
+    const t = process.cpuUsage();
+    keys = walk(Motn, bytes);
+    const d = process.cpuUsage(t);
+    best = Math.min(best, (d.user + d.system) / 1e6);
+  }
+  return { keys, seconds: best };
+}
+
 function main() {
   const args = process.argv.slice(2);
+  if (args.length === 3 && args[0] === "--walk") {
+    console.log(JSON.stringify(timedWalks(new Uint8Array(fs.readFileSync(args[2])), Number(args[1]))));
+    return 0;
+  }
   if (args.length !== 1) {
     console.error("usage: spec_dump.js FILE");
     return 2;

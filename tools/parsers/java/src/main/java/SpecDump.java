@@ -1,5 +1,7 @@
 // The spec-level dump (docs/CONFORMANCE.md) with the Java parser generated from motn.ksy.
 //   java -cp ... SpecDump FIELDS.tsv FILE      (tools/parse java FILE runs this)
+//   java -cp ... SpecDump --walk N FILE   parse FILE and walk every entry's keys N times (tools/bench);
+//        prints {"keys": K, "seconds": least process CPU seconds of a walk}
 // FIELDS.tsv maps the generated code's spec paths ("/types/keyframed_body/seq/7") to field
 // names ("keyframed_body.check_block3_end"); tools/parsers/build.py writes it from motn.ksy.
 // One JSON line for the header, then one per entry; exit 0 when the dump was printed, 2 when
@@ -252,7 +254,55 @@ public final class SpecDump {
         return j.close().out.toString();
     }
 
+    /** Touch every entry's keys (frame, code, words), or the per-frame words of sampled and prop records. */
+    static long walk(byte[] bytes) {
+        long n = 0;
+        long sink = 0;
+        for (Motn.Entry entry : new Motn(new ByteBufferKaitaiStream(bytes)).entries()) {
+            Motn.Record rec = entry.record();
+            switch (rec.kind()) {
+                case KEYFRAMED:
+                    for (Motn.ChannelSet set : ((Motn.KeyframedBody) rec.body()).block1().channelSets()) {
+                        for (Motn.Channel ch : set.channels()) {
+                            for (Motn.Key k : ch.keys()) {
+                                sink += k.frame() + k.code() + k.words().size();
+                                n++;
+                            }
+                        }
+                    }
+                    break;
+                case SAMPLED:
+                    for (Motn.SampledFrame f : ((Motn.SampledBody) rec.body()).frames()) {
+                        for (Motn.SampledBone b : f.bones()) if (b.mask().isPresent()) sink += b.angles().size();
+                    }
+                    break;
+                default:
+                    for (Motn.PropNodeArrays a : ((Motn.PropBody) rec.body()).arrays()) {
+                        for (Motn.PropAngleArray x : a.angles()) if (x.ofsAngles() != 0) sink += x.samples().size();
+                    }
+            }
+        }
+        return sink == Long.MIN_VALUE ? -1 : n;
+    }
+
+    static void timedWalks(byte[] bytes, int repeat) {
+        com.sun.management.OperatingSystemMXBean os =
+            (com.sun.management.OperatingSystemMXBean) java.lang.management.ManagementFactory.getOperatingSystemMXBean();
+        double best = Double.MAX_VALUE;
+        long keys = 0;
+        for (int i = 0; i < repeat; i++) {
+            long t = os.getProcessCpuTime();
+            keys = walk(bytes);
+            best = Math.min(best, (os.getProcessCpuTime() - t) / 1e9);
+        }
+        System.out.println("{\"keys\": " + keys + ", \"seconds\": " + best + "}");
+    }
+
     public static void main(String[] args) throws IOException {
+        if (args.length == 4 && args[1].equals("--walk")) {
+            timedWalks(Files.readAllBytes(Path.of(args[3])), Integer.parseInt(args[2]));
+            return;
+        }
         if (args.length != 2) {
             System.err.println("usage: SpecDump FIELDS.tsv FILE");
             System.exit(2);
