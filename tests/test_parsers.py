@@ -243,3 +243,93 @@ def test_a_file_the_header_rejects_gives_the_header_line_with_its_error(lang, tm
     path.write_bytes(bytes(range(40)))  # ofs_sequence_table 0x03020100: past the end
     assert lines(dump(lang, path)) == [{"format": "motn-spec-dump", "version": 1, "size": 40,
                                         "error": "file_header.ofs_sequence_table"}]
+
+
+# ---- motn.ksy as a writer (tools/spec-rebuild) -------------------------------------------
+
+SPEC_REBUILD = ROOT / "tools" / "spec-rebuild"
+
+
+@pytest.fixture(scope="session", params=build.REBUILD_LANGUAGES)
+def rw_lang(request) -> str:
+    """Each language with read-write code (the JVM compiler is needed for both)."""
+    if shutil.which("mvn") is None or shutil.which("java") is None:
+        _missing("Maven and Java are needed for the JVM compiler's read-write code")
+    try:
+        build.rebuild_driver(request.param)
+    except build.BuildError as exc:
+        pytest.fail(f"the {request.param} read-write code does not build: {exc}")
+    return request.param
+
+
+def spec_rebuild(lang: str, path: Path, out: Path) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, str(SPEC_REBUILD), lang, str(path), str(out)],
+                          capture_output=True, text=True, timeout=900)
+
+
+def test_spec_rebuilds_the_sample_and_every_valid_suite_file(rw_lang, suite, tmp_path):
+    root, manifest = suite
+    paths = [Path(motn_kaitai.sample_path())] + [root / f["file"] for f in manifest["files"]
+                                                 if not f["damaged_sequences"]]
+    for path in paths:
+        out = tmp_path / "out.bin"
+        proc = spec_rebuild(rw_lang, path, out)
+        assert proc.returncode == 0, proc.stdout + proc.stderr
+        assert "identical to" in proc.stdout and out.read_bytes() == path.read_bytes()
+
+
+def test_spec_rebuild_rejects_a_damaged_file_at_its_field(rw_lang, suite, tmp_path):
+    """The read-write code reads with the same checks: a damaged file never becomes an
+    object tree to write (docs/CONFORMANCE.md), and nothing is written."""
+    root, manifest = suite
+    f = next(f for f in manifest["files"] if f["file"] == "damaged-block3-end.motn")
+    out = tmp_path / "out.bin"
+    proc = spec_rebuild(rw_lang, root / f["file"], out)
+    assert proc.returncode == 1 and "/types/keyframed_body/seq/9" in proc.stderr
+    assert not out.exists() and list(tmp_path.iterdir()) == []
+
+
+def test_spec_rebuild_says_where_the_output_differs(tmp_path):
+    import importlib.machinery
+    import importlib.util
+    loader = importlib.machinery.SourceFileLoader("spec_rebuild_tool", str(SPEC_REBUILD))
+    module_spec = importlib.util.spec_from_loader(loader.name, loader)
+    assert module_spec is not None
+    tool = importlib.util.module_from_spec(module_spec)
+    loader.exec_module(tool)
+    assert tool.first_difference(b"abc", b"abc") is None
+    assert tool.first_difference(b"abd", b"abc") == 2 and tool.first_difference(b"ab", b"abc") == 2
+
+
+def test_spec_rebuilds_the_real_file(rw_lang, real_path, tmp_path):
+    out = tmp_path / "rebuilt.bin"
+    proc = spec_rebuild(rw_lang, real_path, out)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert hashlib.sha256(out.read_bytes()).digest() == hashlib.sha256(real_path.read_bytes()).digest()
+
+
+# ---- the JVM and npm builds of compiler 0.11 ---------------------------------------------
+
+def test_jvm_and_npm_compilers_generate_the_same_code(tmp_path):
+    """Python and JavaScript from the JVM compiler equal generated/ (the npm compiler's);
+    Java is the same too; Go differs by the package clause alone, which the npm build
+    cannot write (it has no --go-package)."""
+    if shutil.which("mvn") is None or shutil.which("node") is None:
+        _missing("Maven and node are needed to run both compilers")
+    for lang, committed in (("python", ROOT / "generated" / "python" / "motn.py"),
+                            ("javascript", ROOT / "generated" / "javascript" / "Motn.js")):
+        build.ksc_jvm("-t", lang, "-d", str(tmp_path / lang))
+        (made,) = [p for p in (tmp_path / lang).rglob("*") if p.is_file()]
+        assert made.read_text() == committed.read_text(), lang
+    for lang, name in (("java", "Motn.java"), ("go", "motn.go")):
+        npm_dir = tmp_path / f"npm-{lang}"
+        subprocess.run(["node", str(ROOT / "tools" / "ksc.js"), "--target", lang, "--out", str(npm_dir)],
+                       check=True, capture_output=True)
+        build.ksc_jvm("-t", lang, *(["--go-package", "motn"] if lang == "go" else []),
+                      "-d", str(tmp_path / lang))
+        jvm = next((tmp_path / lang).rglob(name)).read_text()
+        npm = (npm_dir / name).read_text()
+        if lang == "go":
+            assert jvm.replace("\npackage motn\n\n", "\n", 1) == npm and "\npackage " not in npm
+        else:
+            assert jvm == npm
