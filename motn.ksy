@@ -999,12 +999,7 @@ types:
       next_block:
         pos: ofs_block
         type: next_block_scan(ofs_block)
-        if: has_tail
-        doc: |
-          The scan over the sequence table behind `ofs_next_block` (reads no bytes), made
-          only for a block with a `tail`: a reader that fetches every instance (the
-          read-write code's `_fetch_instances`) would otherwise scan the whole table for
-          every block.
+        doc: The scan over the sequence table behind `ofs_next_block` (reads no bytes).
       ofs_end:
         value: >-
           has_tail ? ofs_next_block :

@@ -789,21 +789,16 @@ var Motn = (function() {
     });
 
     /**
-     * The scan over the sequence table behind `ofs_next_block` (reads no bytes), made
-     * only for a block with a `tail`: a reader that fetches every instance (the
-     * read-write code's `_fetch_instances`) would otherwise scan the whole table for
-     * every block.
+     * The scan over the sequence table behind `ofs_next_block` (reads no bytes).
      */
     Object.defineProperty(ExtraBlock.prototype, 'nextBlock', {
       get: function() {
         if (this._m_nextBlock !== undefined)
           return this._m_nextBlock;
-        if (this.hasTail) {
-          var _pos = this._io.pos;
-          this._io.seek(this.ofsBlock);
-          this._m_nextBlock = new NextBlockScan(this._io, this, this._root, this.ofsBlock);
-          this._io.seek(_pos);
-        }
+        var _pos = this._io.pos;
+        this._io.seek(this.ofsBlock);
+        this._m_nextBlock = new NextBlockScan(this._io, this, this._root, this.ofsBlock);
+        this._io.seek(_pos);
         return this._m_nextBlock;
       }
     });

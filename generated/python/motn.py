@@ -720,21 +720,14 @@ class Motn(KaitaiStruct):
 
         @property
         def next_block(self):
-            """The scan over the sequence table behind `ofs_next_block` (reads no bytes), made
-            only for a block with a `tail`: a reader that fetches every instance (the
-            read-write code's `_fetch_instances`) would otherwise scan the whole table for
-            every block.
-            """
+            """The scan over the sequence table behind `ofs_next_block` (reads no bytes)."""
             if hasattr(self, '_m_next_block'):
                 return self._m_next_block
 
-            if self.has_tail:
-                pass
-                _pos = self._io.pos()
-                self._io.seek(self.ofs_block)
-                self._m_next_block = Motn.NextBlockScan(self.ofs_block, self._io, self, self._root)
-                self._io.seek(_pos)
-
+            _pos = self._io.pos()
+            self._io.seek(self.ofs_block)
+            self._m_next_block = Motn.NextBlockScan(self.ofs_block, self._io, self, self._root)
+            self._io.seek(_pos)
             return getattr(self, '_m_next_block', None)
 
         @property
