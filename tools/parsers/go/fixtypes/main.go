@@ -7,7 +7,7 @@
 // parameters at their declared widths (uint8 ... uint32), types the temporary of a ternary
 // after its first literal branch (`var tmp int8` for `_index == 0 ? 0 : ...`), and returns
 // `nil` for an enum on error. Go has no implicit integer conversions, so the output does not
-// compile (72 errors for motn.ksy). This tool type-checks the file and, until it compiles:
+// compile (72 errors for motn.ksy, `go build -gcflags=-e`). This tool type-checks the file and, until it compiles:
 //   - declares every ternary temporary `var tmpN <int type>` as int64 (no truncation);
 //   - converts both operands of an integer binary operation whose types differ to int64;
 //   - converts an integer argument, assigned value, returned value or appended element to
