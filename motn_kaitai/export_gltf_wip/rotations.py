@@ -1,0 +1,106 @@
+"""Quaternion arithmetic on arrays of frames, for the glTF export and the IK solver.
+
+Quaternions are ``(..., 4)`` float arrays in glTF's order ``(x, y, z, w)``. MOTN's Euler
+triples compose as R = Rz·Ry·Rx (X applied first), so q = qz ⊗ qy ⊗ qx
+(docs/EXPORT.md; the evidence is in docs/SEMANTICS.md).
+
+>>> import numpy as np
+>>> q = euler_to_quaternion(np.array([[0.0, 0.0, np.pi / 2]]))
+>>> np.round(rotate(q, np.array([1.0, 0.0, 0.0])), 6) + 0.0
+array([[0., 1., 0.]])
+"""
+from __future__ import annotations
+
+import numpy as np
+
+IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
+
+
+def axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
+    """Rotations by ``angle`` (radians, shape (n,)) about the unit ``axis`` (3,) or (n, 3)."""
+    half = np.asarray(angle, dtype=np.float64)[..., None] / 2.0
+    axis = np.broadcast_to(np.asarray(axis, dtype=np.float64), half.shape[:-1] + (3,))
+    return np.concatenate([axis * np.sin(half), np.cos(half)], axis=-1)
+
+
+def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The Hamilton product a ⊗ b (b applied first), broadcast over leading axes."""
+    ax, ay, az, aw = np.moveaxis(np.asarray(a, dtype=np.float64), -1, 0)
+    bx, by, bz, bw = np.moveaxis(np.asarray(b, dtype=np.float64), -1, 0)
+    return np.stack([aw * bx + ax * bw + ay * bz - az * by,
+                     aw * by - ax * bz + ay * bw + az * bx,
+                     aw * bz + ax * by - ay * bx + az * bw,
+                     aw * bw - ax * bx - ay * by - az * bz], axis=-1)
+
+
+def conjugate(q: np.ndarray) -> np.ndarray:
+    """The inverse of unit quaternions."""
+    return np.asarray(q, dtype=np.float64) * np.array([-1.0, -1.0, -1.0, 1.0])
+
+
+def euler_to_quaternion(euler: np.ndarray) -> np.ndarray:
+    """(n, 3) angles (rx, ry, rz) in radians -> (n, 4) quaternions qz ⊗ qy ⊗ qx."""
+    euler = np.asarray(euler, dtype=np.float64)
+    half = euler / 2.0
+    c, s = np.cos(half), np.sin(half)
+    cx, cy, cz = c[..., 0], c[..., 1], c[..., 2]
+    sx, sy, sz = s[..., 0], s[..., 1], s[..., 2]
+    # qz ⊗ qy ⊗ qx written out (the product of the three single-axis quaternions)
+    return np.stack([cz * cy * sx - sz * sy * cx,
+                     cz * sy * cx + sz * cy * sx,
+                     sz * cy * cx - cz * sy * sx,
+                     cz * cy * cx + sz * sy * sx], axis=-1)
+
+
+def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """Vectors ``v`` (..., 3) rotated by unit quaternions ``q`` (..., 4)."""
+    q = np.asarray(q, dtype=np.float64)
+    u, w = q[..., :3], q[..., 3:]
+    v = np.asarray(v, dtype=np.float64)
+    t = 2.0 * np.cross(u, v)
+    return v + w * t + np.cross(u, t)
+
+
+def between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The shortest rotations taking directions ``a`` onto ``b`` (both (n, 3), any length);
+    identity where either is zero. Opposite directions turn about an axis normal to ``a``."""
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    na = np.linalg.norm(a, axis=-1, keepdims=True)
+    nb = np.linalg.norm(b, axis=-1, keepdims=True)
+    ok = (na[..., 0] > 1e-12) & (nb[..., 0] > 1e-12)
+    a = np.where(ok[..., None], a / np.where(na > 0, na, 1.0), [1.0, 0.0, 0.0])
+    b = np.where(ok[..., None], b / np.where(nb > 0, nb, 1.0), [1.0, 0.0, 0.0])
+    dot = np.sum(a * b, axis=-1)
+    axis = np.cross(a, b)
+    # opposite: any axis normal to a (cross with x, or with y when a is along x)
+    opposite = dot < -1.0 + 1e-12
+    helper = np.where(np.abs(a[..., :1]) < 0.9, [1.0, 0.0, 0.0], [0.0, 1.0, 0.0])
+    normal = np.cross(a, helper)
+    axis = np.where(opposite[..., None], normal / np.linalg.norm(normal, axis=-1, keepdims=True), axis)
+    w = np.where(opposite, 0.0, 1.0 + dot)
+    q = np.concatenate([axis, w[..., None]], axis=-1)
+    return normalize(q)
+
+
+def normalize(q: np.ndarray) -> np.ndarray:
+    """Unit quaternions (glTF requires unit rotations)."""
+    q = np.asarray(q, dtype=np.float64)
+    return q / np.linalg.norm(q, axis=-1, keepdims=True)
+
+
+def continuous(q: np.ndarray) -> np.ndarray:
+    """(n, 4) quaternions with signs flipped so each is in the hemisphere of the one before:
+    the same rotations, and interpolation between frames takes the short way."""
+    q = np.array(q, dtype=np.float64)
+    if len(q) > 1:
+        flips = np.sum(q[1:] * q[:-1], axis=-1) < 0.0
+        sign = np.concatenate([[1.0], np.where(np.cumsum(flips) % 2 == 1, -1.0, 1.0)])
+        q *= sign[:, None]
+    return q
+
+
+def angle_between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """The angle (radians) of the rotation taking unit quaternions ``a`` to ``b``."""
+    dot = np.abs(np.sum(normalize(a) * normalize(b), axis=-1))
+    return 2.0 * np.arccos(np.clip(dot, 0.0, 1.0))
