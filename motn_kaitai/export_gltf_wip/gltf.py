@@ -21,7 +21,7 @@ import base64
 import struct
 from collections.abc import Iterable, Iterator
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import orjson
@@ -31,8 +31,12 @@ from ..errors import MotnError
 from ..model import Sequence
 from . import rotations
 
+if TYPE_CHECKING:
+    from .rig import Rig
+
 __all__ = ["FPS", "HINGE_AXIS", "MOTN_AXES", "FACING", "FLAT_NOTE", "NodeMotion", "SequenceMotion",
-           "GltfDocument", "sequence_motion", "build_flat", "gltf_chunks", "MAX_GLTF_SAMPLES"]
+           "GltfDocument", "sequence_motion", "sequence_motions", "build_flat", "build_rigged", "gltf_chunks", "check_size",
+           "MAX_GLTF_SAMPLES", "RIG_NOTE"]
 
 #: Frames per second of MOTN motion (a key at every frame, time frame/FPS).
 FPS = 30
@@ -94,34 +98,44 @@ def sequence_motion(seq: Sequence) -> SequenceMotion:
         t = tracks[int(np.argmax(bad))]
         raise MotnError(f"track {t.bone_id if not prop else getattr(t, 'node_index', -1)} "
                         f"{t.channel}.{t.axis} has a non-finite value", sequence=seq.name)
-    by_node: dict[int, dict[str, dict[str, np.ndarray]]] = {}
-    for track, row in zip(tracks, values):
-        index = int(getattr(track, "node_index", None) if prop else track.bone_id)
-        axis = HINGE_AXIS if getattr(track, "hinge", False) else track.axis
-        by_node.setdefault(index, {}).setdefault(track.channel, {})[axis] = row
     motion = SequenceMotion(seq.name, seq.kind, seq.rig, frames,
                             f"prop:{seq.name}" if prop else f"rig:{seq.rig}")
-    for index in sorted(by_node):
-        channels = by_node[index]
+    # rows of each (node, channel) gathered into one array per channel, converted at once
+    slots: dict[str, dict[int, int]] = {"pos": {}, "rot": {}, "scale": {}}
+    placed: list[tuple[str, int, int, int]] = []  # channel, node, axis column, track row
+    for row, track in enumerate(tracks):
+        index = int(getattr(track, "node_index", None) if prop else track.bone_id)
+        axis = HINGE_AXIS if getattr(track, "hinge", False) else track.axis
+        table = slots[track.channel]
+        table.setdefault(index, len(table))
+        placed.append((track.channel, index, "xyz".index(axis), row))
+    arrays = {channel: np.full((len(table), frames, 3), 1.0 if channel == "scale" else 0.0)
+              for channel, table in slots.items()}
+    for channel, index, column, row in placed:
+        arrays[channel][slots[channel][index], :, column] = values[row]
+    quats = rotations.continuous(rotations.euler_to_quaternion(arrays["rot"]))
+    for index in sorted(set().union(*slots.values())):
         node = NodeMotion(index, node_name(index, seq.rig, prop))
-        if "pos" in channels:
-            node.translation = _vector(channels["pos"], frames, 0.0)
-        if "rot" in channels:
-            euler = _vector(channels["rot"], frames, 0.0)
-            node.rotation = rotations.continuous(rotations.euler_to_quaternion(euler))
-        if "scale" in channels:
-            node.scale = _vector(channels["scale"], frames, 1.0)
+        if index in slots["pos"]:
+            node.translation = arrays["pos"][slots["pos"][index]]
+        if index in slots["rot"]:
+            node.rotation = quats[slots["rot"][index]]
+        if index in slots["scale"]:
+            node.scale = arrays["scale"][slots["scale"][index]]
         motion.nodes.append(node)
     return motion
 
 
-def _vector(axes: dict[str, np.ndarray], frames: int, missing: float) -> np.ndarray:
-    """(frames, 3) from the rows of the axes present; a missing axis is ``missing``."""
-    out = np.full((frames, 3), missing)
-    for i, axis in enumerate("xyz"):
-        if axis in axes:
-            out[:, i] = axes[axis]
-    return out
+def sequence_motions(sequences: Iterable[Sequence], errors: list[str]) -> list[SequenceMotion]:
+    """The motions of the sequences that are not damaged; a message per damaged one (naming
+    it, its field and offset) is appended to ``errors``."""
+    motions = []
+    for seq in sequences:
+        try:
+            motions.append(sequence_motion(seq))
+        except MotnError as exc:
+            errors.append(str(exc.with_context(sequence=seq.name)))
+    return motions
 
 
 def check_size(sequences: Iterable[Sequence]) -> None:
@@ -142,9 +156,11 @@ def check_size(sequences: Iterable[Sequence]) -> None:
 
 @dataclass
 class GltfDocument:
-    """A glTF document: its JSON object and its one binary buffer."""
+    """A glTF document: its JSON object, its one binary buffer, and the sequences left out
+    (name, reason): glTF has no empty animation, so a sequence without tracks has none."""
     json: dict[str, Any]
     buffer: bytes
+    left_out: list[tuple[str, str]] = field(default_factory=list)
 
 
 class Builder:
@@ -159,6 +175,7 @@ class Builder:
         self.chunks: list[bytes] = []
         self.length = 0
         self.times: dict[int, int] = {}
+        self.left_out: list[tuple[str, str]] = []
 
     def node(self, node: dict[str, Any], parent: int | None = None) -> int:
         """Add a node (under ``parent``, else a scene root); its index."""
@@ -198,7 +215,11 @@ class Builder:
 
     def animation(self, name: str, frame_count: int, targets: list[tuple[int, str, np.ndarray]],
                   extras: dict[str, Any]) -> None:
-        """One animation of ``targets`` (node, path, values at every frame), LINEAR keys."""
+        """One animation of ``targets`` (node, path, values at every frame), LINEAR keys;
+        none (noted in ``left_out``) when there is no target."""
+        if not targets:
+            self.left_out.append((name, "it has no tracks (glTF has no empty animation)"))
+            return
         time = self.time_accessor(frame_count)
         samplers, channels = [], []
         for node, path, values in targets:
@@ -215,7 +236,7 @@ class Builder:
         for key in ("animations", "accessors", "bufferViews"):
             if not self.doc[key]:
                 del self.doc[key]
-        return GltfDocument(self.doc, b"".join(self.chunks))
+        return GltfDocument(self.doc, b"".join(self.chunks), self.left_out)
 
 
 def asset_extras(kind: str, note: str) -> dict[str, Any]:
@@ -298,3 +319,69 @@ def gltf_chunks(doc: GltfDocument, fmt: str) -> Iterator[bytes]:
     if doc.buffer:
         yield struct.pack("<I4s", len(binary), b"BIN\0")
         yield binary
+
+
+# --------------------------------------------------------------------------- with a rig
+
+#: The rig export's label (asset extras and docs).
+RIG_NOTE = ("rotation channels as local rotations after the bind rotation; two-bone chains "
+            "solved so their ends reach the IK targets")
+
+
+def _matrices(translation: np.ndarray, rotation: np.ndarray) -> np.ndarray:
+    """(n, 4, 4) matrices T·R."""
+    x, y, z, w = (rotation[:, i] for i in range(4))
+    m = np.zeros((len(rotation), 4, 4))
+    m[:, 0, 0] = 1 - 2 * (y * y + z * z)
+    m[:, 0, 1] = 2 * (x * y - z * w)
+    m[:, 0, 2] = 2 * (x * z + y * w)
+    m[:, 1, 0] = 2 * (x * y + z * w)
+    m[:, 1, 1] = 1 - 2 * (x * x + z * z)
+    m[:, 1, 2] = 2 * (y * z - x * w)
+    m[:, 2, 0] = 2 * (x * z - y * w)
+    m[:, 2, 1] = 2 * (y * z + x * w)
+    m[:, 2, 2] = 1 - 2 * (x * x + y * y)
+    m[:, :3, 3] = translation
+    m[:, 3, 3] = 1.0
+    return m
+
+
+def build_rigged(rig: Rig, sequences: Iterable[Sequence | SequenceMotion],
+                 reports: dict[str, dict[int, int]] | None = None) -> GltfDocument:
+    """The glTF document of ``sequences`` on ``rig``: an armature (a skin of the rig's
+    joints, no mesh) and one animation each, with the rig's chains solved. ``reports``
+    gets, per sequence, the frames each solved target was out of reach (target id -> count).
+    RigError if a sequence animates a bone the rig lacks."""
+    from .rig import forward, solve
+    motions = [m if isinstance(m, SequenceMotion) else sequence_motion(m) for m in sequences]
+    builder = Builder(asset_extras("rig", RIG_NOTE))
+    armature = builder.node({"name": "MOTN_armature", "extras": {"motn_rig_name": rig.name}})
+    joints: dict[int, int] = {}
+    for bone in rig.bones.values():
+        node: dict[str, Any] = {"name": bone.name, "extras": {"motn_bone_id": bone.id},
+                                "translation": list(bone.translation), "rotation": list(bone.rotation)}
+        joints[bone.id] = builder.node(node, armature if bone.parent is None else joints[bone.parent])
+    bind_t = {b.id: np.array([b.translation]) for b in rig.bones.values()}
+    bind_r = {b.id: np.array([b.rotation]) for b in rig.bones.values()}
+    world_t, world_r = forward(rig, bind_t, bind_r, 1)
+    order = list(rig.bones)
+    world = _matrices(np.concatenate([world_t[i] for i in order]),
+                      np.concatenate([world_r[i] for i in order]))
+    inverse = np.linalg.inv(world)
+    inverse[:, 3, :] = [0.0, 0.0, 0.0, 1.0]  # exactly affine, as glTF requires
+    ibm = builder.accessor(np.transpose(inverse, (0, 2, 1)).reshape(-1, 16), "MAT4")  # column-major
+    builder.doc["skins"] = [{"name": rig.name, "joints": [joints[i] for i in order],
+                             "inverseBindMatrices": ibm}]
+    for motion in motions:
+        pose = solve(rig, motion)
+        missed = {t: n for t, n in pose.unreachable.items() if n}
+        if reports is not None:
+            reports[motion.name] = missed
+        targets = [(joints[b], "translation", pose.local_t[b]) for b in order if b in pose.animated_t]
+        targets += [(joints[b], "rotation", rotations.continuous(pose.local_r[b]))
+                    for b in order if b in pose.animated_r]
+        extras = animation_extras(motion)
+        extras["motn_ik_solved"] = pose.solved
+        extras["motn_ik_unreachable_frames"] = {str(t): n for t, n in missed.items()}
+        builder.animation(motion.name, motion.frame_count, targets, extras)
+    return builder.finish()

@@ -25,12 +25,16 @@ def axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
 
 def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The Hamilton product a ⊗ b (b applied first), broadcast over leading axes."""
-    ax, ay, az, aw = np.moveaxis(np.asarray(a, dtype=np.float64), -1, 0)
-    bx, by, bz, bw = np.moveaxis(np.asarray(b, dtype=np.float64), -1, 0)
-    return np.stack([aw * bx + ax * bw + ay * bz - az * by,
-                     aw * by - ax * bz + ay * bw + az * bx,
-                     aw * bz + ax * by - ay * bx + az * bw,
-                     aw * bw - ax * bx - ay * by - az * bz], axis=-1)
+    a = np.asarray(a, dtype=np.float64)
+    b = np.asarray(b, dtype=np.float64)
+    ax, ay, az, aw = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
+    bx, by, bz, bw = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
+    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
+    out[..., 0] = aw * bx + ax * bw + ay * bz - az * by
+    out[..., 1] = aw * by - ax * bz + ay * bw + az * bx
+    out[..., 2] = aw * bz + ax * by - ay * bx + az * bw
+    out[..., 3] = aw * bw - ax * bx - ay * by - az * bz
+    return out
 
 
 def conjugate(q: np.ndarray) -> np.ndarray:
@@ -55,10 +59,16 @@ def euler_to_quaternion(euler: np.ndarray) -> np.ndarray:
 def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     """Vectors ``v`` (..., 3) rotated by unit quaternions ``q`` (..., 4)."""
     q = np.asarray(q, dtype=np.float64)
-    u, w = q[..., :3], q[..., 3:]
     v = np.asarray(v, dtype=np.float64)
-    t = 2.0 * np.cross(u, v)
-    return v + w * t + np.cross(u, t)
+    x, y, z, w = q[..., 0], q[..., 1], q[..., 2], q[..., 3]
+    vx, vy, vz = v[..., 0], v[..., 1], v[..., 2]
+    # t = 2 u x v, then v + w t + u x t (u the vector part)
+    tx, ty, tz = 2.0 * (y * vz - z * vy), 2.0 * (z * vx - x * vz), 2.0 * (x * vy - y * vx)
+    out = np.empty(np.broadcast_shapes(q.shape[:-1] + (3,), v.shape))
+    out[..., 0] = vx + w * tx + (y * tz - z * ty)
+    out[..., 1] = vy + w * ty + (z * tx - x * tz)
+    out[..., 2] = vz + w * tz + (x * ty - y * tx)
+    return out
 
 
 def between(a: np.ndarray, b: np.ndarray) -> np.ndarray:
@@ -90,13 +100,13 @@ def normalize(q: np.ndarray) -> np.ndarray:
 
 
 def continuous(q: np.ndarray) -> np.ndarray:
-    """(n, 4) quaternions with signs flipped so each is in the hemisphere of the one before:
-    the same rotations, and interpolation between frames takes the short way."""
+    """(..., n, 4) quaternions with signs flipped so each is in the hemisphere of the one
+    before it along n: the same rotations, and interpolation between frames takes the short way."""
     q = np.array(q, dtype=np.float64)
-    if len(q) > 1:
-        flips = np.sum(q[1:] * q[:-1], axis=-1) < 0.0
-        sign = np.concatenate([[1.0], np.where(np.cumsum(flips) % 2 == 1, -1.0, 1.0)])
-        q *= sign[:, None]
+    if q.shape[-2] > 1:
+        flips = np.sum(q[..., 1:, :] * q[..., :-1, :], axis=-1) < 0.0
+        odd = np.cumsum(flips, axis=-1) % 2 == 1
+        q[..., 1:, :] *= np.where(odd, -1.0, 1.0)[..., None]
     return q
 
 
