@@ -89,7 +89,10 @@ def rotation_angles(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The angle (radians) between rotation matrices, frame by frame."""
     rel = np.einsum("nji,njk->nik", a, b)
     cos = (np.trace(rel, axis1=1, axis2=2) - 1.0) / 2.0
-    return np.arccos(np.clip(cos, -1.0, 1.0))
+    # sin from the skew part: accurate for small angles, where arccos of float32 data is not
+    sin = np.linalg.norm(np.stack([rel[:, 2, 1] - rel[:, 1, 2], rel[:, 0, 2] - rel[:, 2, 0],
+                                   rel[:, 1, 0] - rel[:, 0, 1]], axis=1), axis=1) / 2.0
+    return np.arctan2(sin, cos)
 
 
 def expected_flat(seq) -> dict[int, dict[str, np.ndarray]]:

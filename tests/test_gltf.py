@@ -115,7 +115,7 @@ def test_quaternion_rule_is_z_y_x():
     rng = np.random.default_rng(7)
     euler = rng.uniform(-np.pi, np.pi, (200, 3))
     q = rotations.euler_to_quaternion(euler)
-    assert rotation_angles(quaternion_matrices(q), euler_matrices(euler)).max() < 1e-7  # arccos resolves ~1e-8
+    assert rotation_angles(quaternion_matrices(q), euler_matrices(euler)).max() < 1e-12
     # and it is not another order (x applied last would differ)
     assert rotation_angles(quaternion_matrices(q), np.transpose(euler_matrices(-euler), (0, 2, 1))).max() > 0.1
 
