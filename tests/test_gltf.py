@@ -13,8 +13,8 @@ import pytest
 import motn_kaitai
 from gltf_files import (REAL_FLAT, REAL_RIG, RIG_FILE, ROOT, accessor, euler_matrices, expected_flat,
                         quaternion_matrices, read_gltf, rotation_angles, validate)
-from motn_kaitai.export_gltf_wip import gltf, rotations
-from motn_kaitai.export_gltf_wip import rig as rigs
+from motn_kaitai.export import gltf, rotations
+from motn_kaitai.export import rig as rigs
 
 TRANSLATION_TOL = 1e-5   # metres
 ROTATION_TOL = 1e-4      # radians
@@ -139,7 +139,7 @@ def test_validator_flat_and_rigged(real, human_rig, tmp_path):
 
 
 def test_validator_conformance_files(tmp_path):
-    from motn_kaitai import conformance
+    from motn_kaitai.synth import conformance
     files = []
     for case in conformance.suite_files():
         motn = motn_kaitai.load(case.data)

@@ -21,10 +21,10 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from gltf_files import (REAL_FLAT, REAL_RIG, RIG_FILE, ROOT, TO_BLENDER, euler_matrices, expected_flat,
+from gltf_files import (REAL_FLAT, REAL_RIG, RIG_FILE, ROOT, TO_BLENDER, expected_flat,
                         need, quaternion_matrices, rotation_angles)
-from motn_kaitai.export_gltf_wip import gltf
-from motn_kaitai.export_gltf_wip import rig as rigs
+from motn_kaitai.export import gltf
+from motn_kaitai.export import rig as rigs
 
 #: Longest sequence checked in Blender. glTF times are float32: at frame f the time's rounding
 #: is about f/30 * 2^-24 s, so keys far out land off the integer frames (GEN_FRAMES_MAX's last

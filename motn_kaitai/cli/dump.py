@@ -87,8 +87,12 @@ def cmd_pack(args: argparse.Namespace) -> int:
 
 
 def cmd_schema(args: argparse.Namespace) -> int:
-    from ..export.schema import schema_json
     out = out_arg(args)
+    if args.rig:
+        from ..export.rig import rig_schema_json
+        emit(rig_schema_json(), out)
+        return EXIT_OK
+    from ..export.schema import schema_json
     emit(schema_json(), out)
     return EXIT_OK
 
@@ -133,6 +137,8 @@ def add_parser(sub) -> None:
 
     p = add_command(sub, "schema", cmd_schema, "print the JSON Schema of the dump",
              "Print the JSON Schema (draft 2020-12) of the document `motn dump` writes\n"
-             "and `motn pack` reads (docs/DUMP-JSON.md).",
-             "  motn schema -o motn-dump.schema.json\n")
+             "and `motn pack` reads (docs/DUMP-JSON.md); with --rig, of the rig file\n"
+             "`motn export --rig` reads (docs/EXPORT.md).",
+             "  motn schema -o motn-dump.schema.json\n  motn schema --rig -o motn-rig.schema.json\n")
     add_output(p)
+    p.add_argument("--rig", action="store_true", help="the schema of a rig file instead")

@@ -34,9 +34,9 @@ from . import rotations
 if TYPE_CHECKING:
     from .rig import Rig
 
-__all__ = ["FPS", "HINGE_AXIS", "MOTN_AXES", "FACING", "FLAT_NOTE", "NodeMotion", "SequenceMotion",
-           "GltfDocument", "sequence_motion", "sequence_motions", "build_flat", "build_rigged", "gltf_chunks", "check_size",
-           "MAX_GLTF_SAMPLES", "RIG_NOTE"]
+__all__ = ["FPS", "HINGE_AXIS", "MOTN_AXES", "FACING", "FLAT_NOTE", "RIG_NOTE", "MAX_GLTF_SAMPLES",
+           "NodeMotion", "SequenceMotion", "GltfDocument", "sequence_motion", "sequence_motions",
+           "build_flat", "build_rigged", "gltf_chunks", "check_size"]
 
 #: Frames per second of MOTN motion (a key at every frame, time frame/FPS).
 FPS = 30
@@ -104,7 +104,7 @@ def sequence_motion(seq: Sequence) -> SequenceMotion:
     slots: dict[str, dict[int, int]] = {"pos": {}, "rot": {}, "scale": {}}
     placed: list[tuple[str, int, int, int]] = []  # channel, node, axis column, track row
     for row, track in enumerate(tracks):
-        index = int(getattr(track, "node_index", None) if prop else track.bone_id)
+        index = int(getattr(track, "node_index", -1)) if prop else int(track.bone_id)
         axis = HINGE_AXIS if getattr(track, "hinge", False) else track.axis
         table = slots[track.channel]
         table.setdefault(index, len(table))
@@ -167,7 +167,7 @@ class Builder:
     """Accumulates nodes, accessors and the binary buffer of one glTF document."""
 
     def __init__(self, extras: dict[str, Any]) -> None:
-        from .. import __version__
+        from .._version import __version__
         self.doc: dict[str, Any] = {
             "asset": {"version": "2.0", "generator": f"motn-kaitai {__version__}", "extras": extras},
             "scene": 0, "scenes": [{"name": "MOTN", "nodes": []}], "nodes": [],

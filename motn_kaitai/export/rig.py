@@ -136,7 +136,7 @@ def _bone(key: str, entry: Any) -> Bone:
         if needed not in entry:
             raise RigError(f"{where}.{needed}: missing")
     parent = None if entry["parent"] is None else _bone_id(entry["parent"], f"{where}.parent")
-    translation = _numbers(entry["translation"], 3, f"{where}.translation")
+    tx, ty, tz = _numbers(entry["translation"], 3, f"{where}.translation")
     rotation = _numbers(entry["rotation"], 4, f"{where}.rotation")
     norm = math.sqrt(sum(v * v for v in rotation))
     if abs(norm - 1.0) > UNIT_TOLERANCE:
@@ -145,8 +145,9 @@ def _bone(key: str, entry: Any) -> Bone:
     if name is not None and (not isinstance(name, str) or not name):
         raise RigError(f"{where}.name: must be a non-empty string")
     bone_id = int(key)
-    return Bone(bone_id, name or bone_name(bone_id) or f"bone_{bone_id}", parent, translation,
-                tuple(v / norm for v in rotation))  # type: ignore[arg-type]
+    rx, ry, rz, rw = (v / norm for v in rotation)
+    return Bone(bone_id, name or bone_name(bone_id) or f"bone_{bone_id}", parent, (tx, ty, tz),
+                (rx, ry, rz, rw))
 
 
 def rig_from_dict(obj: Any) -> Rig:
