@@ -40,6 +40,38 @@ def _note(message: str) -> None:
     print(f"{PROG}: note: {message}", file=sys.stderr)
 
 
+def _fitting(rig, label: str, motions: list, named: bool) -> list:
+    """The motions to export on ``rig``. Named sequences must fit it (RigError -> exit 2);
+    of all sequences, those the rig is not made for (its ``motn_rigs``, props, bones it
+    lacks) are left out with a note."""
+    from ..export.rig import RigError, check_fits
+    made_for = sorted(rig.motn_rigs) if rig.motn_rigs is not None else None
+    if named:
+        for motion in motions:
+            try:
+                check_fits(rig, motion)
+            except RigError as exc:
+                raise CliError(f"rig file {label}: {exc}") from None
+            if made_for is not None and motion.rig not in made_for:
+                _note(f"{shown(motion.name)} is of MOTN rig {motion.rig}; {label} is made for "
+                      f"rigs {', '.join(map(str, made_for))}")
+        return motions
+    fitting = []
+    for motion in motions:
+        try:
+            check_fits(rig, motion)
+        except RigError:
+            continue
+        if made_for is None or motion.rig in made_for:
+            fitting.append(motion)
+    if not fitting:
+        raise CliError(f"no sequence fits the rig {label}; name the sequences to export")
+    if len(fitting) < len(motions):
+        rigs_text = f" (made for MOTN rigs {', '.join(map(str, made_for))})" if made_for else ""
+        _note(f"{len(motions) - len(fitting)} sequence(s) left out: not for the rig {label}{rigs_text}")
+    return fitting
+
+
 def cmd_export(args: argparse.Namespace) -> int:
     from ..export import gltf
     from ..export.rig import RigError, load_rig
@@ -55,15 +87,6 @@ def cmd_export(args: argparse.Namespace) -> int:
     inp = load_input(file)
     seqs = [find_sequence(inp, k) for k in keys] if keys else list(inp.motn.sequences)
     seqs = grep_sequences(args.grep, seqs, inp)
-    if rig is not None and not keys and rig.motn_rigs is not None:
-        fitting = [s for s in seqs if s.rig in rig.motn_rigs and s.kind != "prop"]
-        if not fitting:
-            raise CliError(f"{inp.label}: no sequence of the rigs {args.rig} is made for "
-                           f"({', '.join(map(str, sorted(rig.motn_rigs)))})")
-        if len(fitting) < len(seqs):
-            _note(f"{len(seqs) - len(fitting)} sequence(s) of other rigs (or props) left out: "
-                  f"{args.rig} is made for MOTN rigs {', '.join(map(str, sorted(rig.motn_rigs)))}")
-        seqs = fitting
     gltf.check_size(seqs)
     errors: list[str] = []
     motions = gltf.sequence_motions(seqs, errors)
@@ -71,6 +94,8 @@ def cmd_export(args: argparse.Namespace) -> int:
         warn(message)
     if not motions:
         raise CliError(f"{inp.label}: nothing to export: every sequence asked for is damaged")
+    if rig is not None:
+        motions = _fitting(rig, args.rig, motions, named=bool(keys))
     reports: dict[str, dict[int, int]] = {}
     try:
         doc = gltf.build_rigged(rig, motions, reports) if rig is not None else gltf.build_flat(motions)
