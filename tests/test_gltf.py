@@ -204,8 +204,9 @@ def test_rig_channels_are_local_rotations(real, human_rig):
     chain_bones = {b for c in human_rig.chains for b in (c.upper, c.hinge)}
     for index, parts in expected_flat(seq).items():
         if "rotation" in parts and index not in chain_bones:
-            got = quaternion_matrices(pose.local_r[index])  # bind rotations are the identity
-            assert rotation_angles(got, parts["rotation"]).max() < ROTATION_TOL
+            got = quaternion_matrices(pose.local_r[index])
+            bind = quaternion_matrices(np.array([human_rig.bones[index].rotation]))
+            assert rotation_angles(got, bind @ parts["rotation"]).max() < ROTATION_TOL
         if "translation" in parts:
             assert np.abs(pose.local_t[index] - parts["translation"]).max() < TRANSLATION_TOL
 

@@ -129,11 +129,20 @@ def blender_world(report, action_name):
     return {b: np.array(m) for b, m in arm["bones"].items()}
 
 
-def gltf_rotations(world, rest):
-    """World rotations in glTF axes, relative to the rest pose (bind rotations are the
-    identity): Blender's bone axes differ from the nodes' but cancel in pose·rest⁻¹."""
+def bind_worlds(rig):
+    """Per bone, its rest rotation in armature space (glTF axes) from the rig file."""
+    out = {}
+    for bone in rig.bones.values():  # parents first
+        own = quaternion_matrices(np.array([bone.rotation]))[0]
+        out[bone.id] = own if bone.parent is None else out[bone.parent] @ own
+    return out
+
+
+def gltf_rotations(world, rest, bind_world):
+    """World rotations in glTF axes: Blender's bone axes differ from the nodes' but cancel
+    in pose·rest⁻¹, the turn from the rest pose, which then applies to the bind rotation."""
     delta = world[:, :3, :3] @ np.linalg.inv(rest[:3, :3])
-    return C.T @ delta @ C
+    return C.T @ delta @ C @ bind_world
 
 
 def test_rig_in_blender_equals_sample_and_reaches_targets(imported):
@@ -143,19 +152,21 @@ def test_rig_in_blender_equals_sample_and_reaches_targets(imported):
     rest = {b: np.array(m) for b, m in rest.items()}
     name_of = {b.id: b.name for b in rig.bones.values()}
     chain_bones = {b for c in rig.chains for b in (c.upper, c.hinge)}
+    binds = bind_worlds(rig)
     reached = 0
     for seq in jobs["real-rig.glb"][1]:
         world = blender_world(report, seq.name)
         assert len(world) == len(rig.bones)
         heads = {i: world[name_of[i]][:, :3, 3] @ C for i in name_of}     # back to glTF axes
-        rots = {i: gltf_rotations(world[name_of[i]], rest[name_of[i]]) for i in name_of}
+        rots = {i: gltf_rotations(world[name_of[i]], rest[name_of[i]], binds[i]) for i in name_of}
         for index, want in expected_flat(seq).items():
             if "translation" in want:  # root and IK targets: children of the armature
                 assert np.abs(heads[index] - want["translation"]).max() < TRANSLATION_TOL, (seq.name, index)
             if "rotation" in want and index not in chain_bones:
                 parent = rig.bones[index].parent
                 local = rots[index] if parent is None else np.transpose(rots[parent], (0, 2, 1)) @ rots[index]
-                assert rotation_angles(local, want["rotation"]).max() < ROTATION_TOL, (seq.name, index)
+                bind = quaternion_matrices(np.array([rig.bones[index].rotation]))
+                assert rotation_angles(local, bind @ want["rotation"]).max() < ROTATION_TOL, (seq.name, index)
         for chain in rig.chains:
             if chain.target not in {i for i, w in expected_flat(seq).items() if "translation" in w}:
                 continue
