@@ -21,7 +21,7 @@ from cli_files import (H05, H1, H2, HM1, ROOT, assert_one_line_error,
                        idle_record, motn, walk_record)
 from motn_struct import motn_file
 
-COMMANDS = ("list", "info", "dump", "schema", "sample", "plot", "generate", "rebuild", "audit")
+COMMANDS = ("list", "info", "dump", "schema", "export", "sample", "plot", "generate", "rebuild", "audit")
 
 # ------------------------------------------------------------------------- help
 
