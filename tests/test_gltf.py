@@ -290,3 +290,16 @@ def test_synthetic_rig_covers_every_human_bone_of_the_real_file(real, human_rig)
     animated = {t.bone_id for s in real if s.kind != "prop" and s.rig in human_rig.motn_rigs
                 for t in s.tracks}
     assert animated <= set(human_rig.bones)
+
+
+def test_export_size_is_bounded_before_any_work(monkeypatch):
+    """A hostile file's entries can share one heavy record: the samples an export would
+    write are counted first and refused over the limit, naming it."""
+    motn = motn_kaitai.load(motn_kaitai.sample_path())
+    seqs = [s for s in motn if s.error is None]
+    total = sum(s.frame_count * len(s.tracks) for s in seqs)
+    monkeypatch.setattr(gltf, "MAX_GLTF_SAMPLES", total - 1)
+    with pytest.raises(motn_kaitai.MotnError, match=f"samples to export: {total:,} is more than the limit"):
+        gltf.check_size(seqs)
+    monkeypatch.setattr(gltf, "MAX_GLTF_SAMPLES", total)
+    gltf.check_size(seqs)
