@@ -303,3 +303,11 @@ def test_export_size_is_bounded_before_any_work(monkeypatch):
         gltf.check_size(seqs)
     monkeypatch.setattr(gltf, "MAX_GLTF_SAMPLES", total)
     gltf.check_size(seqs)
+
+
+def test_a_motion_without_frames_is_left_out():
+    empty = gltf.SequenceMotion("EMPTY", "prop", 0x7FFF, 0, "prop:EMPTY",
+                                [gltf.NodeMotion(0, "node_0", rotation=np.zeros((0, 4)))])
+    doc = gltf.build_flat([empty])
+    assert doc.left_out == [("EMPTY", "it has no frames (glTF has no empty animation)")]
+    assert "animations" not in doc.json

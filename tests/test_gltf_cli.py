@@ -51,8 +51,7 @@ def test_unknown_sequence(tmp_path):
 def test_damaged_sequence_alone_is_refused(damaged, tmp_path):
     out = tmp_path / "x.glb"
     r = motn("export", damaged, "BAD", "-o", out)
-    assert r.returncode == 2
-    assert "BAD" in r.stderr and "nothing to export" in r.stderr and "Traceback" not in r.stderr
+    assert_one_line_error(r, "nothing to export: sequence 'BAD', field ", "offset 0x")
     assert not out.exists()
 
 

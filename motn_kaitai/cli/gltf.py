@@ -90,10 +90,11 @@ def cmd_export(args: argparse.Namespace) -> int:
     gltf.check_size(seqs)
     errors: list[str] = []
     motions = gltf.sequence_motions(seqs, errors)
+    if not motions:  # one line: the (first) damage
+        more = f" (and {len(errors) - 1} more damaged)" if len(errors) > 1 else ""
+        raise CliError(f"{inp.label}: nothing to export: {errors[0]}{more}")
     for message in errors:
         warn(message)
-    if not motions:
-        raise CliError(f"{inp.label}: nothing to export: every sequence asked for is damaged")
     if rig is not None:
         motions = _fitting(rig, args.rig, motions, named=bool(keys))
     reports: dict[str, dict[int, int]] = {}

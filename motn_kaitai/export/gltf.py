@@ -217,8 +217,9 @@ class Builder:
                   extras: dict[str, Any]) -> None:
         """One animation of ``targets`` (node, path, values at every frame), LINEAR keys;
         none (noted in ``left_out``) when there is no target."""
-        if not targets:
-            self.left_out.append((name, "it has no tracks (glTF has no empty animation)"))
+        if not targets or frame_count < 1:
+            self.left_out.append((name, "it has no tracks (glTF has no empty animation)" if not targets
+                                  else "it has no frames (glTF has no empty animation)"))
             return
         time = self.time_accessor(frame_count)
         samplers, channels = [], []
