@@ -101,3 +101,10 @@ def test_schema_rig():
     schema = json.loads(r.stdout)
     assert schema["$id"].startswith("urn:motn-kaitai:rig-schema:")
     assert schema["properties"]["format"] == {"const": "motn-rig"}
+
+
+def test_a_sequence_without_tracks_alone_is_refused(tmp_path):
+    out = tmp_path / "x.glb"
+    r = motn("export", "GEN_NO_TRACKS", "-o", out)
+    assert_one_line_error(r, "nothing to export: GEN_NO_TRACKS: it has no tracks")
+    assert not out.exists()

@@ -102,10 +102,11 @@ def cmd_export(args: argparse.Namespace) -> int:
         doc = gltf.build_rigged(rig, motions, reports) if rig is not None else gltf.build_flat(motions)
     except RigError as exc:
         raise CliError(f"rig file {args.rig}: {exc}") from None
+    if not doc.json.get("animations"):
+        name, reason = doc.left_out[0]
+        raise CliError(f"{inp.label}: nothing to export: {shown(name)}: {reason}")
     for name, reason in doc.left_out:
         warn(f"{shown(name)}: left out: {reason}")
-    if not doc.json.get("animations"):
-        raise CliError(f"{inp.label}: nothing to export: no sequence asked for has a track")
     for name, missed in reports.items():
         for target, frames in missed.items():
             bone = rig.bones[target].name if rig is not None else str(target)
