@@ -49,7 +49,7 @@ FACING = "-Z"
 #: The flat export's label (asset extras and docs).
 FLAT_NOTE = "channels as stored; IK targets are not solved"
 #: Samples (tracks x frames, summed over the sequences) one export writes at most, so a
-#: hostile file's shared heavy records cannot blow memory. The retail file: 1,299,588.
+#: hostile file's shared heavy records cannot blow memory. The retail file: 3,610,034.
 MAX_GLTF_SAMPLES = 16_000_000
 #: Euler rule written to the asset extras.
 EULER_RULE = "R = Rz*Ry*Rx (X applied first), q = qz*qy*qx, local transform T*R"
@@ -187,7 +187,7 @@ class Builder:
             self.doc["nodes"][parent].setdefault("children", []).append(index)
         return index
 
-    def accessor(self, data: np.ndarray, kind: str, bounds: bool = False, view_extra=None) -> int:
+    def accessor(self, data: np.ndarray, kind: str, bounds: bool = False) -> int:
         """Add float data (rows of ``kind``: SCALAR, VEC3, VEC4, MAT4) as a buffer view and
         accessor; its accessor index. ``bounds`` writes min/max (required on inputs)."""
         data = np.ascontiguousarray(data, dtype="<f4")
@@ -248,6 +248,7 @@ def asset_extras(kind: str, note: str) -> dict[str, Any]:
 
 
 def animation_extras(motion: SequenceMotion) -> dict[str, Any]:
+    """The ``extras`` of a sequence's animation: its kind, rig id and frame count."""
     return {"motn_kind": motion.kind, "motn_rig": motion.rig, "motn_frame_count": motion.frame_count,
             **motion.extras}
 
