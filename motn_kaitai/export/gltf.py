@@ -49,8 +49,9 @@ FACING = "-Z"
 #: The flat export's label (asset extras and docs).
 FLAT_NOTE = "channels as stored; IK targets are not solved"
 #: Samples (tracks x frames, summed over the sequences) one export writes at most, so a
-#: hostile file's shared heavy records cannot blow memory. The retail file: 3,610,034.
-MAX_GLTF_SAMPLES = 16_000_000
+#: hostile file's shared heavy records cannot blow memory (about 60 bytes of peak memory
+#: each). The retail file: 3,610,034.
+MAX_GLTF_SAMPLES = 8_000_000
 #: Euler rule written to the asset extras.
 EULER_RULE = "R = Rz*Ry*Rx (X applied first), q = qz*qy*qx, local transform T*R"
 
