@@ -13,7 +13,8 @@ import pytest
 import motn_kaitai
 from gltf_files import (REAL_FLAT, REAL_RIG, RIG_FILE, ROOT, accessor, euler_matrices, expected_flat,
                         quaternion_matrices, read_gltf, rotation_angles, validate)
-from motn_kaitai.export import gltf, rotations
+from motn_kaitai.export import gltf
+from motn_kaitai.rotation import euler_quaternions
 from motn_kaitai.export import rig as rigs
 
 TRANSLATION_TOL = 1e-5   # metres
@@ -114,7 +115,7 @@ def test_hinge_angle_is_a_rotation_about_z(real):
 def test_quaternion_rule_is_z_y_x():
     rng = np.random.default_rng(7)
     euler = rng.uniform(-np.pi, np.pi, (200, 3))
-    q = rotations.euler_to_quaternion(euler)
+    q = euler_quaternions(euler)
     assert rotation_angles(quaternion_matrices(q), euler_matrices(euler)).max() < 1e-12
     # and it is not another order (x applied last would differ)
     assert rotation_angles(quaternion_matrices(q), np.transpose(euler_matrices(-euler), (0, 2, 1))).max() > 0.1

@@ -28,7 +28,9 @@ import orjson
 
 from ..bones import bone_name
 from ..errors import MotnError
+from ..layout import HINGE_AXIS
 from ..model import Sequence
+from ..rotation import euler_quaternions
 from . import rotations
 
 if TYPE_CHECKING:
@@ -40,8 +42,6 @@ __all__ = ["FPS", "HINGE_AXIS", "MOTN_AXES", "FACING", "FLAT_NOTE", "RIG_NOTE", 
 
 #: Frames per second of MOTN motion (a key at every frame, time frame/FPS).
 FPS = 30
-#: The axis of the one angle of the hinge bones 7, 14, 28, 34 (docs/SEMANTICS.md).
-HINGE_AXIS = "z"
 #: How MOTN coordinates map to glTF's, written to ``asset.extras.motn_axes``.
 MOTN_AXES = "identity: MOTN x, y, z are glTF x, y, z (both +Y up, right-handed, metres)"
 #: Which way a character faces in MOTN (and so glTF) coordinates (docs/EXPORT.md).
@@ -114,7 +114,7 @@ def sequence_motion(seq: Sequence) -> SequenceMotion:
               for channel, table in slots.items()}
     for channel, index, column, row in placed:
         arrays[channel][slots[channel][index], :, column] = values[row]
-    quats = rotations.continuous(rotations.euler_to_quaternion(arrays["rot"]))
+    quats = rotations.continuous(euler_quaternions(arrays["rot"]))
     for index in sorted(set().union(*slots.values())):
         node = NodeMotion(index, node_name(index, seq.rig, prop))
         if index in slots["pos"]:

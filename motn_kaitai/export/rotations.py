@@ -1,11 +1,11 @@
 """Quaternion arithmetic on arrays of frames, for the glTF export and the IK solver.
 
 Quaternions are ``(..., 4)`` float arrays in glTF's order ``(x, y, z, w)``. MOTN's Euler
-triples compose as R = Rz·Ry·Rx (X applied first), so q = qz ⊗ qy ⊗ qx
-(docs/EXPORT.md; the evidence is in docs/SEMANTICS.md).
+triples become quaternions in :func:`motn_kaitai.rotation.euler_quaternions` (the one home
+of the rule, q = qz ⊗ qy ⊗ qx); this module composes and applies them.
 
 >>> import numpy as np
->>> q = euler_to_quaternion(np.array([[0.0, 0.0, np.pi / 2]]))
+>>> q = axis_angle(np.array([0.0, 0.0, 1.0]), np.array([np.pi / 2]))
 >>> np.round(rotate(q, np.array([1.0, 0.0, 0.0])), 6) + 0.0
 array([[0., 1., 0.]])
 """
@@ -40,20 +40,6 @@ def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 def conjugate(q: np.ndarray) -> np.ndarray:
     """The inverse of unit quaternions."""
     return np.asarray(q, dtype=np.float64) * np.array([-1.0, -1.0, -1.0, 1.0])
-
-
-def euler_to_quaternion(euler: np.ndarray) -> np.ndarray:
-    """(n, 3) angles (rx, ry, rz) in radians -> (n, 4) quaternions qz ⊗ qy ⊗ qx."""
-    euler = np.asarray(euler, dtype=np.float64)
-    half = euler / 2.0
-    c, s = np.cos(half), np.sin(half)
-    cx, cy, cz = c[..., 0], c[..., 1], c[..., 2]
-    sx, sy, sz = s[..., 0], s[..., 1], s[..., 2]
-    # qz ⊗ qy ⊗ qx written out (the product of the three single-axis quaternions)
-    return np.stack([cz * cy * sx - sz * sy * cx,
-                     cz * sy * cx + sz * cy * sx,
-                     sz * cy * cx - cz * sy * sx,
-                     cz * cy * cx + sz * sy * sx], axis=-1)
 
 
 def rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
