@@ -10,7 +10,7 @@ import pytest
 
 from motn_kaitai import Sequence, plot
 from motn_kaitai.cli import build_parser
-from motn_kaitai.export import csv_chunks, dump_dict, pack
+from motn_kaitai.export import csv_chunks, dump_dict, gltf, pack
 from motn_kaitai.synth import conformance, generator
 
 #: (command, option dest, the API callable, its parameter)
@@ -20,6 +20,7 @@ MIRRORS = [
     ("dump", "unit", csv_chunks, "unit"),
     ("sample", "unit", Sequence.sample, "unit"),
     ("sample", "half", Sequence.sample, "half"),
+    ("export", "half", gltf.sequence_motion, "half"),
     ("plot", "unit", plot.render, "unit"),
     ("plot", "dpi", plot.render, "dpi"),
     ("pack", "strict", pack.pack_text_with_source, "strict"),

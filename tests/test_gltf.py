@@ -312,3 +312,16 @@ def test_a_motion_without_frames_is_left_out():
     doc = gltf.build_flat([empty])
     assert doc.left_out == [("EMPTY", "it has no frames (glTF has no empty animation)")]
     assert "animations" not in doc.json
+
+
+def test_half_rule_reaches_the_export(real):
+    """--half game samples with the game's binary16 rule (one subnormal word in the real file)."""
+    seq = real["AKI_AKI_KONGO_TYUKEN_C_MID"]
+    ieee, game = gltf.sequence_motion(seq), gltf.sequence_motion(seq, "game")
+    differ = [a.index for a, b in zip(ieee.nodes, game.nodes)
+              if a.rotation is not None and np.abs(a.rotation - b.rotation).max() > 1e-12]
+    assert differ == [25]
+    want = euler_matrices(np.stack([row for t, row in zip(seq.tracks, seq.sample(half="game"))
+                                    if t.bone_id == 25 and t.channel == "rot"], axis=1))
+    got = quaternion_matrices(next(n for n in game.nodes if n.index == 25).rotation)
+    assert rotation_angles(got, want).max() < 1e-12

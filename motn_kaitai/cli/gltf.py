@@ -4,6 +4,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from ..layout import HALF_RULES
 from ..output import write_chunks_atomic
 from .args import (
     CliError, EXIT_DAMAGED, EXIT_OK, FILE_HELP, PROG, add_command, find_sequence, grep_sequences,
@@ -89,7 +90,7 @@ def cmd_export(args: argparse.Namespace) -> int:
     seqs = grep_sequences(args.grep, seqs, inp)
     gltf.check_size(seqs)
     errors: list[str] = []
-    motions = gltf.sequence_motions(seqs, errors)
+    motions = gltf.sequence_motions(seqs, errors, half=args.half)
     if not motions:  # one line: the (first) damage
         more = f" (and {len(errors) - 1} more damaged)" if len(errors) > 1 else ""
         raise CliError(f"{inp.label}: nothing to export: {errors[0]}{more}")
@@ -135,7 +136,7 @@ def add_parser(sub) -> None:
         "  motn export motion.bin --grep '^A_WALK' --format gltf -o walks.gltf\n"
         "  motn export motion.bin A_WALK_L_02 --rig human -o walk-rig.glb\n",
         usage="motn export [-h] [FILE] [SEQ...] [--grep PATTERN] [--format {gltf,glb}] -o OUT "
-              "[--rig RIG.json]")
+              "[--rig RIG.json] [--half {ieee,game}]")
     p.add_argument("items", nargs="*", metavar="FILE|SEQ",
                    help=FILE_HELP + "; sequence names or table indexes (default: all)")
     p.add_argument("--grep", metavar="PATTERN",
@@ -143,6 +144,9 @@ def add_parser(sub) -> None:
     p.add_argument("--format", choices=FORMATS,
                    help="gltf (JSON, buffer embedded) or glb (binary); default: from OUT's suffix")
     p.add_argument("-o", "--output", metavar="OUT", required=True, help="the file to write (atomically)")
+    p.add_argument("--half", choices=HALF_RULES, default="ieee",
+                   help="binary16 decoding: IEEE 754 (default) or the game's bit shift, which "
+                        "differs on subnormal words only (docs/SEMANTICS.md)")
     p.add_argument("--rig", metavar="RIG.json",
                    help="a rig file (motn schema --rig): export an armature and solve the IK chains; "
                         "'human' is the synthetic human rig the package ships")

@@ -28,7 +28,7 @@ import orjson
 
 from ..bones import bone_name
 from ..errors import MotnError
-from ..layout import HINGE_AXIS
+from ..layout import HINGE_AXIS, HalfRule
 from ..model import Sequence
 from ..rotation import euler_quaternions
 from . import rotations
@@ -87,11 +87,12 @@ def node_name(index: int, rig: int, prop: bool = False) -> str:
     return bone_name(index, rig) or f"bone_{index}"
 
 
-def sequence_motion(seq: Sequence) -> SequenceMotion:
+def sequence_motion(seq: Sequence, half: HalfRule = "ieee") -> SequenceMotion:
     """The nodes ``seq`` animates and their transforms at every frame (MotnError, naming the
-    sequence, if it is damaged or a value is not finite)."""
+    sequence, if it is damaged or a value is not finite); ``half`` is the binary16 rule of
+    :meth:`Sequence.sample` ("ieee", or "game": the game's decoding)."""
     tracks = seq.tracks
-    values = seq.sample()
+    values = seq.sample(half=half)
     frames = seq.frame_count
     prop = seq.kind == "prop"
     bad = ~np.isfinite(values).all(axis=1) if len(values) else np.zeros(0, bool)
@@ -127,13 +128,14 @@ def sequence_motion(seq: Sequence) -> SequenceMotion:
     return motion
 
 
-def sequence_motions(sequences: Iterable[Sequence], errors: list[str]) -> list[SequenceMotion]:
+def sequence_motions(sequences: Iterable[Sequence], errors: list[str],
+                     half: HalfRule = "ieee") -> list[SequenceMotion]:
     """The motions of the sequences that are not damaged; a message per damaged one (naming
     it, its field and offset) is appended to ``errors``."""
     motions = []
     for seq in sequences:
         try:
-            motions.append(sequence_motion(seq))
+            motions.append(sequence_motion(seq, half))
         except MotnError as exc:
             errors.append(str(exc.with_context(sequence=seq.name)))
     return motions
