@@ -1,0 +1,247 @@
+// The viewer's access to a MOTN file: everything through the parser the Kaitai Struct compiler
+// generated from motn.ksy (window.Motn.Motn, bundled) on the kaitai-struct runtime. This module
+// walks the spec's objects and turns its errors into the library's wording; it reads no bytes.
+"use strict";
+var MotnReader = (function () {
+  var KS = window.KaitaiStream;
+  var MotnParser = window.Motn.Motn;
+  var FIELDS = window.MOTN_KSY_FIELDS || {};
+  var CONTEXT = window.MOTN_CONTEXT || { checkMessages: {}, humanBones: {}, humanRigs: [] };
+
+  // The generated code passes each validation error its stream and spec path, which the
+  // runtime's error classes drop; keep both (as tools/dump.js does under Node).
+  Object.keys(KS).forEach(function (name) {
+    var Base = KS[name];
+    if (!/^Validation\w+Error$/.test(name) || typeof Base !== "function" || Base.motnKeeps) return;
+    var Keeping = function () {
+      var args = Array.prototype.slice.call(arguments);
+      var err = new (Function.prototype.bind.apply(Base, [null].concat(args.slice(0, Base.length))))();
+      err.io = args[Base.length];
+      err.srcPath = args[Base.length + 1];
+      return err;
+    };
+    Keeping.prototype = Base.prototype;
+    Keeping.motnKeeps = true;
+    KS[name] = Keeping;
+  });
+
+  // The library's MotnError text: "sequence 'NAME', field F, offset 0xN: reason".
+  function pyRepr(text) {
+    var quote = text.indexOf("'") >= 0 && text.indexOf('"') < 0 ? '"' : "'";
+    return quote + text.replace(/\\/g, "\\\\").split(quote).join("\\" + quote) + quote;
+  }
+  function errorText(sequence, field, offset, reason) {
+    var where = [];
+    if (sequence !== null && sequence !== undefined) {
+      where.push(typeof sequence === "string" ? "sequence " + pyRepr(sequence) : "sequence #" + sequence);
+    }
+    if (field) where.push("field " + field);
+    if (offset !== null && offset !== undefined) where.push("offset 0x" + offset.toString(16));
+    return (where.length ? where.join(", ") + ": " : "") + reason;
+  }
+
+  // A parser error as {field, offset, reason}. base: absolute offset of byte 0 of the record's
+  // block-1 substream (record + 0x0C), which the generated code reads from a copy.
+  function describe(err, recordOfs, frameCount) {
+    var known = err && err.srcPath ? FIELDS[err.srcPath] : null;
+    var field = known ? known[0] : null;
+    var offset = null;
+    if (err && err.io && typeof err.io.pos === "number") {
+      var inBlock1 = field && /^(channel_list|channel_set)\./.test(field);
+      offset = err.io.pos + (inBlock1 && recordOfs !== null ? recordOfs + 12 : 0);
+      var width = known ? known[1] : 0;
+      if (field === "track_frames.inner") width = frameCount > 255 ? 2 : 1;  // the element read
+      if (field === "channel_set.check_reserved_bits") width = 2;  // the word whose bits are set
+      if (!/\.check_/.test(field || "") || field === "channel_set.check_reserved_bits") offset -= width;
+    }
+    var reason;
+    if (field && CONTEXT.checkMessages[field]) reason = CONTEXT.checkMessages[field];
+    else if (err && /^Validation/.test(err.name || "")) reason = "validation failed: " + err.message;
+    else if (err && err.name === "EOFError") reason = "data ends early (" + err.message + ")";
+    else if (err instanceof RangeError && /call stack/.test(err.message)) reason = "structure nests too deeply";
+    else reason = (err && err.name ? err.name + ": " : "") + (err && err.message ? err.message : String(err));
+    if (offset === null && recordOfs !== null) offset = recordOfs;
+    return { field: field || (recordOfs !== null ? "record" : null), offset: offset, reason: reason };
+  }
+
+  function boneName(boneId, rig) {
+    if (CONTEXT.humanRigs.indexOf(rig) < 0) return null;
+    return CONTEXT.humanBones[boneId] || null;
+  }
+
+  var KIND = ["keyframed", "sampled", "prop"];
+
+  // The record at `ofs` parsed afresh (not cached on the entry, so the file's objects stay
+  // small); on failure the partly read record (frame and rig words) and the error.
+  function parseRecord(root, entry, ofs) {
+    var io = root._io;
+    var record = Object.create(MotnParser.Record.prototype);
+    var error = null;
+    try {
+      io.seek(ofs);
+      MotnParser.Record.call(record, io, entry, root, ofs);
+    } catch (err) {
+      error = err;
+    }
+    return { record: record, error: error };
+  }
+
+  // Tracks and keys of a parsed record, as `motn list` counts them.
+  function counts(record) {
+    var body = record.body;
+    if (record.kind === MotnParser.RecordKind.KEYFRAMED) {
+      var tracks = 0, keys = 0;
+      body.block1.channelSets.forEach(function (set) { if (!set.isTerminator) tracks += set.numChannels; });
+      body.numInnerKeys.forEach(function (n) { keys += n + 2; });
+      return [tracks, keys];
+    }
+    if (record.kind === MotnParser.RecordKind.SAMPLED) return [body.numWords, body.numWords * record.numFrames];
+    return [9 * body.numNodes, 9 * body.numNodes * body.numSamples];
+  }
+
+  // Open a file: header, tables and names through the generated parser, then every distinct
+  // record parsed once for its counts (or its error) and dropped. Throws Error(message) for a
+  // file that cannot be listed at all.
+  function open(buffer, name) {
+    var bytes = new Uint8Array(buffer);
+    if (bytes.length === 0) throw new Error((name || "the file") + " is empty (0 bytes): not a MOTN file");
+    var root, entries;
+    try {
+      root = new MotnParser(new KS(buffer));
+      entries = root.entries;
+      entries.forEach(function (e) { e.name; });  // eslint-disable-line no-unused-expressions
+    } catch (err) {
+      var d = describe(err, null, 0);
+      throw new Error((name || "the file") + " is not a readable MOTN file (" + bytes.length.toLocaleString("en-US")
+        + " bytes): " + errorText(null, d.field, d.offset, d.reason));
+    }
+    var byRecord = new Map();
+    var rows = entries.map(function (entry, index) {
+      var ofs = entry.ofsRecord;
+      var rec = byRecord.get(ofs);
+      if (rec === undefined) {
+        var parsed = parseRecord(root, entry, ofs);
+        var r = parsed.record;
+        rec = { kind: KIND[r.kind] || "keyframed", rig: r.rigId, frames: r.numFrames, names: [],
+                tracks: null, keys: null, fault: null };
+        if (parsed.error) rec.fault = describe(parsed.error, ofs, r.numFrames);
+        else {
+          var c = counts(r);
+          rec.tracks = c[0];
+          rec.keys = c[1];
+        }
+        byRecord.set(ofs, rec);
+      }
+      rec.names.push(entry.name);
+      return {
+        index: index, name: entry.name, kind: rec.kind, rig: rec.rig, frame_count: rec.frames,
+        tracks: rec.tracks, keys: rec.keys, data_ofs: entry.ofsRecordRel,
+        error: rec.fault ? errorText(entry.name, rec.fault.field, rec.fault.offset, rec.fault.reason) : null,
+      };
+    });
+    rows.forEach(function (row) {
+      var names = byRecord.get(entries[row.index].ofsRecord).names;
+      row.shared = names.filter(function (n) { return n !== row.name; });
+    });
+    return { name: name, size: bytes.length, root: root, entries: entries, rows: rows };
+  }
+
+  var enumName = function (table, value) { return String(table[value]).toLowerCase(); };
+
+  // The tracks of entry `index`: keyframed {bone_id, channel, axis, keys: [{frame, code, words}]};
+  // sampled and prop {bone_id, channel, axis, encoding, words (one per frame)}; rows in the
+  // library's track order. Throws Error(the list's message) for a damaged record.
+  function tracks(file, index) {
+    var entry = file.entries[index];
+    var parsed = parseRecord(file.root, entry, entry.ofsRecord);
+    var record = parsed.record;
+    if (parsed.error) {
+      var d = describe(parsed.error, entry.ofsRecord, record.numFrames);
+      throw new Error(errorText(entry.name, d.field, d.offset, d.reason));
+    }
+    var out = [];
+    var body = record.body;
+    if (record.kind === MotnParser.RecordKind.KEYFRAMED) {
+      body.block1.channelSets.forEach(function (set) {
+        if (set.isTerminator) return;
+        set.channels.forEach(function (ch) {
+          out.push({ bone_id: ch.boneId, channel: enumName(MotnParser.ChannelKind, ch.channel),
+                     axis: enumName(MotnParser.Axis, ch.axis),
+                     keys: ch.keys.map(function (k) { return { frame: k.frame, code: k.code, words: k.words }; }) });
+        });
+      });
+    } else if (record.kind === MotnParser.RecordKind.SAMPLED) {
+      var frames = body.frames;
+      var col = function (bone, channel, axis, encoding, get, hinge) {
+        out.push({ bone_id: bone, channel: channel, axis: axis, encoding: encoding, hinge: !!hinge,
+                   words: frames.map(get) });
+      };
+      [0, 1, 2].forEach(function (i) { col(0, "pos", "xyz"[i], "binary16", function (f) { return f.rootPosition[i]; }); });
+      [0, 1, 2].forEach(function (i) { col(0, "rot", "xyz"[i], "angle16", function (f) { return f.rootRotation[i]; }); });
+      (frames.length ? frames[0].bones : []).forEach(function (slot) {
+        if (!slot.mask.isPresent) return;
+        var n = slot.boneId;
+        // A hinge bone's one angle: its axis is not decided by the file; "x" as the library says.
+        (slot.mask.isHinge ? ["x"] : ["x", "y", "z"]).forEach(function (a, i) {
+          col(n, "rot", a, "angle16", function (f) { return f.bones[n].angles[i]; }, slot.mask.isHinge);
+        });
+      });
+    } else {
+      var ns = body.numSamples;
+      var constant = function (w) { var a = []; for (var j = 0; j < ns; j++) a.push(w); return a; };
+      body.nodes.forEach(function (node, k) {
+        var arrays = body.arrays[k];
+        var add = function (channel, axis, encoding, words) {
+          out.push({ bone_id: -1, node_index: k, channel: channel, axis: axis, encoding: encoding, words: words });
+        };
+        [0, 1, 2].forEach(function (i) { add("pos", "xyz"[i], "binary16", constant(node.position[i].position)); });
+        [0, 1, 2].forEach(function (i) {
+          add("rot", "xyz"[i], "angle16", node.rotation[i].ofsAngles
+            ? Array.from(arrays.angles[i].samples) : constant(node.rotation[i].angle));
+        });
+        [0, 1, 2].forEach(function (i) {
+          var words = [];
+          for (var j = 0; j < ns; j++) words.push(node.ofsScales ? arrays.scales[3 * j + i] : node.scale[i]);
+          add("scale", "xyz"[i], "binary16", words);
+        });
+      });
+    }
+    return { kind: KIND[record.kind], rig: record.rigId, frames: record.numFrames, tracks: out };
+  }
+
+  // Every track's values at frames 0 .. frames-1 (metres, radians, scale factors), as
+  // Sequence.sample(): keyframed curves evaluated, sampled and prop values as stored.
+  function sample(file, index) {
+    var t = tracks(file, index);
+    return {
+      kind: t.kind, rig: t.rig, frames: t.frames,
+      tracks: t.tracks.map(function (tr) {
+        var values = tr.keys
+          ? MotnCurves.sampleTrack(tr.keys, t.frames, tr.channel === "rot" ? MotnCurves.TWO_PI : 1)
+          : MotnCurves.frameValues(tr.words, tr.encoding, t.frames);
+        return { bone_id: tr.bone_id, node_index: tr.node_index === undefined ? null : tr.node_index,
+                 channel: tr.channel, axis: tr.axis, hinge: !!tr.hinge,
+                 keyFrames: tr.keys ? tr.keys.map(function (k) { return k.frame; }) : null, values: values };
+      }),
+    };
+  }
+
+  // The entry's extra-data events [{frame, type, param, arg}] (terminator excluded), or
+  // {error} when its block does not parse.
+  function events(file, index) {
+    var entry = file.entries[index];
+    try {
+      var block = entry.extra;
+      var list = block.events || [];
+      return { events: list.filter(function (e) { return !e.isTerminator; }).map(function (e) {
+        return { frame: e.frame, type: e.eventType, param: e.param, arg: Array.from(e.arg || []) };
+      }) };
+    } catch (err) {
+      var d = describe(err, null, 0);
+      return { events: [], error: errorText(entry.name, d.field, d.offset, d.reason) };
+    }
+  }
+
+  return { open: open, tracks: tracks, sample: sample, events: events, boneName: boneName,
+           errorText: errorText };
+})();
