@@ -6,7 +6,8 @@
 // JOB: {"page": "/abs/page.html", "steps": [STEP...], "width": 1400, "height": 900}
 // Each STEP gives one entry of "results":
 //   {"op": "sequences"}                        window.motn.sequences()
-//   {"op": "sample", "names": [NAME...]}       {NAME: window.motn.sample(NAME) or {"error": message}}
+//   {"op": "sample", "names": [NAME...]}       {NAME: window.motn.sample(NAME) or {"error": message}};
+//                                              non-finite values as the strings "NaN", "Infinity", "-Infinity"
 //   {"op": "open", "file": PATH, "name": N}    window.motn.open(bytes of PATH, N): {"ok", "error"}
 //   {"op": "select", "name": NAME}             window.motn.select(NAME) and the time it took (ms)
 //   {"op": "eval", "expr": JS}                 the value of the expression JS (ad hoc measurements)
@@ -36,7 +37,11 @@ async function step(page, s, cdp) {
       return page.evaluate((names) => {
         const out = {};
         for (const n of names) {
-          try { out[n] = window.motn.sample(n); } catch (err) { out[n] = { error: String(err.message || err) }; }
+          try {
+            out[n] = window.motn.sample(n);
+            // JSON has no NaN or Infinity (binary16 words can be either): as strings "NaN", "Infinity".
+            for (const t of out[n].tracks) t.values = t.values.map((v) => (Number.isFinite(v) ? v : String(v)));
+          } catch (err) { out[n] = { error: String(err.message || err) }; }
         }
         return out;
       }, s.names);

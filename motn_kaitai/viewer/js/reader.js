@@ -40,6 +40,9 @@ var MotnReader = (function () {
     return (where.length ? where.join(", ") + ": " : "") + reason;
   }
 
+  // Checks on bits of the field read just before them: how far back that field starts.
+  var BITS_CHECKED = { "channel_set.check_reserved_bits": 2, "track_codes.check_unused_bits": 1 };
+
   // A parser error as {field, offset, reason}. base: absolute offset of byte 0 of the record's
   // block-1 substream (record + 0x0C), which the generated code reads from a copy.
   function describe(err, recordOfs, frameCount) {
@@ -49,10 +52,12 @@ var MotnReader = (function () {
     if (err && err.io && typeof err.io.pos === "number") {
       var inBlock1 = field && /^(channel_list|channel_set)\./.test(field);
       offset = err.io.pos + (inBlock1 && recordOfs !== null ? recordOfs + 12 : 0);
-      var width = known ? known[1] : 0;
-      if (field === "track_frames.inner") width = frameCount > 255 ? 2 : 1;  // the element read
-      if (field === "channel_set.check_reserved_bits") width = 2;  // the word whose bits are set
-      if (!/\.check_/.test(field || "") || field === "channel_set.check_reserved_bits") offset -= width;
+      // The library points at the field read, not past it: a scalar's width back; a check on
+      // bits of what was just read, at the word or byte holding them; other checks, where the
+      // block really ends.
+      if (BITS_CHECKED[field]) offset -= BITS_CHECKED[field];
+      else if (field === "track_frames.inner") offset -= frameCount > 255 ? 2 : 1;  // the element
+      else if (!/\.check_/.test(field || "")) offset -= known ? known[1] : 0;
     }
     var reason;
     if (field && CONTEXT.checkMessages[field]) reason = CONTEXT.checkMessages[field];
