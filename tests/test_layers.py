@@ -17,7 +17,7 @@ LAYERS: list[set[str]] = [
     {"evaluate"},
     {"tracks", "records", "model"},
     {"loader", "writer", "authoring"},
-    {"export", "synth", "plot"},
+    {"export", "synth", "plot", "viewer"},
     {"cli", "__init__", "__main__"},
 ]
 LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}

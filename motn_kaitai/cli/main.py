@@ -22,12 +22,12 @@ from collections.abc import Sequence as Seq
 from .._version import __version__
 from ..errors import MotnError
 from ..output import OutputError
-from . import dump, inspect, make, sample
+from . import dump, inspect, make, sample, view
 from .args import EXIT_ERROR, EXIT_OK, PROG, CliError, Formatter
 
 
 #: The command groups, in the order ``motn --help`` lists their commands.
-COMMAND_MODULES = (inspect, dump, sample, make)
+COMMAND_MODULES = (inspect, dump, sample, make, view)
 
 
 def build_parser() -> argparse.ArgumentParser:

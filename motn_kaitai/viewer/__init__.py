@@ -24,6 +24,7 @@ import re
 from importlib import resources
 from pathlib import Path
 
+from .._version import __version__
 from ..bones import HUMAN_BONES, HUMAN_RIGS
 from ..output import write_atomic
 from ..spec import CHECK_MESSAGES
@@ -54,7 +55,7 @@ def build_page(data: bytes | None = None, name: str | None = None) -> str:
     embedded and opened when the page loads, else the page offers a file picker,
     drag-and-drop and the bundled sample. The page checks the file itself: bytes that
     are not a MOTN file give a message in the page, not an error here."""
-    from .. import __version__, sample_path  # the façade, imported when a page is built
+    from ..synth.generator import sample_path  # imported when a page is built
 
     sample = Path(sample_path())
     payload = {
