@@ -52,6 +52,7 @@ def check_list(page_rows: list[dict], listed: list[dict], label: str) -> None:
     for got, want in zip(page_rows, listed):
         got = dict(got)
         got.pop("shared")
+        assert got.pop("checked") is True, label  # every record went through the parser
         error, want_error = got.pop("error"), want.get("error")
         want = {k: v for k, v in want.items() if k != "error"}
         assert got == want, f"{label}: {got} != {want}"

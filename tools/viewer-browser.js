@@ -14,7 +14,8 @@
 //   {"op": "message"}                          the page's message line
 //   {"op": "dom", "selector": CSS}             the number of elements matching CSS and their texts
 //   {"op": "screenshot", "path": PNG}          a screenshot of the viewport
-//   {"op": "metrics"}                          timings: navigation to list shown, JS heap after GC
+//   {"op": "metrics"}                          timings: navigation to the list shown and to every record
+//                                              checked, the page's own timings, JS heap after a GC
 // Besides "results" it prints "console" (console errors and warnings) and "pageErrors" (uncaught).
 // The browser: $MOTN_CHROMIUM, else /usr/bin/chromium.
 "use strict";
@@ -77,7 +78,9 @@ async function step(page, s, cdp) {
       const heap = await cdp.send("Runtime.getHeapUsage");
       const timing = await page.evaluate(() => {
         const mark = performance.getEntriesByName("motn-list-shown").pop();
-        return { list_shown_ms: mark ? mark.startTime : null, page_timings: window.motn.timings,
+        const checked = performance.getEntriesByName("motn-list-checked").pop();
+        return { list_shown_ms: mark ? mark.startTime : null, list_checked_ms: checked ? checked.startTime : null,
+                 page_timings: window.motn.timings,
                  html_bytes: document.documentElement.outerHTML.length };
       });
       return Object.assign(timing, { heap_used_mb: heap.usedSize / 1e6, heap_total_mb: heap.totalSize / 1e6 });

@@ -4,8 +4,10 @@
 // page with the compiler's JavaScript build in debug mode, parse each FILE with the result and
 // walk it (tools/webide-walk.js): every object and instance expanded, every field's byte range
 // checked. Prints one JSON report: {"compile": {...}, "files": {FILE: report}, "console": [...]}.
-//   node tools/webide-check.js [--release] FILE...
-// --release drops each entry's parsed record after its walk (for the 1.8 MB retail file).
+//   node tools/webide-check.js [--release] [--parse-only] FILE...
+// --release drops each entry's parsed record after its walk (for the 1.8 MB retail file);
+// --parse-only times parsing the header, tables and every entry's record instead of walking
+// (what the viewer does at open, with the IDE's debug build; for tools/bench).
 // Used by tests/test_webide_browser.py; the browser: $MOTN_CHROMIUM, else /usr/bin/chromium.
 "use strict";
 const fs = require("fs");
@@ -47,7 +49,8 @@ function serve(files) {
 async function main() {
   const args = process.argv.slice(2);
   const release = args.includes("--release");
-  const files = args.filter((a) => a !== "--release");
+  const parseOnly = args.includes("--parse-only");
+  const files = args.filter((a) => a !== "--release" && a !== "--parse-only");
   if (!files.length) throw new Error("usage: node tools/webide-check.js [--release] FILE...");
   const server = await serve(files);
   const base = `http://127.0.0.1:${server.address().port}`;
@@ -61,10 +64,10 @@ async function main() {
     await page.goto(base + "/");
     out.compile = await page.evaluate(async () => window.compileSpec(await (await fetch("/motn.ksy")).text()));
     for (let i = 0; i < files.length; i++) {
-      out.files[files[i]] = await page.evaluate(async ([url, rel]) => {
+      out.files[files[i]] = await page.evaluate(async ([url, rel, parse]) => {
         const bytes = new Uint8Array(await (await fetch(url)).arrayBuffer());
-        return window.walkFile(bytes, rel);
-      }, [`/file/${i}`, release]);
+        return parse ? window.parseFile(bytes) : window.walkFile(bytes, rel);
+      }, [`/file/${i}`, release, parseOnly]);
     }
   } finally {
     await browser.close();

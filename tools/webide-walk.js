@@ -54,6 +54,21 @@
     return m ? m[1].split(",").map(function (s) { return s.trim(); }).filter(function (s) { return s && s[0] !== "_"; }) : [];
   }
 
+  // Parse `bytes` as the viewer does at open, with the debug build: the header and tables, and
+  // every entry's record once (dropped after), for the bench's comparison with the viewer.
+  window.parseFile = function (bytes) {
+    var t0 = performance.now();
+    var root = new window.Motn.Motn(new KS(bytes.buffer));
+    root._read();
+    var n = 0;
+    root.entries.forEach(function (entry) {
+      entry.name;  // eslint-disable-line no-unused-expressions
+      try { entry.record; n++; } catch (err) { /* a damaged record: counted out */ }  // eslint-disable-line no-unused-expressions
+      delete entry._m_record;
+    });
+    return { ms: performance.now() - t0, records: n };
+  };
+
   // Parse `bytes` and walk it. release: after an entry is walked, drop its parsed record so a
   // large file's tree is not all in memory at once (the data section still is, as in the IDE).
   window.walkFile = function (bytes, release) {

@@ -1,10 +1,12 @@
 // The page: the sequence list, a sequence's curves, events and 3-D preview, and window.motn.
 "use strict";
 (function () {
+  performance.mark("motn-script");
   var DATA = JSON.parse(document.getElementById("motn-data").textContent);
   var COLOURS = ["#d33", "#2a2", "#36c", "#c60", "#909", "#088"];
   var $ = function (id) { return document.getElementById(id); };
-  var state = { file: null, current: null, sample: null, unit: "rad", plots: [], playing: false };
+  var state = { file: null, current: null, sample: null, unit: "rad", plots: [], playing: false, generation: 0 };
+  var CHECK_SLICE_MS = 100;
   var preview = new MotnPreview.Preview($("preview"));
 
   function escapeHtml(text) {
@@ -20,6 +22,7 @@
   }
 
   function base64Bytes(text) {
+    if (typeof Uint8Array.fromBase64 === "function") return Uint8Array.fromBase64(text).buffer;
     var raw = atob(text);
     var out = new Uint8Array(raw.length);
     for (var i = 0; i < raw.length; i++) out[i] = raw.charCodeAt(i);
@@ -59,7 +62,8 @@
         + escapeHtml(r.name) + "</td><td>" + r.kind + '</td><td class="num">' + r.rig + '</td><td class="num">'
         + r.frame_count + "</td>"
         + (r.error ? '<td colspan="2" class="err" title="' + escapeHtml(r.error) + '">damaged</td>'
-          : '<td class="num">' + r.tracks + '</td><td class="num">' + r.keys + "</td>")
+          : '<td class="num">' + (r.checked ? r.tracks : "&hellip;") + '</td><td class="num">'
+            + (r.checked ? r.keys : "&hellip;") + "</td>")
         + '<td class="shared">' + shared + "</td></tr>"
         + (r.error ? '<tr class="errline"><td></td><td colspan="7">' + escapeHtml(r.error) + "</td></tr>" : "");
     }).join("");
@@ -213,7 +217,15 @@
       return;
     }
     $("detail-error").textContent = "";
-    var sample = MotnReader.sample(state.file, row.index);
+    var sample;
+    try {
+      sample = MotnReader.sample(state.file, row.index);
+    } catch (err) {  // a damaged record not checked yet: the same message the list will show
+      state.sample = null;
+      clearPlots();
+      $("detail-error").textContent = err.message;
+      return;
+    }
     state.sample = sample;
     $("detail-info").textContent = row.kind + ", rig " + row.rig + ", " + row.frame_count + " frames ("
       + (row.frame_count / 30).toFixed(2) + " s at 30 fps), " + row.tracks + " tracks, " + row.keys + " keys"
@@ -264,13 +276,12 @@
         return;
       }
       var t1 = performance.now();
+      var generation = ++state.generation;
       state.current = null;
       state.sample = null;
       clearPlots();
-      var bad = state.file.rows.filter(function (r) { return r.error; }).length;
       $("filename").textContent = name + " (" + state.file.size.toLocaleString("en-US") + " bytes)";
-      showMessage(bad ? bad + " damaged " + (bad === 1 ? "entry is" : "entries are")
-        + " listed with the error; the rest of the file reads normally" : "", bad > 0);
+      showMessage("", false);
       fillFilters(state.file.rows);
       renderList();
       $("detail-title").textContent = "choose a sequence";
@@ -279,8 +290,39 @@
       $("events").innerHTML = "";
       preview.setSample({ frames: 0, tracks: [] }, labelOf);
       performance.mark("motn-list-shown");
-      window.motn.timings = { open_ms: t1 - t0, list_ms: performance.now() - t0 };
-      resolve(window.motn.sequences());
+      var listed = performance.now(), busy = 0, slices = 0;
+      // Then every record through the parser in slices of CHECK_SLICE_MS, the page staying
+      // responsive: tracks and keys fill in, damaged entries get their error.
+      var slice = function () {
+        if (generation !== state.generation) return;  // another file was opened meanwhile
+        var s0 = performance.now();
+        MotnReader.check(state.file, CHECK_SLICE_MS);
+        busy += performance.now() - s0;
+        slices++;
+        if (state.file.unchecked.length) { setTimeout(slice, 0); return; }
+        var bad = state.file.rows.filter(function (r) { return r.error; }).length;
+        if (bad) renderList();
+        else fillCounts();
+        showMessage(bad ? bad + " damaged " + (bad === 1 ? "entry is" : "entries are")
+          + " listed with the error; the rest of the file reads normally" : "", bad > 0);
+        performance.mark("motn-list-checked");
+        window.motn.timings = { open_ms: t1 - t0, list_ms: listed - t0, checked_ms: performance.now() - t0,
+                               check_busy_ms: busy, check_slices: slices };
+        resolve(window.motn.sequences());
+      };
+      slice();
+    });
+  }
+
+  // The checked rows' counts written into their cells in place, all at once (re-rendering
+  // thousands of rows, or changing them slice by slice, costs a layout each time).
+  function fillCounts() {
+    var rows = state.file.rows;
+    Array.prototype.forEach.call($("rows").rows, function (tr) {
+      var row = rows[Number(tr.getAttribute("data-index"))];
+      if (!row || !tr.hasAttribute("data-index")) return;
+      tr.cells[5].textContent = row.tracks;
+      tr.cells[6].textContent = row.keys;
     });
   }
 
@@ -292,7 +334,8 @@
   // ---- window.motn -------------------------------------------------------------------------------
   var plain = function (row) {
     return { index: row.index, name: row.name, kind: row.kind, rig: row.rig, frame_count: row.frame_count,
-             tracks: row.tracks, keys: row.keys, data_ofs: row.data_ofs, error: row.error, shared: row.shared.slice() };
+             tracks: row.tracks, keys: row.keys, data_ofs: row.data_ofs, error: row.error, shared: row.shared.slice(),
+             checked: row.checked };
   };
   window.motn = {
     open: function (buffer, name) { return openBuffer(buffer, name || "file"); },

@@ -104,9 +104,23 @@ var MotnReader = (function () {
     return [9 * body.numNodes, 9 * body.numNodes * body.numSamples];
   }
 
-  // Open a file: header, tables and names through the generated parser, then every distinct
-  // record parsed once for its counts (or its error) and dropped. Throws Error(message) for a
-  // file that cannot be listed at all.
+  // A record's first two words (frame word, rig word) through the generated record type, read
+  // from a 4-byte copy: the body's read stops at once, and kind, numFrames and rigId work.
+  function recordHead(buffer, root, entry, ofs) {
+    var head = Object.create(MotnParser.Record.prototype);
+    var limit = Error.stackTraceLimit;
+    Error.stackTraceLimit = 0;  // the expected error's stack is never read: do not collect it
+    try {
+      MotnParser.Record.call(head, new KS(buffer.slice(ofs, ofs + 4)), entry, root, ofs);
+    } catch (err) { /* expected: the body is not in the copy */ }
+    Error.stackTraceLimit = limit;
+    return head;
+  }
+
+  // Open a file: header, tables and names through the generated parser, and each distinct
+  // record's first two words (kind, rig, frames). Tracks, keys and errors come from check():
+  // the rows have tracks/keys/error null and `checked` false until then. Throws
+  // Error(message) for a file that cannot be listed at all.
   function open(buffer, name) {
     var bytes = new Uint8Array(buffer);
     if (bytes.length === 0) throw new Error((name || "the file") + " is empty (0 bytes): not a MOTN file");
@@ -125,30 +139,44 @@ var MotnReader = (function () {
       var ofs = entry.ofsRecord;
       var rec = byRecord.get(ofs);
       if (rec === undefined) {
-        var parsed = parseRecord(root, entry, ofs);
-        var r = parsed.record;
-        rec = { kind: KIND[r.kind] || "keyframed", rig: r.rigId, frames: r.numFrames, names: [],
-                tracks: null, keys: null, fault: null };
-        if (parsed.error) rec.fault = describe(parsed.error, ofs, r.numFrames);
-        else {
-          var c = counts(r);
-          rec.tracks = c[0];
-          rec.keys = c[1];
-        }
+        var r = recordHead(buffer, root, entry, ofs);
+        rec = { ofs: ofs, entry: entry, kind: KIND[r.kind] || "keyframed", rig: r.rigId, frames: r.numFrames,
+                rows: [], tracks: null, keys: null, fault: null };
         byRecord.set(ofs, rec);
       }
-      rec.names.push(entry.name);
-      return {
-        index: index, name: entry.name, kind: rec.kind, rig: rec.rig, frame_count: rec.frames,
-        tracks: rec.tracks, keys: rec.keys, data_ofs: entry.ofsRecordRel,
-        error: rec.fault ? errorText(entry.name, rec.fault.field, rec.fault.offset, rec.fault.reason) : null,
-      };
+      var row = { index: index, name: entry.name, kind: rec.kind, rig: rec.rig, frame_count: rec.frames,
+                  tracks: null, keys: null, data_ofs: entry.ofsRecordRel, error: null, checked: false };
+      rec.rows.push(row);
+      return row;
     });
-    rows.forEach(function (row) {
-      var names = byRecord.get(entries[row.index].ofsRecord).names;
-      row.shared = names.filter(function (n) { return n !== row.name; });
+    byRecord.forEach(function (rec) {
+      rec.rows.forEach(function (row) {
+        row.shared = rec.rows.filter(function (o) { return o !== row; }).map(function (o) { return o.name; });
+      });
     });
-    return { name: name, size: bytes.length, root: root, entries: entries, rows: rows };
+    return { name: name, size: bytes.length, root: root, entries: entries, rows: rows,
+             unchecked: Array.from(byRecord.values()) };
+  }
+
+  // Parse unchecked records through the generated parser for about `budgetMs` (each record
+  // once, dropped after): fills tracks, keys and error of their rows, as `motn list` counts
+  // them. Returns the rows it filled; file.unchecked is empty when all are done.
+  function check(file, budgetMs) {
+    var t0 = performance.now(), done = [];
+    while (file.unchecked.length && performance.now() - t0 < budgetMs) {
+      var rec = file.unchecked.shift();
+      var parsed = parseRecord(file.root, rec.entry, rec.ofs);
+      var c = parsed.error ? [null, null] : counts(parsed.record);
+      var fault = parsed.error ? describe(parsed.error, rec.ofs, parsed.record.numFrames) : null;
+      rec.rows.forEach(function (row) {
+        row.tracks = c[0];
+        row.keys = c[1];
+        row.error = fault ? errorText(row.name, fault.field, fault.offset, fault.reason) : null;
+        row.checked = true;
+        done.push(row);
+      });
+    }
+    return done;
   }
 
   var enumName = function (table, value) { return String(table[value]).toLowerCase(); };
@@ -247,6 +275,6 @@ var MotnReader = (function () {
     }
   }
 
-  return { open: open, tracks: tracks, sample: sample, events: events, boneName: boneName,
+  return { open: open, check: check, tracks: tracks, sample: sample, events: events, boneName: boneName,
            errorText: errorText };
 })();
