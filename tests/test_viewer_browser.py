@@ -17,7 +17,7 @@ import numpy as np
 import pytest
 
 import motn_kaitai
-from motn_kaitai.conformance import write_suite
+from motn_kaitai.synth.conformance import write_suite
 from motn_kaitai.viewer import write_page
 
 from viewer_browser import browser_or_skip, run_job, same_values

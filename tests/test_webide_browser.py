@@ -16,7 +16,7 @@ from pathlib import Path
 import pytest
 
 import motn_kaitai
-from motn_kaitai.conformance import write_suite
+from motn_kaitai.synth.conformance import write_suite
 
 from viewer_browser import browser_or_skip
 
