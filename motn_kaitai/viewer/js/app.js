@@ -53,25 +53,53 @@
     });
   }
 
+  // The list is virtual: only the rows in view (and a few around) are in the document, so
+  // opening a file of thousands of entries costs no large layout. A damaged entry takes two
+  // lines (its error under it).
+  var ROW_H = 20, OVERSCAN = 10;
+
+  function rowHtml(r) {
+    var cls = (r.error ? "damaged" : "") + (state.current && state.current.index === r.index ? " chosen" : "");
+    var shared = r.shared.length ? escapeHtml(r.shared.slice(0, 3).join(", ") + (r.shared.length > 3 ? ", +" + (r.shared.length - 3) : "")) : "";
+    return '<tr data-index="' + r.index + '" class="' + cls + '"><td class="num">' + r.index + '</td><td class="name" title="' + escapeHtml(r.name) + '">'
+      + escapeHtml(r.name) + "</td><td>" + r.kind + '</td><td class="num">' + r.rig + '</td><td class="num">'
+      + r.frame_count + "</td>"
+      + (r.error ? '<td colspan="2" class="err">damaged</td>'
+        : '<td class="num">' + (r.checked ? r.tracks : "&hellip;") + '</td><td class="num">'
+          + (r.checked ? r.keys : "&hellip;") + "</td>")
+      + '<td class="shared" title="' + shared + '">' + shared + "</td></tr>"
+      + (r.error ? '<tr class="errline" data-error="' + r.index + '"><td></td><td colspan="7" title="' + escapeHtml(r.error) + '">'
+        + escapeHtml(r.error) + "</td></tr>" : "");
+  }
+
   function renderList() {
     var rows = visibleRows();
-    var html = rows.map(function (r) {
-      var cls = (r.error ? "damaged" : "") + (state.current && state.current.index === r.index ? " chosen" : "");
-      var shared = r.shared.length ? escapeHtml(r.shared.slice(0, 3).join(", ") + (r.shared.length > 3 ? ", +" + (r.shared.length - 3) : "")) : "";
-      return '<tr data-index="' + r.index + '" class="' + cls + '"><td class="num">' + r.index + '</td><td class="name" title="' + escapeHtml(r.name) + '">'
-        + escapeHtml(r.name) + "</td><td>" + r.kind + '</td><td class="num">' + r.rig + '</td><td class="num">'
-        + r.frame_count + "</td>"
-        + (r.error ? '<td colspan="2" class="err" title="' + escapeHtml(r.error) + '">damaged</td>'
-          : '<td class="num">' + (r.checked ? r.tracks : "&hellip;") + '</td><td class="num">'
-            + (r.checked ? r.keys : "&hellip;") + "</td>")
-        + '<td class="shared">' + shared + "</td></tr>"
-        + (r.error ? '<tr class="errline"><td></td><td colspan="7">' + escapeHtml(r.error) + "</td></tr>" : "");
-    }).join("");
-    $("rows").innerHTML = html;
+    var tops = new Array(rows.length + 1);
+    tops[0] = 0;
+    for (var i = 0; i < rows.length; i++) tops[i + 1] = tops[i] + (rows[i].error ? 2 : 1) * ROW_H;
+    state.shown = rows;
+    state.tops = tops;
+    $("spacer").style.height = tops[rows.length] + "px";
+    drawWindow();
     $("count").textContent = rows.length + " of " + (state.file ? state.file.rows.length : 0) + " sequences";
   }
 
-  // The chosen row marked in place (re-rendering a list of thousands of rows is slow).
+  // The first row whose bottom is below y (binary search over the rows' tops).
+  function rowAt(y) {
+    var tops = state.tops, lo = 0, hi = tops.length - 1;
+    while (lo < hi) { var mid = (lo + hi) >> 1; if (tops[mid + 1] <= y) lo = mid + 1; else hi = mid; }
+    return lo;
+  }
+
+  function drawWindow() {
+    var box = $("scroll"), rows = state.shown || [];
+    var first = Math.max(0, rowAt(box.scrollTop) - OVERSCAN);
+    var last = Math.min(rows.length, rowAt(box.scrollTop + (box.clientHeight || 800)) + OVERSCAN + 1);
+    $("rows").innerHTML = rows.slice(first, last).map(rowHtml).join("");
+    $("rows-table").style.transform = "translateY(" + (state.tops[first] || 0) + "px)";
+  }
+
+  // The chosen row marked in place (the rows in the document are redrawn as the list scrolls).
   function markChosen() {
     Array.prototype.forEach.call(document.querySelectorAll("#rows tr.chosen"), function (tr) { tr.classList.remove("chosen"); });
     var tr = state.current && document.querySelector('#rows tr[data-index="' + state.current.index + '"]');
@@ -302,7 +330,7 @@
         if (state.file.unchecked.length) { setTimeout(slice, 0); return; }
         var bad = state.file.rows.filter(function (r) { return r.error; }).length;
         if (bad) renderList();
-        else fillCounts();
+        else drawWindow();
         showMessage(bad ? bad + " damaged " + (bad === 1 ? "entry is" : "entries are")
           + " listed with the error; the rest of the file reads normally" : "", bad > 0);
         performance.mark("motn-list-checked");
@@ -311,18 +339,6 @@
         resolve(window.motn.sequences());
       };
       slice();
-    });
-  }
-
-  // The checked rows' counts written into their cells in place, all at once (re-rendering
-  // thousands of rows, or changing them slice by slice, costs a layout each time).
-  function fillCounts() {
-    var rows = state.file.rows;
-    Array.prototype.forEach.call($("rows").rows, function (tr) {
-      var row = rows[Number(tr.getAttribute("data-index"))];
-      if (!row || !tr.hasAttribute("data-index")) return;
-      tr.cells[5].textContent = row.tracks;
-      tr.cells[6].textContent = row.keys;
     });
   }
 
@@ -360,6 +376,12 @@
 
   // ---- wiring ------------------------------------------------------------------------------------
   ["search", "kind", "rig"].forEach(function (id) { $(id).addEventListener("input", renderList); });
+  var drawPending = false;
+  $("scroll").addEventListener("scroll", function () {
+    if (drawPending) return;
+    drawPending = true;
+    requestAnimationFrame(function () { drawPending = false; drawWindow(); });
+  });
   $("rows").addEventListener("click", function (e) {
     var tr = e.target.closest("tr[data-index]");
     if (tr) select(Number(tr.getAttribute("data-index")));
