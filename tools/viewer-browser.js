@@ -15,7 +15,8 @@
 //   {"op": "dom", "selector": CSS}             the number of elements matching CSS and their texts
 //   {"op": "screenshot", "path": PNG}          a screenshot of the viewport
 //   {"op": "metrics"}                          timings: navigation to the list shown and to every record
-//                                              checked, the page's own timings, JS heap after a GC
+//                                              checked, the page's own timings, JS heap after a GC,
+//                                              the main thread's busy time (task_ms, script_ms, layout_ms)
 // Besides "results" it prints "console" (console errors and warnings) and "pageErrors" (uncaught).
 // The browser: $MOTN_CHROMIUM, else /usr/bin/chromium.
 "use strict";
@@ -76,6 +77,8 @@ async function step(page, s, cdp) {
     case "metrics": {
       await cdp.send("HeapProfiler.collectGarbage");
       const heap = await cdp.send("Runtime.getHeapUsage");
+      const busy = {};
+      for (const m of (await cdp.send("Performance.getMetrics")).metrics) busy[m.name] = m.value;
       const timing = await page.evaluate(() => {
         const mark = performance.getEntriesByName("motn-list-shown").pop();
         const checked = performance.getEntriesByName("motn-list-checked").pop();
@@ -83,7 +86,9 @@ async function step(page, s, cdp) {
                  page_timings: window.motn.timings,
                  html_bytes: document.documentElement.outerHTML.length };
       });
-      return Object.assign(timing, { heap_used_mb: heap.usedSize / 1e6, heap_total_mb: heap.totalSize / 1e6 });
+      return Object.assign(timing, { heap_used_mb: heap.usedSize / 1e6, heap_total_mb: heap.totalSize / 1e6,
+        // the page's main thread since navigation: every task, of it scripts and layout (ms)
+        task_ms: busy.TaskDuration * 1e3, script_ms: busy.ScriptDuration * 1e3, layout_ms: busy.LayoutDuration * 1e3 });
     }
     default:
       throw new Error(`unknown step ${JSON.stringify(s)}`);
@@ -100,6 +105,7 @@ async function main() {
     page.on("pageerror", (e) => out.pageErrors.push(String(e && e.stack ? e.stack : e)));
     page.on("request", (r) => { if (!r.url().startsWith("file:") && !r.url().startsWith("data:")) out.console.push(`request: ${r.url()}`); });
     const cdp = await page.context().newCDPSession(page);
+    await cdp.send("Performance.enable");  // main-thread busy times, for the bench on a shared machine
     await page.goto("file://" + path.resolve(job.page));
     await page.evaluate(() => window.motn.ready);
     for (const s of job.steps || []) out.results.push(await step(page, s, cdp));
