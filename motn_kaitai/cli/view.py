@@ -7,8 +7,7 @@ import sys
 from ..errors import MotnError
 from ..output import emit
 from .args import (
-    EXIT_OK, FILE_HELP, CliError, add_command, not_the_input, out_arg, read_bytes, source_name,
-    wrote,
+    EXIT_OK, FILE_HELP, CliError, add_command, out_arg, read_bytes, source_name, wrote,
 )
 
 
@@ -41,8 +40,6 @@ def cmd_view(args: argparse.Namespace) -> int:
         emit(page, None)
         return EXIT_OK
     target = out if out is not None else _temporary_page(name or "viewer")
-    if out is not None:
-        not_the_input(target, args.file)
     from ..output import write_atomic
     write_atomic(target, page)
     wrote(target, f"{len(page.encode()):,} bytes; open it in a web browser" if out else "")
