@@ -169,6 +169,22 @@ def test_bad_files_show_one_message(tmp_path, empty_page):
     assert "field file_header.len_file" in truncated  # the header's length check names the field
 
 
+#: Sets the list's filters and the unit toggle as a user would; returns the texts they change.
+FILTERS = """(async () => {
+  const $ = (id) => document.getElementById(id);
+  const set = (el, value) => { el.value = value; el.dispatchEvent(new Event("input")); };
+  const out = [];
+  set($("search"), "WALK"); out.push($("count").textContent);
+  set($("search"), ""); set($("kind"), "sampled"); out.push($("count").textContent);
+  set($("kind"), "");
+  out.push(document.querySelector("#curves h4").textContent);
+  const deg = document.querySelector("input[name=unit][value=deg]");
+  deg.checked = true; deg.dispatchEvent(new Event("change"));
+  out.push(document.querySelector("#curves h4").textContent);
+  return out;
+})()"""
+
+
 def _real_names(listed: list[dict]) -> list[str]:
     chosen = []
     for kind, stride in REAL_STRIDE.items():
@@ -186,9 +202,16 @@ def test_real_file(real_path, tmp_path):
     assert {"keyframed", "sampled", "prop"} == {r["kind"] for r in listed if r["name"] in names}
     page = write_page(tmp_path / "real.html", real_path.read_bytes(), real_path.name)
     out = run_job(page, [{"op": "sequences"}, {"op": "sample", "names": names},
-                         {"op": "select", "name": "A_WALK_L_02"}, {"op": "metrics"}])
+                         {"op": "select", "name": "A_WALK_L_02"}, {"op": "metrics"},
+                         {"op": "eval", "expr": FILTERS}])
     assert out["console"] == [] and out["pageErrors"] == [], out
-    rows, samples, selected, metrics = out["results"]
+    rows, samples, selected, metrics, filtered = out["results"]
+    # The search box and the kind filter count what motn list has; the unit toggle relabels.
+    walks = sum("walk" in r["name"].lower() for r in listed)
+    sampled = sum(r["kind"] == "sampled" for r in listed)
+    assert filtered[0] == f"{walks} of {len(listed)} sequences"
+    assert filtered[1] == f"{sampled} of {len(listed)} sequences"
+    assert "(m, rad)" in filtered[2] and "(m, deg)" in filtered[3]
     check_list(rows, listed, real_path.name)
     assert check_samples(samples, expected_samples(real_path, names), real_path.name) > 300
     assert selected["row"]["tracks"] == 63 and selected["plots"] >= 4
