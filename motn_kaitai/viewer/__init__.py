@@ -25,7 +25,8 @@ from importlib import resources
 from pathlib import Path
 
 from .._version import __version__
-from ..bones import HUMAN_BONES, HUMAN_RIGS
+from ..bones import bone_name, named_rig
+from ..layout import HINGE_AXIS
 from ..output import write_atomic
 from ..spec import CHECK_MESSAGES
 
@@ -45,6 +46,16 @@ def _embedded(data: bytes, name: str) -> dict[str, str]:
     return {"name": name, "base64": base64.b64encode(data).decode("ascii")}
 
 
+def _bone_names() -> dict[str, dict[str, str]]:
+    """Rig -> bone id -> name, for every rig whose layout motn_kaitai.bones knows (the page
+    names bones as the library does; ids are 0-127, rigs 0-0x7fff)."""
+    names: dict[str, dict[str, str]] = {}
+    for rig in range(0x8000):
+        if named_rig(rig):
+            names[str(rig)] = {str(i): n for i in range(128) if (n := bone_name(i, rig)) is not None}
+    return names
+
+
 def _json_in_script(obj: object) -> str:
     """JSON safe inside a <script> element (no "</" can end it early)."""
     return json.dumps(obj, separators=(",", ":")).replace("</", "<\\/")
@@ -62,9 +73,8 @@ def build_page(data: bytes | None = None, name: str | None = None) -> str:
         "file": None if data is None else _embedded(bytes(data), name or "file.motn"),
         "sample": _embedded(sample.read_bytes(), sample.name),
     }
-    context = {"checkMessages": CHECK_MESSAGES,
-               "humanBones": {str(k): v for k, v in HUMAN_BONES.items()},
-               "humanRigs": sorted(HUMAN_RIGS)}
+    context = {"checkMessages": CHECK_MESSAGES, "boneNames": _bone_names(),
+               "hingeAxis": HINGE_AXIS}
     scripts = [f"var MOTN_CONTEXT = {_json_in_script(context)};"]
     scripts += [_text(name_) for name_ in PAGE_SCRIPTS]
     # ';' between files: each is a whole script, and a file without a final ';' must not

@@ -3434,9 +3434,9 @@ var Motn = (function() {
    * and 34. This layout consumes every frame of the retail file exactly
    * (`check_len_frame`), and the angles of the standard-rig records equal
    * those of their keyframed `*_NEW_ST` counterparts (docs/SEMANTICS.md has
-   * the figures). Not decided by the file: which axis a hinge angle turns
-   * about, the Euler order of the triples, and whether `unknown_0c` holds
-   * mask bits 48-63.
+   * the figures). A hinge angle turns about the bone's z axis and a triple
+   * composes as Rz * Ry * Rx (docs/SEMANTICS.md, "Rotations, axes and sides").
+   * Not decided by the file: whether `unknown_0c` holds mask bits 48-63.
    */
 
   var SampledBody = Motn.SampledBody = (function() {
@@ -3566,7 +3566,7 @@ var Motn = (function() {
 
     /**
      * Angles x, y, z (int16, 0x10000 = 360 degrees); one angle for a
-     * hinge bone (7, 14, 28, 34), whose axis the file does not decide.
+     * hinge bone (7, 14, 28, 34), a rotation about its z axis.
      */
 
     /**

@@ -1,10 +1,9 @@
-// The 3-D point preview: the root and the IK targets at their stored positions, the rotations
+// The 3-D point preview: the root and the IK targets (every bone with position channels: only
+// the targets carry positions, docs/SEMANTICS.md) at their stored positions, the rotations
 // of those bones as small axis triads (R = Rz*Ry*Rx), on a canvas with an orbit camera (drag to
 // turn, wheel to zoom). The game solves the limbs from these targets; the preview does not.
 "use strict";
 var MotnPreview = (function () {
-  // Bones the preview shows: the root and the IK targets of the human rig (motn_kaitai/bones.py).
-  var POINT_BONES = [0, 8, 15, 20, 23, 29, 35];
   var AXIS_COLOURS = ["#d33", "#2a2", "#36c"];
   var TRIAD = 0.12;  // metres
 
@@ -46,8 +45,7 @@ var MotnPreview = (function () {
     Object.keys(byBone).forEach(function (key) {
       var b = byBone[key];
       var isProp = b.node !== null && b.node !== undefined;
-      if (!isProp && POINT_BONES.indexOf(b.bone) < 0) return;
-      if (!isProp && b.bone !== 0 && !Object.keys(b.pos).length) return;  // a target needs a position
+      if (!isProp && b.bone !== 0 && !Object.keys(b.pos).length) return;  // a target has a position
       points.push({ label: isProp ? "node " + b.node : labelOf(b.bone), bone: b.bone, pos: b.pos, rot: b.rot });
     });
     this.points = points;
@@ -131,5 +129,5 @@ var MotnPreview = (function () {
     ctx.stroke();
   };
 
-  return { Preview: Preview, POINT_BONES: POINT_BONES };
+  return { Preview: Preview };
 })();

@@ -6,7 +6,8 @@ var MotnReader = (function () {
   var KS = window.KaitaiStream;
   var MotnParser = window.Motn.Motn;
   var FIELDS = window.MOTN_KSY_FIELDS || {};
-  var CONTEXT = window.MOTN_CONTEXT || { checkMessages: {}, humanBones: {}, humanRigs: [] };
+  // From the library when the page is built: check messages, bone names per rig, hinge axis.
+  var CONTEXT = window.MOTN_CONTEXT || { checkMessages: {}, boneNames: {}, hingeAxis: "z" };
 
   // The generated code passes each validation error its stream and spec path, which the
   // runtime's error classes drop; keep both (as tools/dump.js does under Node).
@@ -70,8 +71,8 @@ var MotnReader = (function () {
   }
 
   function boneName(boneId, rig) {
-    if (CONTEXT.humanRigs.indexOf(rig) < 0) return null;
-    return CONTEXT.humanBones[boneId] || null;
+    var names = CONTEXT.boneNames[rig];
+    return (names && names[boneId]) || null;
   }
 
   var KIND = ["keyframed", "sampled", "prop"];
@@ -214,8 +215,8 @@ var MotnReader = (function () {
       (frames.length ? frames[0].bones : []).forEach(function (slot) {
         if (!slot.mask.isPresent) return;
         var n = slot.boneId;
-        // A hinge bone's one angle: its axis is not decided by the file; "x" as the library says.
-        (slot.mask.isHinge ? ["x"] : ["x", "y", "z"]).forEach(function (a, i) {
+        // A hinge bone's one angle turns about the axis the library names (layout.HINGE_AXIS).
+        (slot.mask.isHinge ? [CONTEXT.hingeAxis] : ["x", "y", "z"]).forEach(function (a, i) {
           col(n, "rot", a, "angle16", function (f) { return f.bones[n].angles[i]; }, slot.mask.isHinge);
         });
       });
