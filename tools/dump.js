@@ -1,6 +1,12 @@
 #!/usr/bin/env node
 // Dump a MOTN file with the JavaScript parser that the compiler generated from motn.ksy.
-//   node tools/dump.js FILE                    print the structural dump JSON (as `motn dump --format json`)
+//   node tools/dump.js FILE                    print the conformance layout, one JSON line:
+//                                              {"sequences": [{index, name, kind, frame_count, tracks}]},
+//                                              each track {bone_id, channel, axis, keyframes}, each key
+//                                              {frame, flags, words} (the raw words, no decoded values);
+//                                              a sequence that fails has "error" instead of "tracks".
+//                                              It is not the `motn dump` layout (docs/DUMP-JSON.md), which
+//                                              lists records once and adds values and slopes.
 //   node tools/dump.js --parser DIR FILE       use DIR/Motn.js instead of generated/javascript/Motn.js
 //   node tools/dump.js --parser DIR --positions FILE
 //                                              DIR holds a debug build (ksc.js --target javascript --debug):
