@@ -205,7 +205,8 @@ def test_the_readme_tour_leaves_nothing_in_the_checkout(real_path):
 
 
 def test_building_a_wheel_leaves_no_build_folder(tmp_path):
-    pytest.importorskip("setuptools")
+    """As ``pip install .`` builds it (in an isolated environment with the declared
+    build requirements), in a copy of the checkout's tracked files."""
     copy = tmp_path / "src"
     files = subprocess.run(["git", "ls-files"], cwd=ROOT, capture_output=True, text=True).stdout
     if not files:
@@ -215,8 +216,8 @@ def test_building_a_wheel_leaves_no_build_folder(tmp_path):
         target.parent.mkdir(parents=True, exist_ok=True)
         if (ROOT / name).is_file():
             target.write_bytes((ROOT / name).read_bytes())
-    r = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation",
-                        "-q", "-w", str(tmp_path / "wheels"), str(copy)],
+    r = subprocess.run([sys.executable, "-m", "pip", "wheel", "--no-deps", "-q", "-w",
+                        str(tmp_path / "wheels"), str(copy)],
                        capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, r.stderr
     assert list((tmp_path / "wheels").glob("*.whl"))
