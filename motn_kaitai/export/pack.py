@@ -13,24 +13,21 @@ docs/DUMP-JSON.md ("Packing a dump"): an edited ``value``/``slope_in``/
 """
 from __future__ import annotations
 
-import contextlib
-import gc
 import hashlib
 import math
 from itertools import chain
 from operator import itemgetter
 from typing import Any
-from collections.abc import Iterator
 
 import numpy as np
 import orjson
 
-from .dump_layout import DUMP_FORMAT, DUMP_FORMAT_VERSION
-from .encode import encode_key
-from .errors import MotnError
-from .decode import KeyTable, decode_keyframed
-from .layout import SLOT_INDEX
-from .model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
+from .document import DUMP_FORMAT, DUMP_FORMAT_VERSION, bulk_objects
+from ..encode import encode_key
+from ..errors import MotnError
+from ..decode import KeyTable, decode_keyframed
+from ..layout import SLOT_INDEX
+from ..model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
 
 __all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
 
@@ -53,25 +50,12 @@ class DumpError(MotnError):
         return self
 
 
-@contextlib.contextmanager
-def no_gc() -> Iterator[None]:
-    """A dump is millions of small acyclic dicts and lists: the cyclic collector would
-    only rescan them over and over (it doubles the time of parsing the real file's dump)."""
-    was = gc.isenabled()
-    gc.disable()
-    try:
-        yield
-    finally:
-        if was:
-            gc.enable()
-
-
 def parse_json(text: str | bytes) -> Any:
     """The document in ``text`` (parsed by orjson, several times faster than the standard
     library on a whole-file dump); malformed JSON, NaN and Infinity included, raises
     DumpError naming the line and column."""
     try:
-        with no_gc():
+        with bulk_objects():
             return orjson.loads(text)
     except orjson.JSONDecodeError as exc:
         data = text.encode("utf-8", "replace") if isinstance(text, str) else bytes(text)
@@ -180,7 +164,21 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         raise DumpError("file.header_padding", f"expected 12 bytes, got {len(header_padding)}")
     name_padding = _hex_opt(file, "name_padding", "file")
     trailer = _hex(file, "trailer", "file")
+    blocks, block_by_id = _extra_blocks(doc)
+    records, record_by_id, keyframed, orphan_flags = _records(doc)
+    _tracks(keyframed, scale, conventions, strict)
+    sequences, used = _sequences(doc, conventions, records, record_by_id, block_by_id)
+    kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
+    if conventions and name_padding is not None and not name_padding.strip(b"\0"):
+        # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
+        name_padding = None if len(name_padding) < 4 else _realigned(name_padding, sequences, blocks)
+    model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
+                     header_padding=header_padding, name_padding=name_padding)
+    return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
 
+
+def _extra_blocks(doc: dict) -> tuple[list[bytes], dict[int, bytes]]:
+    """The extra blocks in document order, and each by its id."""
     blocks: list[bytes] = []
     block_by_id: dict[int, bytes] = {}
     for i, b in enumerate(_array(doc, "extra_blocks", "")):
@@ -191,13 +189,17 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
             raise DumpError(f"{path}.id", f"id {bid} is used twice")
         blocks.append(_hex(b, "bytes", path))
         block_by_id[bid] = blocks[-1]
+    return blocks, block_by_id
 
-    record_items = _array(doc, "records", "")
+
+def _records(doc: dict) -> tuple[list[Record], dict[int, int], list[tuple[int, dict, Record]], list[bool]]:
+    """The records in document order (keyframed ones without their tracks yet), the index of
+    each id, the keyframed ones with their JSON objects, and each record's orphan flag."""
     records: list[Record] = []
     record_by_id: dict[int, int] = {}
     keyframed: list[tuple[int, dict, Record]] = []
     orphan_flags = []
-    for k, r in enumerate(record_items):
+    for k, r in enumerate(_array(doc, "records", "")):
         path = f"records[{k}]"
         r = _object(r, path)
         rid = _int(r, "id", path, 0, 1 << 62)
@@ -224,8 +226,12 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
                          raw=as_loaded)
             records.append(rec)
             keyframed.append((k, r, rec))
-    _tracks(keyframed, scale, conventions, strict)
+    return records, record_by_id, keyframed, orphan_flags
 
+
+def _sequences(doc: dict, conventions: bool, records: list[Record], record_by_id: dict[int, int],
+               block_by_id: dict[int, bytes]) -> tuple[list[Sequence], set[int]]:
+    """The sequence entries, and the indexes of the records they use."""
     sequences = []
     used: set[int] = set()
     names: dict[str, int] = {}
@@ -247,19 +253,13 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         k = record_by_id[rid]
         used.add(k)
         sequences.append(Sequence(name, records[k], block_by_id[bid], i))
-    kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
-    if conventions and name_padding is not None and not name_padding.strip(b"\0"):
-        # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
-        name_padding = None if len(name_padding) < 4 else _realigned(name_padding, sequences, blocks)
-    model = MotnFile(sequences, kept, blocks, trailer, attributes_high=attributes_high,
-                     header_padding=header_padding, name_padding=name_padding)
-    return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
+    return sequences, used
 
 
 def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -> bytes | None:
     """Zero name padding as given if it still ends on a 4-byte boundary, else None (the
     writer's zeros up to the boundary): renaming an entry moves where the names end."""
-    from .layout import HEADER_SIZE
+    from ..layout import HEADER_SIZE
     n = len(sequences)
     names_end = (HEADER_SIZE + 12 * n + sum(map(len, blocks))
                  + sum(len(s.name) + 1 for s in sequences))
@@ -552,8 +552,8 @@ def _writer_error(exc: MotnError, model: MotnFile, paths: dict[int, str]) -> Dum
 
 def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
     """The MOTN bytes a dump document describes (see :func:`model_from_dump`)."""
-    from .writer import to_bytes
-    with no_gc():
+    from ..writer import to_bytes
+    with bulk_objects():
         model, paths, conventions = _build(doc, strict)
     model, paths = _keeping_raw(model, paths)
     try:
@@ -609,7 +609,7 @@ def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:
 def pack_text_with_source(text: str | bytes, *, strict: bool = False) -> tuple[bytes, dict | None]:
     """The MOTN bytes of a dump given as JSON text, and the dump's ``source`` header
     (file, size, sha256) when the dump is of a whole file, else None."""
-    with no_gc():  # one pause: each re-enabling between steps cost a full collection
+    with bulk_objects():  # one pause: each re-enabling between steps cost a full collection
         doc = parse_json(text)
         data = pack_dict(doc, strict=strict)
         source = doc.get("source") if isinstance(doc, dict) and doc.get("complete") else None
