@@ -18,4 +18,14 @@ from .writer import to_bytes, write
 from .synth import generate, sample_path
 
 __all__ = ["MotnError", "MotnFile", "Record", "Sequence", "Track", "load", "decode_all", "to_bytes",
-           "write", "generate", "sample_path", "__version__"]
+           "write", "generate", "sample_path", "model_from_dump", "pack_dump", "__version__"]
+
+#: Names of the dump reader (docs/DUMP-JSON.md), imported on first use: `motn` starts faster.
+_FROM_PACK = ("model_from_dump", "pack_dump")
+
+
+def __getattr__(name: str):
+    if name in _FROM_PACK:
+        from .export import pack
+        return getattr(pack, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -508,6 +508,14 @@ class MotnFile:
         object.__setattr__(seq, "record", copy)
         return copy
 
+    def merge(self, part: MotnFile, *, add: bool = False, unalias: bool = False):
+        """Put the sequences of ``part`` in place of their namesakes (record and extra data;
+        an edited record shared with aliases changes for them too, unless ``unalias``); a
+        name this file lacks is a ValueError unless ``add``. Returns the
+        :class:`~motn_kaitai.merge.MergeReport` (docs/DUMP-JSON.md, "Patching a file")."""
+        from .merge import merge
+        return merge(self, part, add=add, unalias=unalias)
+
     def replace_record(self, key, record: Record) -> None:
         """Put ``record`` in place of a record (given as a Record, or by an entry using it)
         for every entry that uses it, at its place in the data section."""

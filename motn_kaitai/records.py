@@ -226,6 +226,11 @@ class Record:
         return self.source.span if self.source is not None else None
 
     @property
+    def loaded_span(self) -> tuple[int, int] | None:
+        """Absolute (start, end) of :attr:`original` in the loaded file (any kind), else None."""
+        return None if self._origin is None else (self._origin[1], self._origin[2])
+
+    @property
     def has_tracks(self) -> bool:
         """Whether Track objects exist (given, or made by touching :attr:`tracks`)."""
         return self._tracks is not None

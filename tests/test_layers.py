@@ -15,7 +15,7 @@ LAYERS: list[set[str]] = [
     {"errors", "layout", "limits", "output", "progress", "bones", "_version", "_generated", "_spec"},
     {"spec", "checks", "decode", "filekeys", "encode", "validate", "kinds", "extra", "audit"},
     {"evaluate"},
-    {"tracks", "records", "model"},
+    {"tracks", "records", "model", "merge"},
     {"loader", "writer", "authoring"},
     {"export", "synth", "plot"},
     {"cli", "__init__", "__main__"},
@@ -151,7 +151,7 @@ def test_the_model_layer_does_not_reach_up():
     # the model is what every layer above shares: it must not know the loader, writer,
     # authoring or exports
     allowed = {"errors", "layout", "bones", "decode", "encode", "validate", "kinds", "extra",
-               "evaluate", "tracks", "records"}
+               "evaluate", "tracks", "records", "merge"}
     graph = _graph()
-    for m in ("tracks", "records", "model"):
+    for m in ("tracks", "records", "model", "merge"):
         assert graph[m] <= allowed, (m, graph[m] - allowed)

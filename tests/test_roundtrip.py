@@ -224,9 +224,9 @@ def test_a_duplicate_field_is_an_error_naming_its_path(tmp_path):
     text = (tmp_path / "part.json").read_text()
     doc = json.loads(text)
     value = doc["records"][0]["tracks"][0]["keyframes"][1]["value"]
-    first = json.dumps(doc["records"][0]["tracks"][0]["keyframes"][1])
+    first = json.dumps(doc["records"][0]["tracks"][0]["keyframes"][1], separators=(",", ":"))
     assert text.count(first[:-1]) >= 1
-    edited = text.replace(first[:-1], first[:-1] + f', "value": {value + 1}', 1)
+    edited = text.replace(first[:-1], first[:-1] + f',"value":{value + 1}', 1)
     r = motn("pack", str(_save(tmp_path, edited)), "-o", str(tmp_path / "o.motn"))
     assert_one_line_error(r, "records[0].tracks[0].keyframes[1]", "duplicate field 'value'")
 

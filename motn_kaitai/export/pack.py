@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import hashlib
 import math
+from dataclasses import dataclass, field
 from itertools import chain
 from operator import itemgetter
 from typing import Any
@@ -28,26 +29,32 @@ from ..errors import MotnError
 from ..decode import KeyTable, decode_keyframed
 from ..layout import SLOT_INDEX
 from ..model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
+from .pack_fields import (DumpError, FieldIssues, check_keys, check_known, describe,
+                          find_duplicates, members_of_dump, with_place)
+from .pack_frames import frame_record_raw
 
-__all__ = ["DumpError", "parse_json", "model_from_dump", "pack_dict", "pack_text"]
+__all__ = ["DumpError", "PackOptions", "PackResult", "parse_json", "model_from_dump", "pack_dict",
+           "pack_text", "pack_dump", "read_dump"]
 
 _CHANNELS, _AXES = set(CHANNELS), set(AXES)
 _NUM = (int, float)
 
 
-class DumpError(MotnError):
-    """A dump that cannot be packed. ``path`` is the JSON path of the bad value
-    (e.g. ``records[12].tracks[3].keyframes[5].frame``), "" for the whole document."""
+@dataclass
+class PackOptions:
+    """How a dump is read: ``strict`` refuses re-encoding, ``lenient`` makes unknown and
+    duplicate fields warnings; what was found on the way is kept here (``warnings``, and
+    ``notes``: the largest rounding of each edited track)."""
 
-    def __init__(self, path: str, reason: str) -> None:
-        self.path = path
-        super().__init__(reason)
+    strict: bool = False
+    lenient: bool = False
+    warnings: list[str] = field(default_factory=list)
+    notes: list[str] = field(default_factory=list)
+    issues: FieldIssues = field(init=False)
 
-    def _describe(self) -> str:
-        return f"{self.path}: {self.reason}" if getattr(self, "path", "") else self.reason
-
-    def with_context(self, **_: Any) -> DumpError:
-        return self
+    def __post_init__(self) -> None:
+        self.issues = FieldIssues(self.lenient)
+        self.warnings = self.issues.warnings
 
 
 def parse_json(text: str | bytes) -> Any:
@@ -119,8 +126,11 @@ def _array(obj: dict, key: str, path: str) -> list:
 
 # --- the document -------------------------------------------------------------------------------
 
-def _header(doc: Any) -> tuple[str, bool]:
+def _header(doc: Any, issues: FieldIssues) -> tuple[str, bool]:
     doc = _object(doc, "")
+    check_known(doc, "", "", issues)
+    for part in ("tool", "source", "units", "file"):
+        check_known(doc.get(part), part, part, issues)
     if "sequences" in doc and "format" not in doc:
         raise DumpError("", "this is a version-1 dump (no \"format\" field), which holds no "
                             "records or extra blocks; dump the file again with this version")
@@ -143,19 +153,24 @@ def _header(doc: Any) -> tuple[str, bool]:
     return unit, conventions
 
 
-def model_from_dump(doc: Any, *, strict: bool = False) -> MotnFile:
+def model_from_dump(doc: Any, *, strict: bool = False, lenient: bool = False) -> MotnFile:
     """The :class:`MotnFile` a version-2 dump describes (see docs/DUMP-JSON.md).
 
     ``strict`` refuses a key whose decoded fields disagree with its words
-    instead of re-encoding it. Raises :class:`DumpError` naming the JSON path.
+    instead of re-encoding it; ``lenient`` ignores fields pack does not know
+    (an error otherwise). Raises :class:`DumpError` naming the JSON path and,
+    in words, the record, track and key.
     """
-    return _build(doc, strict)[0]
+    try:
+        return _build(doc, PackOptions(strict, lenient))[0]
+    except DumpError as exc:
+        raise with_place(exc, doc) from None
 
 
-def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
+def _build(doc: Any, opts: PackOptions) -> tuple[MotnFile, dict[int, str], bool]:
     """The model, the JSON path of each record (by id()) and whether the retail
     conventions are to be enforced."""
-    unit, conventions = _header(doc)
+    unit, conventions = _header(doc, opts.issues)
     scale = rotation_scale(unit)
     file = _object(doc.get("file"), "file")
     attributes_high = _int(file, "attributes_high", "file", 0, (1 << 20) - 1)
@@ -164,10 +179,10 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
         raise DumpError("file.header_padding", f"expected 12 bytes, got {len(header_padding)}")
     name_padding = _hex_opt(file, "name_padding", "file")
     trailer = _hex(file, "trailer", "file")
-    blocks, block_by_id = _extra_blocks(doc)
-    records, record_by_id, keyframed, orphan_flags = _records(doc)
-    _tracks(keyframed, scale, conventions, strict)
-    sequences, used = _sequences(doc, conventions, records, record_by_id, block_by_id)
+    blocks, block_by_id = _extra_blocks(doc, opts.issues)
+    records, record_by_id, keyframed, orphan_flags = _records(doc, opts, unit)
+    _tracks(keyframed, scale, conventions, opts)
+    sequences, used = _sequences(doc, conventions, records, record_by_id, block_by_id, opts.issues)
     kept = [rec for k, rec in enumerate(records) if k in used or orphan_flags[k]]
     if conventions and name_padding is not None and not name_padding.strip(b"\0"):
         # zeros to the 4-byte boundary, recomputed: names may have been renamed or added
@@ -177,13 +192,16 @@ def _build(doc: Any, strict: bool) -> tuple[MotnFile, dict[int, str], bool]:
     return model, {id(rec): f"records[{k}]" for k, rec in enumerate(records)}, conventions
 
 
-def _extra_blocks(doc: dict) -> tuple[list[bytes], dict[int, bytes]]:
+def _extra_blocks(doc: dict, issues: FieldIssues) -> tuple[list[bytes], dict[int, bytes]]:
     """The extra blocks in document order, and each by its id."""
     blocks: list[bytes] = []
     block_by_id: dict[int, bytes] = {}
     for i, b in enumerate(_array(doc, "extra_blocks", "")):
         path = f"extra_blocks[{i}]"
         b = _object(b, path)
+        check_known(b, "extra_block", path, issues)
+        for n, event in enumerate(b.get("events") or []):
+            check_known(event, "event", f"{path}.events[{n}]", issues)
         bid = _int(b, "id", path, 0, 1 << 62)
         if bid in block_by_id:
             raise DumpError(f"{path}.id", f"id {bid} is used twice")
@@ -192,7 +210,8 @@ def _extra_blocks(doc: dict) -> tuple[list[bytes], dict[int, bytes]]:
     return blocks, block_by_id
 
 
-def _records(doc: dict) -> tuple[list[Record], dict[int, int], list[tuple[int, dict, Record]], list[bool]]:
+def _records(doc: dict, opts: PackOptions, unit: str
+             ) -> tuple[list[Record], dict[int, int], list[tuple[int, dict, Record]], list[bool]]:
     """The records in document order (keyframed ones without their tracks yet), the index of
     each id, the keyframed ones with their JSON objects, and each record's orphan flag."""
     records: list[Record] = []
@@ -202,6 +221,7 @@ def _records(doc: dict) -> tuple[list[Record], dict[int, int], list[tuple[int, d
     for k, r in enumerate(_array(doc, "records", "")):
         path = f"records[{k}]"
         r = _object(r, path)
+        check_known(r, "record", path, opts.issues)
         rid = _int(r, "id", path, 0, 1 << 62)
         if rid in record_by_id:
             raise DumpError(f"{path}.id", f"id {rid} is used twice")
@@ -216,6 +236,8 @@ def _records(doc: dict) -> tuple[list[Record], dict[int, int], list[tuple[int, d
         error = _field(r, "error", path, str, what="a string", optional=True)
         if error is not None or kind != "keyframed":
             raw = _hex(r, "raw", path)
+            if error is None:  # sampled, prop: the edits made to their frame_tracks
+                raw = frame_record_raw(r, kind, frame_count, raw, path, unit, opts)
             records.append(Record(kind, frame_count, rig_info=rig_info, raw=raw,
                                   error=MotnError(error) if error is not None else None))
         else:
@@ -230,7 +252,7 @@ def _records(doc: dict) -> tuple[list[Record], dict[int, int], list[tuple[int, d
 
 
 def _sequences(doc: dict, conventions: bool, records: list[Record], record_by_id: dict[int, int],
-               block_by_id: dict[int, bytes]) -> tuple[list[Sequence], set[int]]:
+               block_by_id: dict[int, bytes], issues: FieldIssues) -> tuple[list[Sequence], set[int]]:
     """The sequence entries, and the indexes of the records they use."""
     sequences = []
     used: set[int] = set()
@@ -238,6 +260,7 @@ def _sequences(doc: dict, conventions: bool, records: list[Record], record_by_id
     for i, e in enumerate(_array(doc, "sequences", "")):
         path = f"sequences[{i}]"
         e = _object(e, path)
+        check_known(e, "sequence", path, issues)
         name = _field(e, "name", path, str, what="a string")
         if not name.isascii() or "\0" in name:
             raise DumpError(f"{path}.name", f"name {name!r} must be ASCII without NUL")
@@ -269,6 +292,7 @@ def _realigned(padding: bytes, sequences: list[Sequence], blocks: list[bytes]) -
 # --- tracks and keys, in bulk -------------------------------------------------------------------
 
 _DECODED = ("value", "slope_in", "slope_out")
+_TRACK_FIELDS = frozenset({"bone_id", "bone_name", "channel", "axis", "keyframes"})
 
 
 class _Paths:
@@ -306,27 +330,55 @@ def _track_meta(track_items: list, paths: _Paths) -> list[tuple[int, str, str, l
     return list(zip(bones, channels, axes, key_lists))
 
 
-def _key_lists(keys_l: list, paths: _Paths) -> tuple[list, list, list, list[list]]:
-    """frames, flags, words and the three decoded fields of every key, types checked."""
+def _key_lists(keys_l: list, paths: _Paths, issues: FieldIssues
+               ) -> tuple[list, list, list, list[list]]:
+    """frames, flags, words and the three decoded fields of every key, types checked
+    (flags and words are None in a new key given by its value alone)."""
     try:
         frames = list(map(itemgetter("frame"), keys_l))
-        flags = list(map(itemgetter("flags"), keys_l))
-        words_l = list(map(itemgetter("words"), keys_l))
     except (TypeError, KeyError):
         _find_bad_key(keys_l, paths.key)
         raise
-    given = []
-    for f in _DECODED:
+    all_present = True
+    fields = []
+    for f in ("flags", "words", *_DECODED):
         try:
-            given.append(list(map(itemgetter(f), keys_l)))
+            fields.append(list(map(itemgetter(f), keys_l)))
         except KeyError:  # optional: absent means "as the words say"
-            given.append([key.get(f) for key in keys_l])
+            fields.append([key.get(f) for key in keys_l])
+            all_present = False
+    check_keys(keys_l, paths.key, issues, all_present=all_present)
+    flags, words_l, given = fields[0], fields[1], fields[2:]
     _check_types(frames, (int,), "frame", "an integer", paths.key)
-    _check_types(flags, (int,), "flags", "an integer", paths.key)
-    _check_types(words_l, (list,), "words", "an array", paths.key)
+    _check_types(flags, (int, type(None)), "flags", "an integer", paths.key)
+    _check_types(words_l, (list, type(None)), "words", "an array", paths.key)
     for f, values in zip(_DECODED, given):
         _check_types(values, (int, float, type(None)), f, "a number or null", paths.key)
     return frames, flags, words_l, given
+
+
+def _new_keys(flags: list, words_l: list, given: list[list], paths: _Paths) -> np.ndarray:
+    """Which keys come without ``words`` (new keys, given by their value and slopes): their
+    words become [] and a flags left out -1 ("the smallest code"); a slope given alone is
+    used for both sides. Such a key needs a value, and flags only with words."""
+    new = np.fromiter((w is None for w in words_l), bool, len(words_l))
+    for j in np.flatnonzero(new).tolist():
+        if given[0][j] is None:
+            raise DumpError(paths.key(j), "a key without 'words' needs a 'value' (and may give "
+                                          "'slope_in', 'slope_out' and 'flags')")
+        words_l[j] = []
+        if flags[j] is None:
+            flags[j] = -1
+        if given[1][j] is None:
+            given[1][j] = given[2][j]
+        elif given[2][j] is None:
+            given[2][j] = given[1][j]
+    if not new.all():
+        bad = next((j for j, c in enumerate(flags) if c is None), None)
+        if bad is not None:
+            raise DumpError(paths.key(bad), "missing field 'flags' (a key with 'words' gives "
+                                            "its code; leave both out to encode from 'value')")
+    return new
 
 
 def _words_array(words_l: list[list], paths: _Paths) -> tuple[np.ndarray, np.ndarray]:
@@ -388,7 +440,7 @@ def _refuse_strict(j: int, given_a, decoded, differs, n_words, code_a, paths: _P
 
 
 def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions: bool,
-            strict: bool) -> None:
+            opts: PackOptions) -> None:
     """Fill each keyframed record's tracks from its JSON, checking every key at once."""
     track_items: list = []
     t_rec: list[int] = []
@@ -401,13 +453,17 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
     if not track_items:
         return
     paths = _Paths(keyframed, t_rec, t_local)
+    if not all(t.keys() <= _TRACK_FIELDS for t in track_items if type(t) is dict):
+        for i, t in enumerate(track_items):
+            check_known(t, "track", paths.track(i), opts.issues)
     meta = _track_meta(track_items, paths)
     keys_l = list(chain.from_iterable(m[3] for m in meta))
     counts = np.fromiter((len(m[3]) for m in meta), np.int64, len(meta))
     starts = paths.starts = np.concatenate(([0], np.cumsum(counts)))
-    frames, flags, words_l, given = _key_lists(keys_l, paths)
+    frames, flags, words_l, given = _key_lists(keys_l, paths, opts.issues)
+    new = _new_keys(flags, words_l, given, paths)
     code_a = np.array(flags, dtype=np.int64)
-    bad = np.flatnonzero((code_a < 0) | (code_a > 3))
+    bad = np.flatnonzero(((code_a < 0) & ~new) | (code_a > 3))
     if bad.size:
         raise DumpError(f"{paths.key(int(bad[0]))}.flags", f"{int(code_a[bad[0]])} is not a code 0-3")
     n_words, words_a = _words_array(words_l, paths)
@@ -417,20 +473,48 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
     key_scale = np.repeat(np.array([scale if m[1] == "rot" else 1.0 for m in meta]), counts)
     decoded = _decode_fields(words_a, n_words, key_scale)
     edited, given_a, differs = _edited(given, decoded, n_words, code_a)
+    edited |= new
     if edited.any():
-        if strict:
+        if opts.strict:
             _refuse_strict(int(np.flatnonzero(edited)[0]), given_a, decoded, differs, n_words,
                            code_a, paths)
         for j in np.flatnonzero(edited).tolist():
             fields = [float(g[j]) if not math.isnan(g[j]) else float(d[j])
                       for g, d in zip(given_a, decoded)]
-            code_a[j], words_l[j] = _encode_key(fields, int(code_a[j]),
-                                                int(n_words[j]) == int(code_a[j]),
-                                                float(key_scale[j]), paths.key(j))
+            kept = bool(new[j]) or int(n_words[j]) == int(code_a[j])
+            code = int(code_a[j]) if code_a[j] >= 0 else 1  # -1: a new key's smallest code
+            code_a[j], words_l[j] = _encode_key(fields, code, kept, float(key_scale[j]),
+                                                paths.key(j))
         n_words = code_a.copy()
         flat = list(chain.from_iterable(words_l))
         words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
+        opts.notes.extend(_roundings(np.flatnonzero(edited), given_a, words_a, n_words, key_scale,
+                                     starts, frame_a, paths))
     _make_tables(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a)
+
+
+def _roundings(edited: np.ndarray, given_a: list[np.ndarray], words_a: np.ndarray,
+               n_words: np.ndarray, key_scale: np.ndarray, starts: np.ndarray, frame_a: np.ndarray,
+               paths: _Paths) -> list[str]:
+    """One note per track whose edited keys binary16 could not hold exactly: the largest
+    difference between a value or slope as given and as stored, and where it is."""
+    stored = _decode_fields(words_a, n_words, key_scale)
+    track_of = np.searchsorted(starts, edited, side="right") - 1
+    edits_per_track = np.bincount(track_of) if len(track_of) else track_of
+    worst: dict[int, tuple[float, int, int]] = {}  # track -> (difference, key, field)
+    for j, t in zip(edited.tolist(), track_of.tolist()):
+        for f in range(3):
+            g = float(given_a[f][j])
+            diff = 0.0 if math.isnan(g) else abs(g - float(stored[f][j]))
+            if diff > worst.get(t, (0.0,))[0]:
+                worst[t] = (diff, j, f)
+    notes = []
+    for t, (_, j, f) in sorted(worst.items()):
+        n = int(edits_per_track[t])
+        notes.append(f"{paths.key(j)}.{_DECODED[f]}: {float(given_a[f][j]):.6g} is stored as "
+                     f"{float(stored[f][j]):.6g} (binary16 rounding; the largest of the {n} "
+                     f"edited key{'s' if n != 1 else ''} of this track)")
+    return notes
 
 
 def _make_tables(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a) -> None:
@@ -482,9 +566,8 @@ def _find_bad_key(keys_l: list, key_path) -> None:
     for j, key in enumerate(keys_l):
         if type(key) is not dict:
             raise DumpError(key_path(j), f"expected an object, got {_type_name(key)}")
-        for f in ("frame", "flags", "words"):
-            if f not in key:
-                raise DumpError(key_path(j), f"missing field {f!r}")
+        if "frame" not in key:
+            raise DumpError(key_path(j), "missing field 'frame'")
 
 
 def _check_frames(frames: np.ndarray, starts: np.ndarray, counts: np.ndarray, keyframed, t_rec,
@@ -550,21 +633,34 @@ def _writer_error(exc: MotnError, model: MotnFile, paths: dict[int, str]) -> Dum
     return DumpError("", str(exc))
 
 
-def pack_dict(doc: Any, *, strict: bool = False) -> bytes:
+def pack_dict(doc: Any, *, strict: bool = False, lenient: bool = False) -> bytes:
     """The MOTN bytes a dump document describes (see :func:`model_from_dump`)."""
+    return _pack(doc, PackOptions(strict, lenient))
+
+
+def _pack(doc: Any, opts: PackOptions) -> bytes:
     from ..writer import to_bytes
-    with bulk_objects():
-        model, paths, conventions = _build(doc, strict)
-    model, paths = _keeping_raw(model, paths)
+    model, paths, conventions = _model(doc, opts)
     try:
         data = to_bytes(model, strict=conventions)
     except MotnError as exc:
-        raise _writer_error(exc, model, paths) from None
+        raise with_place(_writer_error(exc, model, paths), doc) from None
     file = doc["file"]
     original = file.get("original")
     if isinstance(original, str) and file.get("layout_sha256") == hashlib.sha256(data).hexdigest():
         return _hex(file, "original", "file")  # unedited: the dumped file, table details included
     return data
+
+
+def _model(doc: Any, opts: PackOptions) -> tuple[MotnFile, dict[int, str], bool]:
+    """The model to write (see :func:`_keeping_raw`), the JSON path of each record and
+    whether the retail conventions hold; DumpError in words."""
+    try:
+        with bulk_objects():
+            model, paths, conventions = _build(doc, opts)
+    except DumpError as exc:
+        raise with_place(exc, doc) from None
+    return (*_keeping_raw(model, paths), conventions)
 
 
 def _keeping_raw(model: MotnFile, paths: dict[int, str]) -> tuple[MotnFile, dict[int, str]]:
@@ -601,17 +697,74 @@ def _keys_of(raw: bytes, rec: Record) -> bool:
                             "words"))
 
 
-def pack_text(text: str | bytes, *, strict: bool = False) -> bytes:
+@dataclass
+class PackResult:
+    """What :func:`pack_dump` made: the bytes, the dump's ``source`` header (for a dump of a
+    whole file, else None), warnings (``lenient``: fields ignored) and notes (roundings)."""
+
+    data: bytes
+    source: dict | None
+    warnings: list[str]
+    notes: list[str]
+
+
+def pack_text(text: str | bytes, *, strict: bool = False, lenient: bool = False) -> bytes:
     """The MOTN bytes of a dump given as JSON text."""
-    return pack_text_with_source(text, strict=strict)[0]
+    return pack_dump(text, strict=strict, lenient=lenient).data
 
 
 def pack_text_with_source(text: str | bytes, *, strict: bool = False) -> tuple[bytes, dict | None]:
     """The MOTN bytes of a dump given as JSON text, and the dump's ``source`` header
     (file, size, sha256) when the dump is of a whole file, else None."""
+    result = pack_dump(text, strict=strict)
+    return result.data, result.source
+
+
+def pack_dump(text: str | bytes, *, strict: bool = False, lenient: bool = False) -> PackResult:
+    """Pack a dump given as JSON text: :class:`PackResult`. Raises :class:`DumpError`
+    naming the JSON path (and, in words, the record, track and key) before any byte is made."""
+    opts = PackOptions(strict, lenient)
     with bulk_objects():  # one pause: each re-enabling between steps cost a full collection
-        doc = parse_json(text)
-        data = pack_dict(doc, strict=strict)
-        source = doc.get("source") if isinstance(doc, dict) and doc.get("complete") else None
+        doc = _parsed(text, opts)
+        data = _pack(doc, opts)
+        _in_words(opts.notes, doc)
+        source = doc.get("source") if doc.get("complete") else None
         del doc  # freed by reference counting before the collector is back
-    return data, source if isinstance(source, dict) else None
+    return PackResult(data, source if isinstance(source, dict) else None, opts.warnings, opts.notes)
+
+
+def read_dump(text: str | bytes, *, strict: bool = False, lenient: bool = False
+              ) -> tuple[MotnFile, PackOptions]:
+    """The model a dump given as JSON text describes, as :func:`pack_dump` would write it,
+    and the options with the warnings and notes found (``motn pack --into``)."""
+    opts = PackOptions(strict, lenient)
+    with bulk_objects():
+        doc = _parsed(text, opts)
+        model = _model(doc, opts)[0]
+        _in_words(opts.notes, doc)
+        del doc
+    return model, opts
+
+
+def _in_words(notes: list[str], doc: dict) -> None:
+    """Each note (``PATH: text``) with the place its path names, in words."""
+    for i, note in enumerate(notes):
+        path = note.split(": ", 1)[0]
+        words = describe(doc, path)
+        if words:
+            notes[i] = f"{note} ({words})"
+
+
+def _parsed(text: str | bytes, opts: PackOptions) -> dict:
+    """The document in ``text``, its fields given twice reported (an error, or warnings
+    with ``lenient``): orjson keeps the last silently, so the colons of the text are
+    counted against the members parsed, and only on a difference is the text parsed again
+    to find them."""
+    doc = parse_json(text)
+    colons = text.count(":") if isinstance(text, str) else bytes(text).count(b":")
+    if colons != members_of_dump(doc):
+        for path, name in find_duplicates(text):
+            opts.issues.report(path, f"duplicate field {name!r}", "the last one is used")
+    if not isinstance(doc, dict):
+        raise DumpError("", f"expected an object, got {_type_name(doc)}")
+    return doc
