@@ -27,6 +27,32 @@ DPI_RANGE = (10, 1000)
 MAX_PIXELS = 50_000_000
 
 
+#: The least span of a panel's value axis, per unit: a channel that barely moves (a few
+#: hundredths of a degree) is drawn flat instead of stretched to look like motion.
+MIN_SPAN = {"deg": 1.0, "rad": math.radians(1.0), "rev": 1.0 / 360.0, "m": 0.01, "factor": 0.01}
+
+
+def frame_limits(frame_count: int) -> tuple[float, float]:
+    """The x range of a panel: every frame with half a frame to spare at each end, so the
+    marks of the first and last keys are drawn whole."""
+    return -0.5, max(frame_count - 1, 1) + 0.5
+
+
+def value_limits(lo: float, hi: float, unit: str, channel: str = "rot") -> tuple[float, float]:
+    """The y range of a panel whose curves and keys span ``lo`` .. ``hi`` (in ``unit`` for
+    rotations, metres or factors otherwise): a 5 % margin, and at least :data:`MIN_SPAN`
+    of the unit, centred on the values."""
+    key = unit if channel == "rot" else ("factor" if channel == "scale" else "m")
+    if not (math.isfinite(lo) and math.isfinite(hi)):
+        return -MIN_SPAN[key], MIN_SPAN[key]
+    margin = 0.05 * (hi - lo)
+    lo, hi = lo - margin, hi + margin
+    if hi - lo < MIN_SPAN[key]:
+        mid = (lo + hi) / 2
+        lo, hi = mid - MIN_SPAN[key] / 2, mid + MIN_SPAN[key] / 2
+    return lo, hi
+
+
 def format_for(path: str) -> str:
     """The image format of an output path from its extension; ValueError if it is not one of FORMATS."""
     ext = path.rsplit(".", 1)[-1].lower() if "." in path.rsplit("/", 1)[-1] else ""
@@ -99,7 +125,11 @@ def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 1
         raise ValueError(f"at {dpi} dpi the plot would be {int(size[0] * dpi):,} x "
                          f"{int(size[1] * dpi):,} pixels, more than {MAX_PIXELS:,}: lower the dpi "
                          "or plot one bone")
-    fig, axes = plt.subplots(rows, cols, figsize=size, squeeze=False, constrained_layout=True)
+    # a fixed layout: matplotlib's constrained layout measured every tick label once more
+    # (a third of the time of a 40-panel plot)
+    fig, axes = plt.subplots(rows, cols, figsize=size, squeeze=False)
+    fig.subplots_adjust(left=0.85 / size[0], right=1 - 0.15 / size[0], bottom=0.5 / size[1],
+                        top=1 - 1.2 / size[1], wspace=0.3, hspace=0.6)
     for ax, (bone_id, channel, idx) in zip(axes.flat, groups):
         label = CHANNEL_NAMES[channel]
         no_data = False
@@ -124,7 +154,12 @@ def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 1
         ax.set_ylabel("factor" if channel == "scale" else UNIT_NAMES[unit if channel == "rot" else "m"],
                       fontsize=8)
         ax.tick_params(labelsize=8)
-        ax.set_xlim(0, max(seq.frame_count - 1, 1))
+        ax.set_xlim(*frame_limits(seq.frame_count))
+        drawn = [curves[:, i] for i in idx] + ([tracks[i].values_in(unit) for i in idx] if keyed else [])
+        finite = np.concatenate(drawn) if drawn else np.zeros(1)
+        finite = finite[np.isfinite(finite)]
+        if finite.size:
+            ax.set_ylim(*value_limits(float(finite.min()), float(finite.max()), unit, channel))
         ax.grid(True, alpha=0.3)
         handles, labels = ax.get_legend_handles_labels()
         if keyed:
