@@ -451,6 +451,7 @@ def audit(data: bytes) -> AuditReport:
     report = AuditReport(size=len(data))
     b = _Builder(data)
     try:
+        checks.check_header(data)  # the loader's words for a bad header (`motn list` says the same)
         root = parse(data)
         h = root.header
         n = h.num_entries

@@ -38,7 +38,7 @@ def test_info_text_shows_both_ranges_and_which_tracks_never_change(real_path):
     header = next(line for line in r.stdout.splitlines() if line.lstrip().startswith("bone"))
     assert "keys" in header and "curve" in header
     line = next(line for line in r.stdout.splitlines() if "RightFoot" in line and "rot" in line)
-    assert "6.104" in line and "11.99" in line
+    assert "6.097" in line and "11.993" in line
     info = json.loads(motn("info", str(real_path), WALK, "--json").stdout)
     constant = [t for t in info["tracks"] if t["curve_min"] == t["curve_max"]]
     assert constant and "never change" in r.stdout
@@ -103,10 +103,10 @@ def test_list_grep_with_no_match_is_grep_status_1(small):
 
 # ------------------------------------------------------------------------- 12. same faults, same words
 
-def test_sample_and_plot_name_bones_the_same_way():
+def test_sample_and_plot_name_bones_the_same_way(tmp_path):
     pytest.importorskip("matplotlib")
     a = motn("sample", "GEN_CODES", "--bone", "Hip")
-    b = motn("plot", "GEN_CODES", "--bone", "Hip", "-o", "/dev/null")
+    b = motn("plot", "GEN_CODES", "--bone", "Hip", "-o", str(tmp_path / "p.svg"))
     assert_one_line_error(a)
     assert_one_line_error(b)
     tail_a = a.stderr.split(";", 1)[1].strip()
@@ -116,8 +116,16 @@ def test_sample_and_plot_name_bones_the_same_way():
 
 def test_sample_and_plot_errors_on_a_damaged_file_name_the_file(damaged, tmp_path):
     pytest.importorskip("matplotlib")
+    from motn_kaitai import MotnError
     f = load(damaged)
-    bad = next(s.name for s in f.sequences if s.record.error is not None)
+
+    def broken(s) -> bool:
+        try:
+            s.tracks
+        except MotnError:
+            return True
+        return False
+    bad = next(s.name for s in f.sequences if broken(s))
     for command in (["sample", str(damaged), bad], ["plot", str(damaged), bad, "-o", str(tmp_path / "p.svg")]):
         assert_one_line_error(motn(*command), str(damaged), bad)
 

@@ -62,7 +62,7 @@ def test_list_grep_is_a_case_insensitive_regex(small):
     r = motn("list", small, "--grep", "^walk", "--no-header")
     assert [line.split()[1] for line in r.stdout.splitlines()] == ["WALK", "WALK_ALIAS"]
     r = motn("list", small, "--grep", "NOPE")
-    assert_one_line_error(r, "no sequence name matches")
+    assert r.returncode == 1 and r.stdout == ""  # as grep (tests/test_answers.py)
     assert_one_line_error(motn("list", small, "--grep", "("), "bad regular expression")
 
 

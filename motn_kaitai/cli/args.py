@@ -202,15 +202,27 @@ def json_text(obj) -> str:
     return json.dumps(finite(obj), indent=2, allow_nan=False) + "\n"
 
 
-def grep_sequences(pattern: str | None, seqs: list, inp: Input) -> list:
-    """The sequences whose name matches ``pattern`` (a case-insensitive regex), all when None."""
+def grep_sequences(pattern: str | None, seqs: list, inp: Input, *, none_ok: bool = False) -> list:
+    """The sequences whose name matches ``pattern`` (a case-insensitive regex), all when None;
+    no match is an error unless ``none_ok`` (``motn list``, which follows grep)."""
     if pattern is None:
         return seqs
     regex = re.compile(pattern, re.IGNORECASE)
     chosen = [s for s in seqs if regex.search(s.name)]
-    if not chosen:
+    if not chosen and not none_ok:
         raise CliError(f"{inp.label}: no sequence name matches {pattern!r}")
     return chosen
+
+
+def file_first(items: list[str], command: str) -> None:
+    """Refuse SEQ FILE (the arguments swapped): a first item that is no file, then one that
+    is, gets the command the right way round."""
+    if len(items) >= 2 and not os.path.exists(items[0]) and os.path.isfile(items[1]) \
+            and items[0] != "-":
+        import shlex
+        right = " ".join(shlex.quote(a) for a in [items[1], items[0], *items[2:]])
+        raise CliError(f"FILE comes first: {items[1]} is a file and {items[0]} is not; "
+                       f"`motn {command} {right}`")
 
 
 def regions(data: bytes, motn) -> list[tuple[str, int, int]]:

@@ -10,7 +10,7 @@ from ..output import emit, emit_chunks
 from ..progress import progress
 from .args import (
     CliError, EXIT_DAMAGED, EXIT_OK, FILE_HELP, add_command, add_output, add_unit, find_sequence,
-    grep_sequences, int_in, load_input, out_arg, read_bytes, report_left_out, source_name,
+    file_first, grep_sequences, int_in, load_input, out_arg, read_bytes, report_left_out, source_name,
     split_file, warn,
 )
 
@@ -19,6 +19,7 @@ def cmd_dump(args: argparse.Namespace) -> int:
     from .. import export
     if args.format == "csv" and args.dashgl:
         raise CliError("dump: --dashgl is a JSON layout; it cannot be combined with --format csv")
+    file_first(list(args.items), "dump")
     file, keys = split_file(list(args.items))
     out = out_arg(args, file)
     inp = load_input(file)

@@ -10,7 +10,7 @@ from ..output import emit
 from ..progress import progress
 from .args import (
     CliError, EXIT_DAMAGED, EXIT_OK, FILE_HELP, Input, add_command, add_unit, find_sequence,
-    grep_sequences, json_text, load_input, looks_like_file, regions, shown, warn,
+    file_first, grep_sequences, int_in, json_text, load_input, looks_like_file, regions, shown, warn,
 )
 
 
@@ -25,7 +25,10 @@ def _track_summary(seq) -> tuple[int, int]:
 
 def cmd_list(args: argparse.Namespace) -> int:
     inp = load_input(args.file)
-    seqs = grep_sequences(args.grep, list(inp.motn.sequences), inp)
+    seqs = grep_sequences(args.grep, list(inp.motn.sequences), inp, none_ok=True)
+    if not seqs:  # as grep: nothing printed, status 1
+        emit("[]\n" if args.json else "", None)
+        return EXIT_DAMAGED
     rows = []
     bad = 0
     for seq in progress(seqs, "list", total=len(seqs)):
@@ -123,7 +126,75 @@ def _value_range(track, unit: RotationUnit) -> tuple[float, float, str]:
     return float(vals.min()), float(vals.max()), value_unit(track.channel, unit)
 
 
-def _info_sequence(inp: Input, key: str, unit: RotationUnit, as_json: bool) -> int:
+def _track_rows(seq, tracks: list, unit: RotationUnit, doc: dict, lines: list[str], top: int | None
+                ) -> None:
+    """The per-track lines of ``info SEQ``: key and curve ranges; then the tracks that never
+    change and (``top``) the bones that move most."""
+    import numpy as np
+    curves = np.asarray(seq.sample(unit=unit), dtype=float).reshape(len(tracks), -1)
+    head = "node" if seq.kind == "prop" else "bone"
+    lines.append(f"  {head:>4}  {'name':<20}  {'chan':<5} {'axis':<4}  {'keys':>4}  "
+                 f"{'keys range':^22}  {'curve range':^22}")
+    last_bone = None
+    still = []
+    for t, curve in zip(tracks, curves):
+        lo, hi, value_unit = _value_range(t, unit)
+        c_lo, c_hi = (float(np.nanmin(curve)), float(np.nanmax(curve))) if curve.size else (lo, hi)
+        node = getattr(t, "node_index", None)
+        item = {"bone_id": t.bone_id if node is None else None, "bone_name": t.bone_name,
+                "channel": t.channel, "axis": t.axis, "keys": t.num_keys,
+                "min": lo, "max": hi, "curve_min": c_lo, "curve_max": c_hi, "unit": value_unit}
+        if node is not None:
+            item["node_index"] = node
+        doc["tracks"].append(item)
+        who = t.bone_id if node is None else node
+        name = "-" if node is not None else (t.bone_name or "?")
+        name += " (hinge)" if getattr(t, "hinge", False) else ""
+        if c_lo == c_hi:
+            still.append(f"{name if node is None else f'node {node}'} {t.channel} {t.axis}")
+        bone = f"{who:>4}  {name:<20}" if who != last_bone else f"{'':>4}  {'':<20}"
+        last_bone = who
+        lines.append(f"  {bone}  {t.channel:<5} {t.axis:<4}  {t.num_keys:>4}  "
+                     f"{lo:9.3f} .. {hi:9.3f}  {c_lo:9.3f} .. {c_hi:9.3f} {value_unit}")
+    if still:
+        shown_still = ", ".join(still[:12]) + (f" and {len(still) - 12} more" if len(still) > 12 else "")
+        lines.append(f"{len(still)} tracks never change (the same value at every frame): {shown_still}")
+    doc["constant_tracks"] = len(still)
+    if top:
+        _movers(doc, lines, top, unit)
+
+
+def _movers(doc: dict, lines: list[str], top: int, unit: RotationUnit) -> None:
+    """The ``top`` bones that move most: the largest curve span of their rotation tracks
+    (in ``unit``), then of their position tracks (metres)."""
+    spans: dict[tuple, dict] = {}
+    for t in doc["tracks"]:
+        key = (t["bone_id"], t.get("node_index"))
+        m = spans.setdefault(key, {"bone_id": t["bone_id"], "bone_name": t["bone_name"],
+                                   "rotation_span": 0.0, "position_span": 0.0})
+        if t.get("node_index") is not None:
+            m["node_index"] = t["node_index"]
+        span = t["curve_max"] - t["curve_min"]
+        field = {"rot": "rotation_span", "pos": "position_span"}.get(t["channel"])
+        if field is not None:
+            m[field] = max(m[field], span)
+    movers = sorted(spans.values(), key=lambda m: (-m["rotation_span"], -m["position_span"]))[:top]
+    shifters = sorted((m for m in spans.values() if m["position_span"] > 0),
+                      key=lambda m: -m["position_span"])[:top]
+    doc["movers"], doc["position_movers"] = movers, shifters
+    for title, chosen in ((f"rotate most (largest curve span of a rotation track, {unit})", movers),
+                          ("move most (largest curve span of a position track, m; IK targets "
+                           "move the limbs)", shifters)):
+        lines.append(f"the {len(chosen)} bones that {title}:")
+        for m in chosen:
+            who = m["bone_name"] or (f"node {m['node_index']}" if "node_index" in m
+                                     else f"bone {m['bone_id']}")
+            lines.append(f"  {who:<22}  rotation {m['rotation_span']:9.3f}  "
+                         f"position {m['position_span']:7.3f}")
+
+
+def _info_sequence(inp: Input, key: str, unit: RotationUnit, as_json: bool,
+                   top: int | None = None) -> int:
     seq = find_sequence(inp, key)
     shared = [s.name for s in inp.motn.sequences if s.record is seq.record and s is not seq]
     ofs = f"data+0x{seq.data_ofs:x}" if seq.data_ofs is not None else "-"
@@ -163,27 +234,9 @@ def _info_sequence(inp: Input, key: str, unit: RotationUnit, as_json: bool) -> i
     what = "key" if seq.kind == "keyframed" else "sample"
     scales = ", scales as factors" if seq.kind == "prop" else ""
     lines.append(f"{len(tracks)} tracks, {sum(t.num_keys for t in tracks)} {what}s; "
-                 f"{what} value ranges (positions in metres, rotations in {UNIT_NAMES[unit]}"
-                 f"{scales}):")
-    head = "node" if seq.kind == "prop" else "bone"
-    lines.append(f"  {head:>4}  {'name':<20}  {'chan':<5} {'axis':<4}  {'keys':>4}  range")
-    last_bone = None
-    for t in tracks:
-        lo, hi, value_unit = _value_range(t, unit)
-        node = getattr(t, "node_index", None)
-        item = {"bone_id": t.bone_id if node is None else None, "bone_name": t.bone_name,
-                "channel": t.channel, "axis": t.axis, "keys": t.num_keys,
-                "min": lo, "max": hi, "unit": value_unit}
-        if node is not None:
-            item["node_index"] = node
-        doc["tracks"].append(item)
-        who = t.bone_id if node is None else node
-        name = "-" if node is not None else (t.bone_name or "?")
-        name += " (hinge)" if getattr(t, "hinge", False) else ""
-        bone = f"{who:>4}  {name:<20}" if who != last_bone else f"{'':>4}  {'':<20}"
-        last_bone = who
-        lines.append(f"  {bone}  {t.channel:<5} {t.axis:<4}  {t.num_keys:>4}  "
-                     f"{lo:9.3f} .. {hi:9.3f} {value_unit}")
+                 f"ranges of the {what} values and of the curve at every frame (positions in "
+                 f"metres, rotations in {UNIT_NAMES[unit]}{scales}):")
+    _track_rows(seq, tracks, unit, doc, lines, top)
     try:
         block = seq.extra_data
     except MotnError as exc:
@@ -206,6 +259,7 @@ def _info_sequence(inp: Input, key: str, unit: RotationUnit, as_json: bool) -> i
 
 def cmd_info(args: argparse.Namespace) -> int:
     items = list(args.items)
+    file_first(items, "info")
     if len(items) > 2:
         raise CliError("info: too many arguments (usage: motn info [FILE] [SEQ])")
     if len(items) == 2:
@@ -219,7 +273,7 @@ def cmd_info(args: argparse.Namespace) -> int:
     inp = load_input(file)
     if key is None:
         return _info_file(inp, args.json)
-    return _info_sequence(inp, key, args.unit, args.json)
+    return _info_sequence(inp, key, args.unit, args.json, args.top)
 
 
 def add_parser(sub) -> None:
@@ -239,7 +293,9 @@ def add_parser(sub) -> None:
              "With SEQ (a name or a table index, negative from the end): its tracks per bone\n"
              "with bone names, channels, key counts and key value ranges.",
              "  motn info\n  motn info motion.bin\n  motn info motion.bin A_WALK_L_02 --unit deg\n",
-             usage="motn info [-h] [FILE] [SEQ] [--unit {rad,deg,rev}] [--json]")
+             usage="motn info [-h] [FILE] [SEQ] [--unit {rad,deg,rev}] [--json] [--top N]")
     p.add_argument("items", nargs="*", metavar="FILE|SEQ", help=FILE_HELP + "; sequence")
     add_unit(p)
     p.add_argument("--json", action="store_true", help="the summary as JSON")
+    p.add_argument("--top", type=int_in(1, 128), metavar="N",
+                   help="with SEQ: also the N bones that move most")

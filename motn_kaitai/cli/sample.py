@@ -11,7 +11,7 @@ from ..plot import DPI_RANGE
 from ..output import check_writable, emit
 from .args import (
     CliError, EXIT_OK, FILE_HELP, add_command, add_output, add_unit, bone_arg, file_and_seq,
-    find_sequence, int_in, load_input, not_the_input, out_arg, shown, warn, wrote,
+    file_first, find_sequence, int_in, load_input, not_the_input, out_arg, shown, warn, wrote,
 )
 
 
@@ -19,8 +19,14 @@ from .args import (
 DEFAULT_WIDTH = 100
 
 
+#: The bones keyframed records do not animate but move through an IK target: knee -> foot
+#: target, elbow -> hand target (the hinge bones only sampled records store; docs/SEMANTICS.md).
+IK_TARGET_OF = {7: 8, 14: 15, 28: 29, 34: 35}
+
+
 def _select_tracks(seq, args: argparse.Namespace) -> list[int]:
-    """Indexes of the tracks that --bone/--channel/--axis select."""
+    """Indexes of the tracks that --bone/--channel/--axis select (``motn sample`` and
+    ``motn plot`` alike: the same selection, the same words when nothing matches)."""
     from ..model import resolve_bone
     bone = None
     if args.bone is not None:
@@ -28,16 +34,41 @@ def _select_tracks(seq, args: argparse.Namespace) -> list[int]:
             bone = resolve_bone(args.bone, seq.rig)
         except KeyError as exc:
             raise CliError(str(exc.args[0])) from None
-    chosen = [i for i, t in enumerate(seq.tracks)
-              if (bone is None or t.bone_id == bone)
-              and (args.channel is None or t.channel == args.channel)
-              and (args.axis is None or t.axis == args.axis)]
+    channel, axis = getattr(args, "channel", None), getattr(args, "axis", None)
+    tracks = seq.tracks
+    chosen = [i for i, t in enumerate(tracks)
+              if (bone is None or _who(t) == bone)
+              and (channel is None or t.channel == channel)
+              and (axis is None or t.axis == axis)]
     if not chosen:
-        have = ", ".join(sorted({f"{t.bone_id}:{t.bone_name or 'bone'}" for t in seq.tracks},
-                                key=lambda s: int(s.split(":")[0])))
-        raise CliError(f"{seq.name}: no track matches the selection; its tracks animate "
-                       + (have or "nothing"))
+        raise CliError(_nothing_selected(seq, bone))
     return chosen
+
+
+def _who(track) -> int:
+    """The bone of a track, or a prop track's node (what --bone names there)."""
+    node = getattr(track, "node_index", None)
+    return track.bone_id if node is None else node
+
+
+def _nothing_selected(seq, bone: int | None) -> str:
+    """Why no track matches: the bones the sequence animates, and for a knee or elbow of a
+    keyframed record the IK target that moves it."""
+    from ..bones import bone_name
+    have = ", ".join(f"{b}:{bone_name(b, seq.rig) or ('node' if seq.kind == 'prop' else 'bone')}"
+                     for b in sorted({_who(t) for t in seq.tracks}))
+    message = f"{shown(seq.name)}: no track matches the selection; its tracks animate " + (have or "nothing")
+    target = IK_TARGET_OF.get(bone) if bone is not None else None
+    if bone is not None and target is not None and seq.kind == "keyframed" and seq.rig in range(0x0E):
+        name, target_name = bone_name(bone, seq.rig), bone_name(target, seq.rig)
+        message += (f"; keyframed records do not animate {name} (bone {bone}): they move it "
+                    f"through an IK target, {target_name} (bone {target}): try --bone {target_name}")
+    return message
+
+
+def _with_file(inp, exc: MotnError) -> MotnError:
+    """A damaged sequence's error, naming the file it is in."""
+    return MotnError(f"{inp.label}: {exc}")
 
 
 def _table_blocks(labels: list[str], columns: list[list[str]], frames, width: int) -> list[str]:
@@ -64,11 +95,15 @@ def _table_blocks(labels: list[str], columns: list[list[str]], frames, width: in
 def cmd_sample(args: argparse.Namespace) -> int:
     from .. import limits
     from ..export import value_unit
+    file_first(list(args.items), "sample")
     file, key = file_and_seq(list(args.items), "sample")
     out = out_arg(args, file)
     inp = load_input(file)
     seq = find_sequence(inp, key)
-    chosen = _select_tracks(seq, args)
+    try:
+        chosen = _select_tracks(seq, args)
+    except MotnError as exc:
+        raise _with_file(inp, exc) from None
     limits.check(f"{len(chosen)} tracks x {seq.frame_count} frames: values to print",
                  len(chosen) * seq.frame_count, limits.MAX_PRINTED_VALUES, "MAX_PRINTED_VALUES",
                  "select tracks with --bone/--channel/--axis, or use Sequence.sample() in Python",
@@ -104,6 +139,7 @@ def cmd_plot(args: argparse.Namespace) -> int:
     if out is not None and out != "-":
         _plot_format(out)
         check_writable(out, probe=True)
+    file_first(list(args.items), "plot")
     file, key = file_and_seq(list(args.items), "plot")
     inp = load_input(file)
     seq = find_sequence(inp, key)
@@ -113,10 +149,12 @@ def cmd_plot(args: argparse.Namespace) -> int:
         check_writable(target, probe=True)
         not_the_input(target, file)
     try:
+        if seq.tracks:
+            _select_tracks(seq, args)  # the same selection and words as `motn sample`
         image = plot.render(seq, fmt, bone=args.bone, dpi=args.dpi, unit=args.unit)
     except (KeyError, ValueError) as exc:
         if isinstance(exc, MotnError):
-            raise
+            raise _with_file(inp, exc) from None
         raise CliError(str(exc.args[0])) from None
     _warn_non_finite(seq, seq.sample(unit=args.unit))  # render's limits held: affordable
     emit(image, target)
