@@ -3,6 +3,7 @@ sequences, and its compact, pretty or streamed encoding (docs/DUMP-JSON.md)."""
 from __future__ import annotations
 
 import json
+from itertools import chain
 import math
 from collections.abc import Iterable, Iterator
 from typing import Any
@@ -107,19 +108,101 @@ def _is_leaf(obj: Any) -> bool:
                for v in items)
 
 
+_NUMBERS = frozenset({int, float, bool, type(None)})
+_SCALARS = _NUMBERS | {str}
+_KEY_TEXT: dict[str, str] = {}  # a field name's JSON text and ": " (a dump has a few dozen)
+
+
+def _dumps(obj: Any) -> str:
+    return json.dumps(obj, separators=(", ", ": "), allow_nan=False)
+
+
+def _leaf_text(obj: dict) -> str | None:
+    """One dict as ``json.dumps(obj, separators=(", ", ": "))`` writes it, when it is a leaf
+    (only scalars and lists of scalars); None when it is not. A keyframe (numbers and a
+    list of numbers) is encoded by orjson and spaced, ten times faster: with no string in
+    it, every "," and ":" of its text is a separator."""
+    strings = False
+    for v in obj.values():
+        tv = type(v)
+        if tv in _NUMBERS:
+            if tv is float and not math.isfinite(v):
+                raise ValueError("a non-finite number")  # the caller writes null for it
+        elif tv is str:
+            strings = True
+        elif tv is list:
+            for x in v:
+                tx = type(x)
+                if tx not in _SCALARS:
+                    return None
+                strings = strings or tx is str
+        else:
+            return None
+    if strings or any("," in k or ":" in k or '"' in k or "\\" in k for k in obj):
+        return _dumps(obj)
+    return orjson.dumps(obj).decode().replace(",", ", ").replace(":", ": ")
+
+
+#: Fields of the one-line objects a dump holds by the hundred thousand (keyframes, events).
+_PLAIN_FIELDS = frozenset({"frame", "flags", "words", "value", "slope_in", "slope_out", "type",
+                           "param", "args"})
+
+
+def _plain_objects(obj: list, inner: str) -> str | None:
+    """A list of keyframes (or events) as one text, one object a line, encoded by orjson in
+    one call; None unless every item is an object of those fields holding numbers and lists
+    of numbers, which the counts of its compact text prove (no string: two quotes per field;
+    no nested object or list)."""
+    if set(map(type, obj)) != {dict} or not set(chain.from_iterable(obj)) <= _PLAIN_FIELDS:
+        return None
+    text = orjson.dumps(obj).decode()  # NaN and infinity become null, as finite() makes them
+    if text.count('"') != 2 * sum(map(len, obj)) or text.count("{") != len(obj) \
+            or text.count("[") != 1 + text.count(":["):
+        return None
+    spaced = text[1:-1].replace(",", ", ").replace(":", ": ")
+    return "[" + inner + spaced.replace("}, {", "}," + inner + "{")
+
+
 def _pretty(obj: Any, indent: int, level: int, out: list[str]) -> None:
-    if not isinstance(obj, (dict, list)) or not obj or _is_leaf(obj):
-        out.append(json.dumps(obj, separators=(", ", ": "), allow_nan=False))
+    """``obj`` indented by ``indent`` per level, each leaf (a keyframe, an entry, a list of
+    numbers) on one line."""
+    if type(obj) is list and obj and type(obj[0]) is dict:
+        block = _plain_objects(obj, "\n" + " " * (indent * (level + 1)))
+        if block is not None:
+            out.append(block + "\n" + " " * (indent * level) + "]")
+            return
+    if type(obj) is dict:
+        leaf = _leaf_text(obj) if obj else "{}"
+        if leaf is not None:
+            out.append(leaf)
+            return
+        items: list = list(obj.items())
+    elif type(obj) is list:
+        if not obj or _is_leaf(obj):
+            out.append(_dumps(obj))
+            return
+        items = list(enumerate(obj))
+    else:
+        out.append(_dumps(obj))
         return
-    pad, inner = " " * (indent * level), " " * (indent * (level + 1))
-    items = list(obj.items()) if isinstance(obj, dict) else list(enumerate(obj))
-    out.append("{" if isinstance(obj, dict) else "[")
+    pad, inner = " " * (indent * level), "\n" + " " * (indent * (level + 1))
+    is_dict = type(obj) is dict
+    out.append("{" if is_dict else "[")
+    last = len(items) - 1
     for n, (k, v) in enumerate(items):
-        out.append("\n" + inner + (json.dumps(k) + ": " if isinstance(obj, dict) else ""))
+        if is_dict:
+            key = _KEY_TEXT.get(k)
+            if key is None:
+                key = json.dumps(k) + ": "
+                if len(_KEY_TEXT) < 256:
+                    _KEY_TEXT[k] = key
+            out.append(inner + key)
+        else:
+            out.append(inner)
         _pretty(v, indent, level + 1, out)
-        if n < len(items) - 1:
+        if n < last:
             out.append(",")
-    out.append("\n" + pad + ("}" if isinstance(obj, dict) else "]"))
+    out.append("\n" + pad + ("}" if is_dict else "]"))
 
 
 def finite(obj: Any) -> Any:

@@ -453,7 +453,7 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
     if not track_items:
         return
     paths = _Paths(keyframed, t_rec, t_local)
-    if not all(t.keys() <= _TRACK_FIELDS for t in track_items if type(t) is dict):
+    if not _only_track_fields(track_items):
         for i, t in enumerate(track_items):
             check_known(t, "track", paths.track(i), opts.issues)
     meta = _track_meta(track_items, paths)
@@ -491,6 +491,14 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
         opts.notes.extend(_roundings(np.flatnonzero(edited), given_a, words_a, n_words, key_scale,
                                      starts, frame_a, paths))
     _make_tables(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a)
+
+
+def _only_track_fields(track_items: list) -> bool:
+    """Whether every track object has only the fields of a track (one pass in C)."""
+    try:
+        return set(chain.from_iterable(track_items)) <= _TRACK_FIELDS
+    except TypeError:  # not all objects: the track-by-track pass names it
+        return False
 
 
 def _roundings(edited: np.ndarray, given_a: list[np.ndarray], words_a: np.ndarray,

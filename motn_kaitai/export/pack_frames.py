@@ -11,6 +11,7 @@ with a message that says what can be edited (docs/DUMP-JSON.md, "Sampled and pro
 from __future__ import annotations
 
 import math
+from operator import itemgetter
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
@@ -93,9 +94,12 @@ def _track_words(t: Any, channel: Channel, path: str, unit: str, opts: PackOptio
         got = len(keys) if type(keys) is list else "no"
         raise DumpError(f"{path}.keyframes", f"{got} keys; a per-frame track has one key per "
                                              f"frame ({n}): keys cannot be added or removed")
-    check_keys(keys, lambda j: f"{path}.keyframes[{j}]", opts.issues, all_present=False)
     stored = np.asarray(channel.words, dtype=np.uint16)
     decoded = decode_words(stored, channel.encoding, unit)
+    if _as_dumped(keys, stored, decoded):
+        check_keys(keys, lambda j: f"{path}.keyframes[{j}]", opts.issues, all_present=True)
+        return None
+    check_keys(keys, lambda j: f"{path}.keyframes[{j}]", opts.issues, all_present=False)
     out = stored.copy()
     for j, key in enumerate(keys):
         out[j] = _key_word(key, j, int(stored[j]), float(decoded[j]), channel,
@@ -104,6 +108,23 @@ def _track_words(t: Any, channel: Channel, path: str, unit: str, opts: PackOptio
         return None
     _note_rounding(out, keys, channel, path, unit, opts)
     return out
+
+
+_FIELDS = [itemgetter(f) for f in ("frame", "flags", "words", "value", "slope_in", "slope_out")]
+
+
+def _as_dumped(keys: list, stored: np.ndarray, decoded: np.ndarray) -> bool:
+    """Whether every key of a per-frame track is exactly as the dump writes it for these
+    words (all six fields, frames 0.., flags 1, slopes 0): compared as whole lists, so an
+    unedited track costs a few list comparisons, not a pass per key."""
+    n = len(keys)
+    try:
+        frames, flags, words, values, s_in, s_out = (list(map(get, keys)) for get in _FIELDS)
+    except (KeyError, TypeError):
+        return False
+    return (frames == list(range(n)) and flags.count(1) == n and s_in.count(0) == n
+            and s_out.count(0) == n and words == [[w] for w in stored.tolist()]
+            and values == decoded.tolist())
 
 
 def _key_word(key: Any, j: int, stored: int, decoded: float, channel: Channel, path: str,
