@@ -263,7 +263,7 @@ def test_plot_png(small, tmp_path):
     assert r.returncode == 0, r.stderr
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     r = motn("plot", small, "WALK", "--bone", "3", "-o", out)
-    assert_one_line_error(r, "no tracks for bone 3")
+    assert_one_line_error(r, "no track matches the selection", "0:Root")  # the words of `motn sample`
 
 
 def test_plot_without_matplotlib_is_a_clear_error(small, tmp_path):

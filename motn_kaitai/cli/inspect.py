@@ -134,7 +134,7 @@ def _track_rows(seq, tracks: list, unit: RotationUnit, doc: dict, lines: list[st
     curves = np.asarray(seq.sample(unit=unit), dtype=float).reshape(len(tracks), -1)
     head = "node" if seq.kind == "prop" else "bone"
     lines.append(f"  {head:>4}  {'name':<20}  {'chan':<5} {'axis':<4}  {'keys':>4}  "
-                 f"{'keys range':^22}  {'curve range':^22}")
+                 f"{'keys range':^22}  {'curve range':^22}".rstrip())
     last_bone = None
     still = []
     for t, curve in zip(tracks, curves):
