@@ -377,3 +377,13 @@ def test_writer_errors_name_the_sequence_too(tmp_path):
     tracks.append(json.loads(json.dumps(tracks[0])))  # the same bone, channel and axis twice
     r = motn("pack", str(_save(tmp_path, doc)), "-o", str(tmp_path / "o.motn"))
     assert_one_line_error(r, "records[0]", "GEN_CODES")
+
+
+def test_packing_an_edit_to_a_shared_record_of_a_whole_dump_says_so(tmp_path):
+    doc = _dump(tmp_path, sample_path())
+    shared = next(s for s in doc["sequences"] if s["name"] == "GEN_SHARED_L")["record"]
+    rec = next(r for r in doc["records"] if r["id"] == shared)
+    rec["tracks"][0]["keyframes"][0]["value"] = 0.5
+    r = motn("pack", str(_save(tmp_path, doc)), "-o", str(tmp_path / "o.motn"))
+    assert r.returncode == 0, r.stderr
+    assert "GEN_SHARED_L's record is shared with GEN_SHARED_R: the edit changes all 2" in r.stderr

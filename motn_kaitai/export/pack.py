@@ -51,6 +51,8 @@ class PackOptions:
     warnings: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
     issues: FieldIssues = field(init=False)
+    #: indexes in ``records`` of the records whose keys or frames were edited
+    edited: set[int] = field(default_factory=set)
 
     def __post_init__(self) -> None:
         self.issues = FieldIssues(self.lenient)
@@ -237,7 +239,10 @@ def _records(doc: dict, opts: PackOptions, unit: str
         if error is not None or kind != "keyframed":
             raw = _hex(r, "raw", path)
             if error is None:  # sampled, prop: the edits made to their frame_tracks
+                given = raw
                 raw = frame_record_raw(r, kind, frame_count, raw, path, unit, opts)
+                if raw is not given:
+                    opts.edited.add(k)
             records.append(Record(kind, frame_count, rig_info=rig_info, raw=raw,
                                   error=MotnError(error) if error is not None else None))
         else:
@@ -490,6 +495,8 @@ def _tracks(keyframed: list[tuple[int, dict, Record]], scale: float, conventions
         words_a = np.array(flat, dtype=np.int64) if flat else np.zeros(0, np.int64)
         opts.notes.extend(_roundings(np.flatnonzero(edited), given_a, words_a, n_words, key_scale,
                                      starts, frame_a, paths))
+        tracks_edited = np.unique(np.searchsorted(starts, np.flatnonzero(edited), side="right") - 1)
+        opts.edited.update(keyframed[t_rec[t]][0] for t in tracks_edited.tolist())
     _make_tables(keyframed, meta, t_rec, starts, frame_a, code_a, n_words, words_a)
 
 
@@ -736,6 +743,7 @@ def pack_dump(text: str | bytes, *, strict: bool = False, lenient: bool = False)
         doc = _parsed(text, opts)
         data = _pack(doc, opts)
         _in_words(opts.notes, doc)
+        opts.notes.extend(_shared_edits(doc, opts.edited))
         source = doc.get("source") if doc.get("complete") else None
         del doc  # freed by reference counting before the collector is back
     return PackResult(data, source if isinstance(source, dict) else None, opts.warnings, opts.notes)
@@ -752,6 +760,23 @@ def read_dump(text: str | bytes, *, strict: bool = False, lenient: bool = False
         _in_words(opts.notes, doc)
         del doc
     return model, opts
+
+
+def _shared_edits(doc: dict, edited: set[int]) -> list[str]:
+    """A note for each edited record that several sequences share: the edit reaches all."""
+    users: dict[Any, list[str]] = {}
+    for s in doc.get("sequences") or []:
+        if isinstance(s, dict):
+            users.setdefault(s.get("record"), []).append(str(s.get("name")))
+    notes = []
+    for k in sorted(edited):
+        names = users.get(doc["records"][k].get("id"), [])
+        if len(names) > 1:
+            others = ", ".join(names[1:7]) + (f" and {len(names) - 7} more" if len(names) > 7 else "")
+            notes.append(f"records[{k}]: {names[0]}'s record is shared with {others}: "
+                         f"the edit changes all {len(names)} (motn pack --into ... --unalias gives "
+                         f"one its own copy)")
+    return notes
 
 
 def _in_words(notes: list[str], doc: dict) -> None:
