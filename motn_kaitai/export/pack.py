@@ -164,12 +164,12 @@ def model_from_dump(doc: Any, *, strict: bool = False, lenient: bool = False) ->
     in words, the record, track and key.
     """
     try:
-        return _build(doc, PackOptions(strict, lenient))[0]
+        return _model_and_paths(doc, PackOptions(strict, lenient))[0]
     except DumpError as exc:
         raise with_place(exc, doc) from None
 
 
-def _build(doc: Any, opts: PackOptions) -> tuple[MotnFile, dict[int, str], bool]:
+def _model_and_paths(doc: Any, opts: PackOptions) -> tuple[MotnFile, dict[int, str], bool]:
     """The model, the JSON path of each record (by id()) and whether the retail
     conventions are to be enforced."""
     unit, conventions = _header(doc, opts.issues)
@@ -672,7 +672,7 @@ def _model(doc: Any, opts: PackOptions) -> tuple[MotnFile, dict[int, str], bool]
     whether the retail conventions hold; DumpError in words."""
     try:
         with bulk_objects():
-            model, paths, conventions = _build(doc, opts)
+            model, paths, conventions = _model_and_paths(doc, opts)
     except DumpError as exc:
         raise with_place(exc, doc) from None
     return (*_keeping_raw(model, paths), conventions)
