@@ -387,3 +387,17 @@ def test_packing_an_edit_to_a_shared_record_of_a_whole_dump_says_so(tmp_path):
     r = motn("pack", str(_save(tmp_path, doc)), "-o", str(tmp_path / "o.motn"))
     assert r.returncode == 0, r.stderr
     assert "GEN_SHARED_L's record is shared with GEN_SHARED_R: the edit changes all 2" in r.stderr
+
+
+def test_a_whole_dump_parsed_record_by_record_is_the_same_document(real_path, tmp_path):
+    """pack parses a large compact dump one record at a time (less memory): the same
+    document as one parse, and a text where the pieces would not be records falls back."""
+    import orjson
+    from motn_kaitai.export.pack import parse_json
+    _dump(tmp_path, real_path)
+    text = (tmp_path / "part.json").read_bytes()
+    assert parse_json(text) == orjson.loads(text)
+    # an object with an "id" inside a record: splitting there cannot give balanced pieces
+    tricky = text.replace(b'{"id":5,', b'{"id":5,"x":[{"a":1},{"id":2}],', 1)
+    assert tricky != text
+    assert parse_json(tricky) == orjson.loads(tricky)

@@ -64,10 +64,12 @@ def cmd_pack(args: argparse.Namespace) -> int:
     if (args.add or args.unalias) and args.into is None:
         raise CliError("pack: --add and --unalias patch a file: give --into ORIGINAL")
     label, text = _read_dump(args.input)
+    held = [text]  # handed over, not kept: pack frees the text once it is parsed
+    del text
     try:
         if args.into is not None:
-            return _pack_into(args, label, text, out)
-        result = pack_dump(text, strict=args.strict, lenient=args.lenient)
+            return _pack_into(args, label, held.pop(), out)
+        result = pack_dump(held.pop(), strict=args.strict, lenient=args.lenient)
     except DumpError as exc:
         raise CliError(f"{label}: {exc}") from None
     _say_found(label, result.warnings, result.notes, args.verbose)

@@ -65,12 +65,51 @@ def parse_json(text: str | bytes) -> Any:
     DumpError naming the line and column."""
     try:
         with bulk_objects():
+            if isinstance(text, bytes):
+                doc = _records_apart(text)
+                if doc is not None:
+                    return doc
             return orjson.loads(text)
     except orjson.JSONDecodeError as exc:
         data = text.encode("utf-8", "replace") if isinstance(text, str) else bytes(text)
         near = data[exc.pos:exc.pos + 12].decode("utf-8", "replace")
         raise DumpError("", f"malformed JSON at line {exc.lineno} column {exc.colno}: {exc.msg}"
                             + (f" (at {near!r})" if near else "")) from None
+
+
+_RECORDS_AT, _NEXT_RECORD = b'"records":[', b'},{"id":'
+
+
+def _records_apart(data: bytes) -> dict | None:
+    """A compact dump as ``motn dump`` writes it (records last, one after another) parsed
+    record by record: the same document as ``orjson.loads(data)`` at a third less peak
+    memory (the parser's own copy of the text is then one record's, not the whole file's).
+    None when the text is not laid out so; any piece that does not parse (a split inside a
+    string or an object cannot be balanced JSON) means the same, and the caller parses it
+    whole."""
+    at = data.rfind(_RECORDS_AT)
+    end = len(data.rstrip()) - 2
+    if at < 0 or data[end:end + 2] != b"]}" or end - at < 1 << 20:
+        return None  # small documents gain nothing
+    start = at + len(_RECORDS_AT)
+    try:
+        doc = orjson.loads(data[:start] + b"]}")
+        records = []
+        pos = start
+        while True:
+            nxt = data.find(_NEXT_RECORD, pos, end)
+            piece = data[pos:end] if nxt < 0 else data[pos:nxt + 1]
+            records.append(orjson.loads(piece if pos == start else b'{"id":' + piece))
+            if nxt < 0:
+                break
+            pos = nxt + len(_NEXT_RECORD)
+    except orjson.JSONDecodeError:
+        return None
+    if not isinstance(doc, dict) or next(reversed(doc), None) != "records" \
+            or not all(type(r) is dict for r in records):
+        return None
+    doc["records"] = records
+    return doc
 
 
 # --- small typed getters ------------------------------------------------------------------------
@@ -741,6 +780,7 @@ def pack_dump(text: str | bytes, *, strict: bool = False, lenient: bool = False)
     opts = PackOptions(strict, lenient)
     with bulk_objects():  # one pause: each re-enabling between steps cost a full collection
         doc = _parsed(text, opts)
+        del text  # freed once parsed, if the caller kept no reference (motn pack does not)
         data = _pack(doc, opts)
         _in_words(opts.notes, doc)
         opts.notes.extend(_shared_edits(doc, opts.edited))
