@@ -160,7 +160,10 @@ def test_stated_dump_sizes_are_the_real_ones(real_path, tmp_path):
     stated = _stated_sizes()
     for fmt, args in (("json", []), ("csv", ["--format", "csv"]), ("dashgl", ["--dashgl"])):
         out = tmp_path / f"all.{fmt}"
-        r = motn("dump", str(real_path), *args, "-o", str(out))
+        # not through motn(): it would check the 57 MB dump against the schema (test_pack does)
+        r = subprocess.run([sys.executable, "-m", "motn_kaitai", "dump", str(real_path), *args,
+                            "-o", str(out)], cwd=ROOT, capture_output=True, text=True, timeout=300,
+                           env={**os.environ, "PYTHONPATH": str(ROOT)})
         assert r.returncode == (1 if fmt == "dashgl" else 0), r.stderr  # dashgl: per-frame kinds left out
         assert stated[fmt] == pytest.approx(out.stat().st_size / 1e6, abs=0.1), fmt
         if fmt == "json":

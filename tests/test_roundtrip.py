@@ -393,9 +393,15 @@ def test_a_whole_dump_parsed_record_by_record_is_the_same_document(real_path, tm
     """pack parses a large compact dump one record at a time (less memory): the same
     document as one parse, and a text where the pieces would not be records falls back."""
     import orjson
+    import os
+    import subprocess
+    import sys
     from motn_kaitai.export.pack import parse_json
-    _dump(tmp_path, real_path)
-    text = (tmp_path / "part.json").read_bytes()
+    from cli_files import ROOT
+    out = tmp_path / "all.json"  # not through motn(), which would check all 57 MB against the schema
+    subprocess.run([sys.executable, "-m", "motn_kaitai", "dump", str(real_path), "-o", str(out)],
+                   check=True, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)}, timeout=300)
+    text = out.read_bytes()
     assert parse_json(text) == orjson.loads(text)
     # an object with an "id" inside a record: splitting there cannot give balanced pieces
     tricky = text.replace(b'{"id":5,', b'{"id":5,"x":[{"a":1},{"id":2}],', 1)
