@@ -1,6 +1,6 @@
 """``motn pack PART --into ORIGINAL``: a dump's sequences patched into a file's bytes.
 
-:meth:`MotnFile.merge <motn_kaitai.model.MotnFile.merge>` puts the part's sequences into
+``MotnFile.merge`` (:func:`motn_kaitai.merge.merge`) puts the part's sequences into
 the loaded original; this module makes the bytes. Where every changed record and extra
 block is as long as before, they are written over the old ones and every other byte of
 the original stays as it is (so even table details no model field holds are kept);
