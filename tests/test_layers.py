@@ -12,7 +12,8 @@ PACKAGE = Path(__file__).resolve().parent.parent / "motn_kaitai"
 #: Bottom to top. A folder's name stands for all of its modules unless one is named on its
 #: own. Keep in step with docs/ARCHITECTURE.md.
 LAYERS: list[set[str]] = [
-    {"errors", "layout", "limits", "output", "progress", "bones", "_version", "_generated", "_spec"},
+    {"errors", "layout", "limits", "output", "progress", "bones", "rotation", "_version", "_generated",
+     "_spec"},
     {"spec", "checks", "decode", "filekeys", "encode", "validate", "kinds", "extra", "audit"},
     {"evaluate"},
     {"tracks", "records", "model", "merge"},

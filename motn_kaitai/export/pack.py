@@ -53,6 +53,8 @@ class PackOptions:
     issues: FieldIssues = field(init=False)
     #: indexes in ``records`` of the records whose keys or frames were edited
     edited: set[int] = field(default_factory=set)
+    #: the dump's ``dump_format_version`` (2 labels a sampled hinge's axis "x")
+    version: int = DUMP_FORMAT_VERSION
 
     def __post_init__(self) -> None:
         self.issues = FieldIssues(self.lenient)
@@ -167,6 +169,11 @@ def _array(obj: dict, key: str, path: str) -> list:
 
 # --- the document -------------------------------------------------------------------------------
 
+#: Dump versions pack reads: version 2 differs from 3 only in labels (a sampled hinge
+#: bone's axis, "x" then; bone names), so it packs to the same bytes.
+PACKABLE_VERSIONS = (2, DUMP_FORMAT_VERSION)
+
+
 def _header(doc: Any, issues: FieldIssues) -> tuple[str, bool]:
     doc = _object(doc, "")
     check_known(doc, "", "", issues)
@@ -179,9 +186,10 @@ def _header(doc: Any, issues: FieldIssues) -> tuple[str, bool]:
     if fmt != DUMP_FORMAT:
         raise DumpError("format", f"expected {DUMP_FORMAT!r}, got {fmt!r}")
     version = _field(doc, "dump_format_version", "", int, what="an integer")
-    if version != DUMP_FORMAT_VERSION:
+    if version not in PACKABLE_VERSIONS:
         raise DumpError("dump_format_version", f"version {version} is not supported (this tool "
-                                               f"reads version {DUMP_FORMAT_VERSION})")
+                                               f"reads versions {PACKABLE_VERSIONS[0]} to "
+                                               f"{DUMP_FORMAT_VERSION})")
     units = _object(doc.get("units"), "units")
     unit = _field(units, "rotation", "units", str, what="a string")
     try:
@@ -212,6 +220,7 @@ def _model_and_paths(doc: Any, opts: PackOptions) -> tuple[MotnFile, dict[int, s
     """The model, the JSON path of each record (by id()) and whether the retail
     conventions are to be enforced."""
     unit, conventions = _header(doc, opts.issues)
+    opts.version = doc["dump_format_version"]
     scale = rotation_scale(unit)
     file = _object(doc.get("file"), "file")
     attributes_high = _int(file, "attributes_high", "file", 0, (1 << 20) - 1)

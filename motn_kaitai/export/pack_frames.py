@@ -64,11 +64,13 @@ def frame_record_raw(r: dict, kind: str, frame_count: int, raw: bytes, path: str
     return encode_kind(view) if edited else raw
 
 
-def _identity(channel: Channel) -> dict[str, Any]:
-    """What a track of ``channel`` says about itself in the dump (besides its keys)."""
+def _identity(channel: Channel, version: int) -> dict[str, Any]:
+    """What a track of ``channel`` says about itself in a dump of ``version`` (besides its
+    keys): version 2 labelled a sampled hinge's one angle axis "x"."""
     prop = channel.node_index is not None
+    axis = "x" if channel.hinge and version == 2 else channel.axis
     out: dict[str, Any] = {"bone_id": None if prop else channel.bone_id,
-                           "channel": channel.channel, "axis": channel.axis,
+                           "channel": channel.channel, "axis": axis,
                            "encoding": channel.encoding}
     if prop:
         out["node_index"] = channel.node_index
@@ -83,7 +85,7 @@ def _track_words(t: Any, channel: Channel, path: str, unit: str, opts: PackOptio
     if type(t) is not dict:
         raise DumpError(path, "expected an object")
     check_known(t, "frame_track", path, opts.issues)
-    for name, want in _identity(channel).items():
+    for name, want in _identity(channel, opts.version).items():
         if t.get(name) != want:
             raise DumpError(f"{path}.{name}", f"{t.get(name)!r}, but this track of the record is "
                                               f"{want!r}: a per-frame track's {name} follows from "
