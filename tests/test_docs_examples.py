@@ -127,8 +127,8 @@ def test_sequence_names_in_the_docs_exist(real_path):
     for doc in [*DOCS, ROOT / "README.md"]:
         text = doc.read_text()
         for m in re.finditer(r"\b(?:A|AKI)_[A-Z0-9_]*[A-Z0-9]\b", text):
-            # a prefix: --grep '^A_WALK', or a family AKI_AKI_YS{00,45,90}_R_ST
-            name, pattern = m[0], text[m.start() - 1] == "^" or text[m.end():m.end() + 1] in "{*"
+            # a prefix: --grep '^A_WALK', or a family AKI_AKI_YS{00,45,90}_R_ST, AKI_AKI_TURN045/090_L
+            name, pattern = m[0], text[m.start() - 1] == "^" or text[m.end():m.end() + 1] in "{*/"
             ok = any(n.startswith(name) for n in names) if pattern else name in names
             assert ok, f"{doc.name} names {name}, which no file has"
 
