@@ -12,11 +12,11 @@ PACKAGE = Path(__file__).resolve().parent.parent / "motn_kaitai"
 #: Bottom to top. A folder's name stands for all of its modules unless one is named on its
 #: own. Keep in step with docs/ARCHITECTURE.md.
 LAYERS: list[set[str]] = [
-    {"errors", "layout", "limits", "output", "progress", "bones", "_version", "_generated", "_spec"},
-    {"spec", "spec_dump", "checks", "decode", "filekeys", "encode", "validate", "kinds", "extra",
-     "audit"},
+    {"errors", "layout", "limits", "output", "progress", "bones", "rotation", "_version", "_generated",
+     "_spec"},
+    {"spec", "spec_dump", "checks", "decode", "filekeys", "encode", "validate", "kinds", "extra", "audit"},
     {"evaluate"},
-    {"tracks", "records", "model"},
+    {"tracks", "records", "model", "merge"},
     {"loader", "writer", "authoring"},
     {"export", "synth", "viewer", "plot"},
     {"cli", "__init__", "__main__"},
@@ -25,7 +25,8 @@ LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 
 #: Modules inside a folder that other folders may import by path (the docs name them);
 #: anything else in a folder is reached through its face, the folder's ``__init__``.
-NAMED_MODULES = {"export.pack", "export.schema", "synth.generator", "synth.conformance",
+NAMED_MODULES = {"export.pack", "export.schema", "export.merge", "export.gltf", "export.rig",
+                 "synth.generator", "synth.conformance",
                  "synth.realistic", "synth.stats"}
 
 
@@ -152,7 +153,7 @@ def test_the_model_layer_does_not_reach_up():
     # the model is what every layer above shares: it must not know the loader, writer,
     # authoring or exports
     allowed = {"errors", "layout", "bones", "decode", "encode", "validate", "kinds", "extra",
-               "evaluate", "tracks", "records"}
+               "evaluate", "tracks", "records", "merge"}
     graph = _graph()
-    for m in ("tracks", "records", "model"):
+    for m in ("tracks", "records", "model", "merge"):
         assert graph[m] <= allowed, (m, graph[m] - allowed)
