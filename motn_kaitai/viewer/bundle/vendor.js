@@ -2096,7 +2096,7 @@ var Motn = (function() {
           i++;
         } while (!( ((_.isTerminator) || (!(_.isKnownType))) ));
       }
-      if ( ((this.hasTail) && (this._io.pos > this.ofsNextBlock)) ) {
+      if ((this.hasTail ? this._io.pos > this.ofsNextBlock : false)) {
         this.checkTailStart = this._io.readBytes(0);
         if (!((KaitaiStream.byteArrayCompare(this.checkTailStart, new Uint8Array([0])) == 0))) {
           throw new KaitaiStream.ValidationNotEqualError(new Uint8Array([0]), this.checkTailStart, this._io, "/types/extra_block/seq/5");
@@ -2109,12 +2109,15 @@ var Motn = (function() {
 
     /**
      * The block contains something of unknown size, so its end comes from the next block.
+     * (This and `check_tail_start` are ternaries rather than `and`/`or`: the compiler's
+     * Go backend evaluates every operand of `and`/`or`, and `events` is absent when the
+     * block has no event list.)
      */
     Object.defineProperty(ExtraBlock.prototype, 'hasTail', {
       get: function() {
         if (this._m_hasTail !== undefined)
           return this._m_hasTail;
-        this._m_hasTail =  ((!(this.commands[this.commands.length - 1].isKnown)) || ( ((this.commands[this.commands.length - 1].isEventList) && (!(this.events[this.events.length - 1].isTerminator))) )) ;
+        this._m_hasTail = (this.commands[this.commands.length - 1].isEventList ? !(this.events[this.events.length - 1].isTerminator) : !(this.commands[this.commands.length - 1].isKnown));
         return this._m_hasTail;
       }
     });
