@@ -26,6 +26,7 @@ from .errors import MotnError
 from .layout import FIRST_ROTATION_SLOT, FPS, TWO_PI, RotationUnit, half_to_float, rotation_scale
 
 __all__ = ["sample_record", "sample_many", "sample_table", "sample_tables", "record_table",
+           "hermite_cubic", "cubic_at", "cubic_slope_at",
            "CODE0_RULES", "METHODS", "MAX_SAMPLE_VALUES", "FPS", "Code0Rule", "Method"]
 
 #: What a code-0 key (no words stored) means when evaluating:
@@ -46,6 +47,25 @@ MAX_SAMPLE_VALUES = 1 << 23
 _CHUNK_VALUES = 1 << 16
 #: Frames per pass of the segment-wise (fast) path; bounds its temporaries (4 MiB arrays).
 _FAST_CHUNK = 1 << 19
+
+
+def hermite_cubic(dv, m0, m1):
+    """The cubic Hermite segment as a polynomial in u = (t - f0) / d: the coefficients
+    (c1, c2, c3) of ``v0 + c1 u + c2 u^2 + c3 u^3`` from the value change ``dv = v1 - v0``
+    and the end slopes scaled to the segment (``m0 = slope_out0 * d``, ``m1 = slope_in1 * d``,
+    slopes per frame). The one home of the formula: the library's evaluation and the
+    realistic generator both use it (numpy arrays or floats)."""
+    return m0, 3 * dv - 2 * m0 - m1, m0 + m1 - 2 * dv
+
+
+def cubic_at(u, v0, c1, c2, c3):
+    """The segment's value at ``u`` (Horner: exactly ``v0`` at u = 0)."""
+    return ((c3 * u + c2) * u + c1) * u + v0
+
+
+def cubic_slope_at(u, c1, c2, c3):
+    """d value / d u at ``u`` (divide by the segment's frames for a slope per frame)."""
+    return (3 * c3 * u + 2 * c2) * u + c1
 
 
 class Sampleable(Protocol):
@@ -207,7 +227,7 @@ class _Segments:
             return values, dv, np.zeros(n), np.zeros(n)
         m0 = np.where(seg, s_out * d / FPS, 0.0)
         m1 = np.where(seg, s_in[nxt] * d / FPS, 0.0)
-        return values, m0, 3 * dv - 2 * m0 - m1, m0 + m1 - 2 * dv
+        return (values, *hermite_cubic(dv, m0, m1))
 
     def expand(self, values: np.ndarray, c1: np.ndarray, c2: np.ndarray, c3: np.ndarray
                ) -> np.ndarray:
@@ -229,7 +249,7 @@ class _Segments:
                 continue
             cnt = counts[s0:s1]
             q0, q1 = int(q_start[s0]), int(q_end[s1 - 1])
-            # u = (frame - f0) / d per frame; Horner ((c3 u + c2) u + c1) u + v0 is exactly v0 at u = 0.
+            # u = (frame - f0) / d per frame; cubic_at's Horner, in place (no temporaries).
             u = np.arange(q0, q1, dtype=np.float64)
             u -= q_start[s0:s1].astype(np.float64).repeat(cnt)
             u *= inv_d[s0:s1].repeat(cnt)
@@ -329,12 +349,7 @@ def _sample_rows(t0: int, t1: int, fc: int, stride: int, key_offsets: np.ndarray
     if method == "linear":
         curve = v0 + (v1 - v0) * u
     else:
-        u2 = u * u
-        u3 = u2 * u
-        m0 = s_out[k] * d / FPS
-        m1 = s_in[k1] * d / FPS
-        curve = ((2 * u3 - 3 * u2 + 1) * v0 + (u3 - 2 * u2 + u) * m0
-                 + (3 * u2 - 2 * u3) * v1 + (u3 - u2) * m1)
+        curve = cubic_at(u, v0, *hermite_cubic(v1 - v0, s_out[k] * d / FPS, s_in[k1] * d / FPS))
     result = np.where(inside, curve, v0)
     result[empty] = 0.0
     return result.reshape(n_rows, fc)
