@@ -59,3 +59,17 @@ def bone_name(bone_id: int, rig: int = 0) -> str | None:
     if rig not in HUMAN_RIGS:
         return None
     return HUMAN_BONES.get(bone_id)
+
+
+def _mirrors() -> dict[int, int]:
+    ids = {name: bone for bone, name in HUMAN_BONES.items()}
+    out = {}
+    for bone, name in HUMAN_BONES.items():
+        for a, b in (("Right", "Left"), ("Left", "Right")):
+            if name.startswith(a) and name.replace(a, b, 1) in ids:
+                out[bone] = ids[name.replace(a, b, 1)]
+    return out
+
+
+#: Human-rig bone id -> the id of its mirror (RightArm <-> LeftArm), from the names above.
+MIRRORED_BONES: dict[int, int] = _mirrors()

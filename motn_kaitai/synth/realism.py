@@ -26,19 +26,15 @@ from typing import Any
 
 import numpy as np
 
+from ..bones import MIRRORED_BONES
 from ..evaluate import sample_many
 from ..model import MotnFile, Record
 
-__all__ = ["Features", "features", "two_sample_auc", "TRACK_FEATURES", "RECORD_FEATURES",
-           "MIRRORED_BONES"]
+__all__ = ["Features", "features", "two_sample_auc", "split_halves", "TRACK_FEATURES",
+           "RECORD_FEATURES"]
 
 #: Frames per second of the game's curves: energy "above 3 Hz" is per this rate.
 FPS = 30.0
-#: Human-rig bones and their mirrors (right, left; bones.HUMAN_BONES names them).
-MIRRORED_BONES: dict[int, int] = {r: left for r, left in
-                                  ((5, 12), (7, 14), (8, 15), (9, 16), (25, 31), (26, 32),
-                                   (28, 34), (29, 35), (30, 36))}
-MIRRORED_BONES.update({left: r for r, left in list(MIRRORED_BONES.items())})
 #: A frame "holds" when it moves less than this share of its track's range.
 HOLD_SHARE = 0.005
 
