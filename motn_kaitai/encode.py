@@ -20,7 +20,8 @@ from .errors import MotnError
 from .layout import SLOT_INDEX, TWO_PI, float_to_half, half_to_float
 from .validate import check_identity, check_keys, int_array, track_label
 
-__all__ = ["encode_half", "encoded", "choose_codes", "track_arrays", "code_holds", "encode_key"]
+__all__ = ["encode_half", "encoded", "choose_codes", "track_arrays", "many_track_arrays", "code_holds",
+           "encode_key"]
 
 
 def encode_half(values, *, rotation: bool, what: str = "value") -> np.ndarray:
@@ -166,6 +167,41 @@ class _Arrays:
     frames: np.ndarray
     flags: np.ndarray
     words: np.ndarray
+
+
+def many_track_arrays(rotation: list[bool], frames: list[list[int]], values: list[list[float]],
+                      slope_in: list[list[float]], slope_out: list[list[float]],
+                      codes: list[list[int | None]]
+                      ) -> list[tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]:
+    """:func:`track_arrays` for many tracks in one numpy pass, for generators that make
+    thousands of tracks: (frames, codes, words, word_offsets) per track. A code of None is
+    chosen as 2 where the two encoded slopes are equal, else 3; given codes are kept as they
+    are (the caller makes code 0 and 1 keys flat). The keys' order rules are not checked here:
+    the writer checks every track before it writes (``validate.check_keys``)."""
+    n_keys = np.array([len(f) for f in frames], dtype=np.int64)
+    cat = [np.concatenate(x) if len(x) else np.zeros(0) for x in (values, slope_in, slope_out)]
+    scale = np.repeat(np.where(np.asarray(rotation, dtype=bool), 1.0 / TWO_PI, 1.0), n_keys)
+    with np.errstate(over="ignore", invalid="ignore"):
+        v, s_in, s_out = (float_to_half(np.asarray(x, dtype=np.float64) * scale) for x in cat)
+    for name, w in (("value", v), ("slope_in", s_in), ("slope_out", s_out)):
+        bad = np.flatnonzero(~np.isfinite(w.view(np.float16)))
+        if bad.size:
+            raise MotnError(f"key {int(bad[0])}: {name} does not fit binary16", field="key.words")
+    given = np.array([-1 if c is None else c for cs in codes for c in cs], dtype=np.int64)
+    code_arr = np.where(given >= 0, given, np.where(s_in == s_out, 2, 3)).astype(np.uint8)
+    words = _key_words(code_arr, v, s_in, s_out)
+    key_ends = np.cumsum(n_keys)
+    word_ends = np.cumsum(code_arr, dtype=np.int64)
+    out = []
+    k0 = w0 = 0
+    for f, k1 in zip(frames, key_ends.tolist()):
+        w1 = int(word_ends[k1 - 1]) if k1 > k0 else w0
+        flags = code_arr[k0:k1]
+        offsets = np.zeros(k1 - k0 + 1, dtype=np.int64)
+        np.cumsum(flags, out=offsets[1:])
+        out.append((np.asarray(f, dtype=np.int64), flags, words[w0:w1], offsets))
+        k0, w0 = k1, w1
+    return out
 
 
 def code_holds(code: int, value_half, slope_in_half, slope_out_half) -> bool:

@@ -1,0 +1,243 @@
+"""Whole-record motion for the realistic profile: the curves and key frames of a record's tracks.
+
+Game motion is made per record and per bone, not per track (docs/REALISM.md measures it):
+an animator poses whole bones on shared frames, so a bone's axes are keyed together and move
+together, mirrored limbs move in or out of phase, poses hold and then change fast, clips ease
+and settle at their ends, and whole records are busy or static, dense or sparse. This module
+draws that structure; ``realistic`` turns its key frames, values and slopes into keys.
+
+- :class:`RecordStyle`: a record's latent draws (how busy, dense and wide it is, how often it
+  holds, how many code-3 keys); the per-track draws of ``realistic`` are blended with them by
+  :func:`blend`, which keeps every per-slot distribution of the profile exact while making
+  the tracks of one record alike.
+- :func:`pose_frames`: a bone's pose frames, bursty (a few frames apart, then long gaps).
+- :class:`BonePoses`: a bone's latent pose values on those frames, shared by its axes (and
+  partly by its mirror and the whole record), with holds, returns and end holds.
+- :class:`Spline`: the C1 cubic through an axis's poses, evaluated by the library's own
+  Hermite segment (:func:`motn_kaitai.evaluate.hermite_cubic`).
+- :func:`key_frames`: a track's keys, the first of the bone's priority list of frames (its
+  pose frames first), so a sparser axis's keys are a subset of a denser one's.
+
+Only ``random.Random`` and IEEE-exact arithmetic (+, -, *, /) are used, so the bytes do not
+depend on the platform's math library. The constants below are shape parameters set against
+``tools/realism``: numbers of our own, not figures of the game's file.
+"""
+from __future__ import annotations
+
+import bisect
+import random
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..evaluate import cubic_at, cubic_slope_at, hermite_cubic
+
+__all__ = ["RecordStyle", "blend", "pose_frames", "BonePoses", "Spline", "key_frames",
+           "quantile_draw", "code3_slopes"]
+
+#: Weight of the record's latent in a bone's draw, and of the bone's in a track's (state:
+#: unused / constant / moving; density: keys per frame; span: how far it moves).
+STATE_WEIGHTS = (0.55, 0.6)
+DENSITY_WEIGHTS = (0.6, 0.6)
+SPAN_WEIGHTS = (0.45, 0.45)
+#: Pose gaps: short (1-3 frames) with the record's burst share, else medium, sometimes long.
+SHORT_GAP, MEDIUM_GAP, LONG_GAP = (1, 3), (4, 10), (11, 24)
+#: Share of a bone's latent that comes from the record's, of an axis's from its bone's, and of
+#: a mirrored limb's from its partner's.
+RECORD_SHARE, BONE_SHARE, MIRROR_SHARE = (0.2, 0.7), (0.3, 0.95), 0.85
+#: A bone poses on the record's frames with this probability (else on frames of its own).
+RECORD_FRAMES = 0.75
+#: An axis takes its keys in its own order (not its bone's) with this probability.
+OWN_ORDER = 0.3
+#: Per-record code-3 rate relative to the profile's share: quantiles of the multiplier (a third
+#: of the records have none, a few have many), its probabilities, and its mean (to divide by).
+CODE3_RATE = ([0.0, 0.0, 0.3, 1.0, 2.3, 4.0, 12.0, 20.0],
+              [0.0, 0.36, 0.5, 0.75, 0.9, 0.95, 0.99, 1.0])
+#: Code-3 keys: share whose two slopes are equal, and quantiles of out / in for the others.
+CODE3_EQUAL = 0.27
+CODE3_RATIO = ([0.02, 0.03, 0.27, 0.67, 1.35, 8.0, 16.0], [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0])
+
+
+def quantile_draw(u: float, points: list[float], probabilities: list[float]) -> float:
+    """The value at probability ``u`` of the distribution given by its quantiles
+    (piecewise-linear inverse CDF; ``u`` is mapped onto the probabilities' range)."""
+    if not points:
+        return 0.0
+    u = u * (probabilities[-1] - probabilities[0]) + probabilities[0]
+    i = min(max(bisect.bisect_right(probabilities, u) - 1, 0), len(points) - 2)
+    p0, p1 = probabilities[i], probabilities[i + 1]
+    t = (u - p0) / (p1 - p0) if p1 > p0 else 0.0
+    return points[i] + t * (points[i + 1] - points[i])
+
+
+def blend(shared: float, own: float, weight: float) -> float:
+    """A uniform draw that leans on ``shared`` by ``weight`` (a copula of two uniforms).
+
+    ``x = weight * shared + (1 - weight) * own`` has a trapezoidal distribution; its CDF maps
+    it back to a uniform, so a quantile drawn with the result keeps its distribution exactly,
+    while draws blended with the same ``shared`` value are alike.
+    """
+    a, b = weight, 1.0 - weight
+    lo, hi = min(a, b), max(a, b)
+    x = a * shared + b * own
+    if lo <= 0.0:
+        return x
+    if x < lo:
+        return x * x / (2 * a * b)
+    if x <= hi:
+        return (x - lo / 2) / hi
+    return 1.0 - (1.0 - x) * (1.0 - x) / (2 * a * b)
+
+
+@dataclass
+class RecordStyle:
+    """A record's latent draws, each a uniform in [0, 1) unless said otherwise."""
+
+    state: float      #: low: many unused and constant tracks (a static record)
+    density: float    #: low: few keys per frame
+    span: float       #: low: small moves
+    burst: float      #: share of short pose gaps
+    hold: float       #: chance that a pose holds the previous one
+    end_hold: float   #: chance that a bone settles into a hold at the end
+    ret: float        #: chance that a bone returns to its first pose at the end
+    code3: float      #: multiplier of the profile's code-3 share (0 for a third of records)
+
+    @classmethod
+    def draw(cls, rng: random.Random) -> RecordStyle:
+        code3 = quantile_draw(rng.random(), *CODE3_RATE) / 1.12  # 1.12: the table's mean
+        return cls(state=rng.random(), density=rng.random(), span=rng.random(),
+                   burst=rng.uniform(0.05, 0.45), hold=rng.uniform(0.0, 0.35),
+                   end_hold=rng.uniform(0.1, 0.8), ret=rng.uniform(0.0, 0.5), code3=code3)
+
+
+def pose_frames(rng: random.Random, frame_count: int, burst: float) -> list[int]:
+    """Frames 0 .. frame_count - 1 with poses between: gaps short with share ``burst``,
+    else medium, one in five of those long."""
+    last = frame_count - 1
+    frames = [0]
+    while frames[-1] < last:
+        r = rng.random()
+        gap = SHORT_GAP if r < burst else LONG_GAP if r > 1 - (1 - burst) * 0.2 else MEDIUM_GAP
+        frames.append(min(frames[-1] + rng.randint(*gap), last))
+    if len(frames) > 2 and frames[-1] - frames[-2] < 2:
+        del frames[-2]  # no one-frame last segment: it would make a steep end
+    return frames
+
+
+class BonePoses:
+    """A bone's latent pose values on its pose frames, in [-0.5, 0.5] before scaling.
+
+    Each axis is a mix of this latent and a latent of its own (:meth:`axis`), so axes move
+    together; a mirrored limb's latent leans on its partner's, with either sign.
+    """
+
+    def __init__(self, rng: random.Random, frames: list[int], style: RecordStyle,
+                 record: list[float] | None, mirror: list[float] | None) -> None:
+        self.rng, self.frames = rng, frames
+        n = len(frames)
+        own = [rng.uniform(-0.5, 0.5) for _ in range(n)]
+        if record is not None:
+            w = rng.uniform(*RECORD_SHARE)
+            own = [w * r + (1 - w) * o for r, o in zip(record, own)]
+        if mirror is not None:
+            sign = 1.0 if rng.random() < 0.5 else -1.0
+            own = [MIRROR_SHARE * sign * m + (1 - MIRROR_SHARE) * o for m, o in zip(mirror, own)]
+        self.latent = own
+        #: Pose i repeats pose i - 1 (a hold): the bone's axes hold together.
+        self.held = [False] + [rng.random() < style.hold for _ in range(n - 1)]
+        self.returns = n > 2 and rng.random() < style.ret
+        if n > 3 and rng.random() < style.end_hold:
+            self.held[-1] = True
+
+    def axis(self, loop: bool) -> list[float]:
+        """One axis's raw poses: the bone's latent mixed with the axis's own, holds applied,
+        a return (or a loop) closing on the first pose."""
+        rng = self.rng
+        w = rng.uniform(*BONE_SHARE)
+        sign = 1.0 if rng.random() < 0.5 else -1.0
+        raw = [sign * w * v + (1 - w) * rng.uniform(-0.5, 0.5) for v in self.latent]
+        if loop or self.returns:
+            raw[-1] = raw[0]
+            if self.held[-1] and len(raw) > 2:
+                raw[-2] = raw[0]
+        for i in range(1, len(raw)):
+            if self.held[i]:
+                raw[i] = raw[i - 1]
+        return raw
+
+
+class Spline:
+    """A C1 cubic through poses (frame, value, slope per frame), evaluated at integer frames
+    with the library's Hermite segment."""
+
+    def __init__(self, knots: list[int], values: list[float], slopes: list[float]) -> None:
+        self.knots = np.asarray(knots, dtype=np.int64)
+        self.values = np.asarray(values, dtype=np.float64)
+        self.slopes = np.asarray(slopes, dtype=np.float64)
+
+    @classmethod
+    def through(cls, knots: list[int], values: list[float], *, loop: bool, flat_start: bool,
+                flat_end: bool, held: list[bool]) -> Spline:
+        """Catmull-Rom tangents (periodic for a loop), flat where asked and at both ends of
+        every hold."""
+        n = len(knots)
+        slopes = []
+        for i in range(n):
+            a, b = max(i - 1, 0), min(i + 1, n - 1)
+            if loop and i in (0, n - 1) and n > 2:
+                slope = ((values[1] - values[0]) / (knots[1] - knots[0])
+                         + (values[-1] - values[-2]) / (knots[-1] - knots[-2])) / 2
+            else:
+                slope = (values[b] - values[a]) / (knots[b] - knots[a]) if b > a else 0.0
+            slopes.append(slope)
+        for i in range(1, n):
+            if held[i] and values[i] == values[i - 1]:
+                slopes[i] = slopes[i - 1] = 0.0
+        if flat_start:
+            slopes[0] = 0.0
+        if flat_end:
+            slopes[-1] = 0.0
+        if loop:
+            slopes[-1] = slopes[0]
+        return cls(knots, values, slopes)
+
+    def at(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(values, slopes per frame) at ``frames``."""
+        knots = self.knots
+        seg = np.clip(np.searchsorted(knots, frames, side="right") - 1, 0, len(knots) - 2)
+        d = (knots[seg + 1] - knots[seg]).astype(np.float64)
+        u = (frames - knots[seg]) / d
+        v0 = self.values[seg]
+        c1, c2, c3 = hermite_cubic(self.values[seg + 1] - v0, self.slopes[seg] * d,
+                                   self.slopes[seg + 1] * d)
+        return cubic_at(u, v0, c1, c2, c3), cubic_slope_at(u, c1, c2, c3) / d
+
+
+def priority(rng: random.Random, frame_count: int, poses: list[int]) -> list[int]:
+    """A bone's inner frames in the order its tracks take keys: its inner pose frames (in
+    random order), then every other inner frame (in random order)."""
+    inner = poses[1:-1]
+    rng.shuffle(inner)
+    taken = set(inner)
+    rest = [f for f in range(1, frame_count - 1) if f not in taken]
+    rng.shuffle(rest)
+    return inner + rest
+
+
+def key_frames(order: list[int], frame_count: int, n_inner: int, forced: list[int]) -> list[int]:
+    """Frames 0 and frame_count - 1, the ``forced`` ones and the first of ``order`` up to
+    ``n_inner`` inner keys in all."""
+    keys = {0, frame_count - 1, *forced}
+    extra = max(n_inner - (len(keys) - 2), 0)
+    keys.update(order[:extra])
+    return sorted(keys)
+
+
+def code3_slopes(rng: random.Random, slope: float) -> tuple[float, float]:
+    """(in, out) of a split-tangent key about ``slope``: equal with share CODE3_EQUAL, else
+    out / in drawn from CODE3_RATIO (mostly out no larger than in), their mean ``slope``."""
+    if rng.random() < CODE3_EQUAL:
+        return slope, slope
+    ratio = quantile_draw(rng.random(), *CODE3_RATIO)
+    s_in = slope * 2.0 / (1.0 + ratio)
+    return s_in, s_in * ratio
