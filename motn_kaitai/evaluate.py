@@ -227,7 +227,8 @@ class _Segments:
             return values, dv, np.zeros(n), np.zeros(n)
         m0 = np.where(seg, s_out * d / FPS, 0.0)
         m1 = np.where(seg, s_in[nxt] * d / FPS, 0.0)
-        return (values, *hermite_cubic(dv, m0, m1))
+        c1, c2, c3 = hermite_cubic(dv, m0, m1)
+        return values, c1, c2, c3
 
     def expand(self, values: np.ndarray, c1: np.ndarray, c2: np.ndarray, c3: np.ndarray
                ) -> np.ndarray:

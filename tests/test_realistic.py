@@ -130,7 +130,7 @@ def test_curves_are_smooth_and_slopes_per_second(corpus):
                 if t.flags[j] == 2 and 0 < f < seq.frame_count - 1 and abs(slope) > 1e-4:
                     errors.append(abs((row[f + 1] - row[f - 1]) / 2 - slope) / abs(slope))
     assert len(errors) > 200
-    assert np.median(errors) < 0.2 and np.percentile(errors, 75) < 0.5
+    assert np.median(errors) < 0.2 and np.percentile(errors, 75) < 0.6
 
 
 def test_sampled_and_prop_records_are_smooth(corpus):

@@ -14,7 +14,8 @@ draws that structure; ``realistic`` turns its key frames, values and slopes into
 - :class:`BonePoses`: a bone's latent pose values on those frames, shared by its axes (and
   partly by its mirror and the whole record), with holds, returns and end holds.
 - :class:`Spline`: the C1 cubic through an axis's poses, evaluated by the library's own
-  Hermite segment (:func:`motn_kaitai.evaluate.hermite_cubic`).
+  Hermite segment (:func:`motn_kaitai.evaluate.hermite_cubic`); a track's stored curve is
+  the same kind of cubic through its own keys (:func:`smooth_slopes`).
 - :func:`key_frames`: a track's keys, the first of the bone's priority list of frames (its
   pose frames first), so a sparser axis's keys are a subset of a denser one's.
 
@@ -33,7 +34,7 @@ import numpy as np
 from ..evaluate import cubic_at, cubic_slope_at, hermite_cubic
 
 __all__ = ["RecordStyle", "blend", "pose_frames", "BonePoses", "Spline", "key_frames",
-           "quantile_draw", "code3_slopes"]
+           "quantile_draw", "code3_slopes", "smooth_slopes", "priority"]
 
 #: Weight of the record's latent in a bone's draw, and of the bone's in a track's (state:
 #: unused / constant / moving; density: keys per frame; span: how far it moves).
@@ -45,6 +46,12 @@ SHORT_GAP, MEDIUM_GAP, LONG_GAP = (1, 3), (4, 10), (11, 24)
 #: Share of a bone's latent that comes from the record's, of an axis's from its bone's, and of
 #: a mirrored limb's from its partner's.
 RECORD_SHARE, BONE_SHARE, MIRROR_SHARE = (0.2, 0.7), (0.3, 0.95), 0.85
+#: Share of pose frames whose neighbour frames come next in the key order.
+NEAR_SHARE = 1.0
+#: How much of a pose's speed carries to the next (the rest is drawn afresh).
+WALK_MEMORY = 0.8
+#: Pose noise on top of the walk, relative to its range (turns between poses).
+WALK_JITTER = 0.9
 #: A bone poses on the record's frames with this probability (else on frames of its own).
 RECORD_FRAMES = 0.75
 #: An axis takes its keys in its own order (not its bone's) with this probability.
@@ -124,6 +131,21 @@ def pose_frames(rng: random.Random, frame_count: int, burst: float) -> list[int]
     return frames
 
 
+def walk(rng: random.Random, frames: list[int]) -> list[float]:
+    """Pose values on ``frames`` that move with a wandering speed (not white noise: a pose
+    a frame after another is near it), scaled into [-0.5, 0.5]."""
+    speed, value, out = 0.0, 0.0, [0.0]
+    for f0, f1 in zip(frames, frames[1:]):
+        speed = WALK_MEMORY * speed + (1 - WALK_MEMORY) * rng.uniform(-1.0, 1.0)
+        value += speed * (f1 - f0)
+        out.append(value)
+    size = max(out) - min(out)
+    out = [v + WALK_JITTER * size * rng.uniform(-0.5, 0.5) for v in out]
+    lo, hi = min(out), max(out)
+    scale = 1.0 / (hi - lo) if hi > lo else 0.0
+    return [(v - lo) * scale - 0.5 for v in out]
+
+
 class BonePoses:
     """A bone's latent pose values on its pose frames, in [-0.5, 0.5] before scaling.
 
@@ -135,7 +157,7 @@ class BonePoses:
                  record: list[float] | None, mirror: list[float] | None) -> None:
         self.rng, self.frames = rng, frames
         n = len(frames)
-        own = [rng.uniform(-0.5, 0.5) for _ in range(n)]
+        own = walk(rng, frames)
         if record is not None:
             w = rng.uniform(*RECORD_SHARE)
             own = [w * r + (1 - w) * o for r, o in zip(record, own)]
@@ -155,14 +177,15 @@ class BonePoses:
         rng = self.rng
         w = rng.uniform(*BONE_SHARE)
         sign = 1.0 if rng.random() < 0.5 else -1.0
-        raw = [sign * w * v + (1 - w) * rng.uniform(-0.5, 0.5) for v in self.latent]
-        if loop or self.returns:
-            raw[-1] = raw[0]
-            if self.held[-1] and len(raw) > 2:
-                raw[-2] = raw[0]
+        raw = [sign * w * v + (1 - w) * o for v, o in zip(self.latent, walk(rng, self.frames))]
         for i in range(1, len(raw)):
             if self.held[i]:
                 raw[i] = raw[i - 1]
+        if loop or self.returns:  # the last pose (and the hold it ends) back at the first
+            j = len(raw) - 1
+            while j > 1 and self.held[j]:
+                j -= 1
+            raw[j:] = [raw[0]] * (len(raw) - j)
         return raw
 
 
@@ -178,19 +201,10 @@ class Spline:
     @classmethod
     def through(cls, knots: list[int], values: list[float], *, loop: bool, flat_start: bool,
                 flat_end: bool, held: list[bool]) -> Spline:
-        """Catmull-Rom tangents (periodic for a loop), flat where asked and at both ends of
+        """Smooth tangents (:func:`smooth_slopes`), flat where asked and at both ends of
         every hold."""
-        n = len(knots)
-        slopes = []
-        for i in range(n):
-            a, b = max(i - 1, 0), min(i + 1, n - 1)
-            if loop and i in (0, n - 1) and n > 2:
-                slope = ((values[1] - values[0]) / (knots[1] - knots[0])
-                         + (values[-1] - values[-2]) / (knots[-1] - knots[-2])) / 2
-            else:
-                slope = (values[b] - values[a]) / (knots[b] - knots[a]) if b > a else 0.0
-            slopes.append(slope)
-        for i in range(1, n):
+        slopes = smooth_slopes(knots, values, loop)
+        for i in range(1, len(knots)):
             if held[i] and values[i] == values[i - 1]:
                 slopes[i] = slopes[i - 1] = 0.0
         if flat_start:
@@ -213,23 +227,55 @@ class Spline:
         return cubic_at(u, v0, c1, c2, c3), cubic_slope_at(u, c1, c2, c3) / d
 
 
-def priority(rng: random.Random, frame_count: int, poses: list[int]) -> list[int]:
-    """A bone's inner frames in the order its tracks take keys: its inner pose frames (in
-    random order), then every other inner frame (in random order)."""
-    inner = poses[1:-1]
-    rng.shuffle(inner)
+def smooth_slopes(frames: list[int], values: list[float], loop: bool) -> list[float]:
+    """Per point the slope per frame of the secant between its two neighbours (Catmull-Rom,
+    as the game's keys mostly have: their slope / neighbour difference per frame is 30 at
+    the median, docs/WRITING.md); one-sided at the ends, periodic for a loop; 0 beside a
+    step."""
+    n = len(frames)
+    out = [0.0] * n
+    for i in range(n):
+        a, b = max(i - 1, 0), min(i + 1, n - 1)
+        if loop and i in (0, n - 1) and n > 2:
+            h = frames[1] - frames[0] + frames[-1] - frames[-2]
+            out[i] = (values[1] - values[0] + values[-1] - values[-2]) / h if h > 0 else 0.0
+        elif frames[b] > frames[a]:
+            out[i] = (values[b] - values[a]) / (frames[b] - frames[a])
+    return out
+
+
+def priority(rng: random.Random, frame_count: int, poses: list[int], latent: list[float]
+             ) -> list[int]:
+    """A bone's inner frames in the order its tracks take keys: its inner pose frames, those
+    where the bone turns most first (a random draw weighted by the change around the pose),
+    then the frames beside them (pinning the curve's shape there), then the others at random."""
+    weights = [abs(latent[i + 1] - latent[i]) + abs(latent[i] - latent[i - 1]) + 0.05
+               for i in range(1, len(poses) - 1)]
+    drawn = sorted(zip((w * rng.random() for w in weights), poses[1:-1]), reverse=True)
+    inner = [f for _, f in drawn]
     taken = set(inner)
+    near = []
+    for f in inner:
+        if rng.random() >= NEAR_SHARE:
+            continue
+        for g in (f + 1, f - 1) if rng.random() < 0.5 else (f - 1, f + 1):
+            if 0 < g < frame_count - 1 and g not in taken:
+                taken.add(g)
+                near.append(g)
     rest = [f for f in range(1, frame_count - 1) if f not in taken]
     rng.shuffle(rest)
-    return inner + rest
+    return inner + near + rest
 
 
 def key_frames(order: list[int], frame_count: int, n_inner: int, forced: list[int]) -> list[int]:
     """Frames 0 and frame_count - 1, the ``forced`` ones and the first of ``order`` up to
     ``n_inner`` inner keys in all."""
     keys = {0, frame_count - 1, *forced}
-    extra = max(n_inner - (len(keys) - 2), 0)
-    keys.update(order[:extra])
+    want = len(keys) + max(n_inner - (len(keys) - 2), 0)
+    for f in order:
+        if len(keys) >= want:
+            break
+        keys.add(f)  # a forced frame met again adds nothing
     return sorted(keys)
 
 

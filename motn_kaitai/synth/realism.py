@@ -109,7 +109,9 @@ def features(motn: MotnFile, *, limit: int | None = None, seed: int = 0) -> Feat
     chosen = [records[i] for i in order]
     with np.errstate(all="ignore"):
         curves = sample_many(chosen)
-    rec_rows, track_rows, track_groups = [], [], []
+    rec_rows: list[list[float]] = []
+    track_rows: list[list[float]] = []
+    track_groups: list[int] = []
     for i, rec, values in zip(order, chosen, curves):
         rows = _track_rows(rec, values)
         rec_rows.append(_record_row(rec, values, rows))

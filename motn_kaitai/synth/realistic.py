@@ -27,42 +27,41 @@ Only Python's ``random.Random`` makes choices, and curves use only IEEE-exact ar
 """
 from __future__ import annotations
 
-import bisect
 import random
 import struct
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ..authoring import keyframed_record, track_from_values
+from ..authoring import keyframed_record
+from ..bones import MIRRORED_BONES
+from ..encode import many_track_arrays
 from ..errors import MotnError
-from ..layout import (ENTRY_SIZE, HEADER_SIZE, NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT,
-                     PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS, TRAILER_LEN)
+from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER_SIZE,
+                      NOT_KEYFRAMED_BIT, PROP_NODE_SIZE, PROP_RIG_WORD, RECORD_HEADER, SLOTS,
+                      TRAILER_LEN, Axis, Channel, event_arg_size)
 from ..model import MotnFile, Record, Sequence, Track
-from ..layout import EXTRA_COMMAND_SIZES, event_arg_size
-from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 from ..writer import encode_record
+from .motion import (DENSITY_WEIGHTS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS, STATE_WEIGHTS,
+                     BonePoses, RecordStyle, Spline, blend, code3_slopes, key_frames, pose_frames,
+                     priority, quantile_draw, smooth_slopes, walk)
+from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
 
 #: Sequences in a realistic file when neither a count nor a target size is given.
 DEFAULT_SEQUENCES = 120
+#: Frames between the poses of a sampled or prop record's arrays (drawn uniformly).
+SMOOTH_SPACING = (6, 12)
 #: Frames per second: slopes are per second (docs/SEMANTICS.md).
 FPS = 30.0
-#: Frames between the knots of a generated curve (drawn uniformly in this range).
-KNOT_SPACING = (4, 10)
 _TWO_PI = 2.0 * np.pi
 
 
 def _quantile(rng: random.Random, points: list[float], probabilities: list[float]) -> float:
     """A draw from the distribution given by its quantiles (piecewise-linear inverse CDF)."""
-    if not points:
-        return 0.0
-    u = rng.random() * (probabilities[-1] - probabilities[0]) + probabilities[0]
-    i = min(max(bisect.bisect_right(probabilities, u) - 1, 0), len(points) - 2)
-    p0, p1 = probabilities[i], probabilities[i + 1]
-    t = (u - p0) / (p1 - p0) if p1 > p0 else 0.0
-    return points[i] + t * (points[i + 1] - points[i])
+    return quantile_draw(rng.random(), points, probabilities)
 
 
 def _pick(rng: random.Random, weights: dict[str, float]) -> str:
@@ -70,171 +69,206 @@ def _pick(rng: random.Random, weights: dict[str, float]) -> str:
     return rng.choices(keys, weights=[weights[k] for k in keys])[0]
 
 
-def _hermite(f: np.ndarray, k0: np.ndarray, k1: np.ndarray, v0, v1, m0, m1) -> np.ndarray:
-    """Cubic Hermite between keys at frames k0 < k1 (slopes per frame), at frames f."""
-    d = np.asarray(k1 - k0, dtype=np.float64)
-    u = (f - k0) / d
-    u2 = u * u
-    u3 = u2 * u
-    return ((2 * u3 - 3 * u2 + 1) * v0 + (u3 - 2 * u2 + u) * m0 * d
-            + (-2 * u3 + 3 * u2) * v1 + (u3 - u2) * m1 * d)
+@dataclass
+class _Keys:
+    """A track's keys before encoding (values in metres or radians, slopes per second; a
+    code of None: 2 or 3, whichever the encoded slopes allow)."""
+
+    bone: int
+    channel: Channel
+    axis: Axis
+    frames: list[int]
+    values: list[float]
+    slope_in: list[float]
+    slope_out: list[float]
+    codes: list[int | None]
 
 
-class _Curve:
-    """A C1 cubic spline through knots (value, slope per frame), evaluated at integer frames."""
+@dataclass
+class _BoneDraws:
+    """What the tracks of one bone share: its poses, its key priority and its latent draws
+    (state, density, span; blended once more per track)."""
 
-    def __init__(self, knots: list[int], values: list[float], slopes: list[float]) -> None:
-        self.knots = np.asarray(knots, dtype=np.int64)
-        self.values = np.asarray(values, dtype=np.float64)
-        self.slopes = np.asarray(slopes, dtype=np.float64)
-
-    def at(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(values, slopes per frame) at ``frames``."""
-        seg = np.clip(np.searchsorted(self.knots, frames, side="right") - 1, 0, len(self.knots) - 2)
-        k0, k1 = self.knots[seg], self.knots[seg + 1]
-        v0, v1 = self.values[seg], self.values[seg + 1]
-        m0, m1 = self.slopes[seg], self.slopes[seg + 1]
-        d = (k1 - k0).astype(np.float64)
-        u = (frames - k0) / d
-        u2 = u * u
-        value = _hermite(frames, k0, k1, v0, v1, m0, m1)
-        # derivative of the Hermite basis, per frame
-        slope = ((6 * u2 - 6 * u) * (v0 - v1) / d + (3 * u2 - 4 * u + 1) * m0
-                 + (3 * u2 - 2 * u) * m1)
-        return value, slope
+    poses: BonePoses
+    order: list[int]
+    state: float
+    density: float
+    span: float
 
 
 class _Realistic:
+    """The generator's state: one seeded ``random.Random`` and the profile's tables.
+
+    Attributes:
+        rng:            every choice is drawn from it (the same seed, the same bytes).
+        profile:        the whole profile (``realistic-profile.json``).
+        quantiles:      the probabilities of the profile's file-wide quantile lists.
+        slot_quantiles: the probabilities of the per-slot quantile lists (level, span, density).
+        slots:          per slot name (``stats.slot_name``) its fields (``stats.SLOT_FIELDS``).
+        codes:          the key-code shares of the profile.
+    """
+
     def __init__(self, seed: int, profile: dict[str, Any]) -> None:
         self.rng = random.Random(seed)
-        self.p = profile
-        self.q = profile["quantiles"]
-        self.sq = profile["slot_quantiles"]
+        self.profile = profile
+        self.quantiles: list[float] = profile["quantiles"]
+        self.slot_quantiles: list[float] = profile["slot_quantiles"]
         self.slots = {k: dict(zip(SLOT_FIELDS, v)) for k, v in profile["slots"].items()}
+        self.codes: dict[str, Any] = profile["codes"]
 
-    # --- curves and keys --------------------------------------------------------------------
-    def curve(self, fc: int, level: float, span: float, loop: bool, flat_start: bool,
-              flat_end: bool, zero_start: int = 0, zero_end: int = 0) -> _Curve:
-        """A spline through random knots 4-10 frames apart spanning ``span`` from ``level``;
-        ``zero_start``/``zero_end`` knots at either end are 0 and flat (code-0 runs)."""
+    # --- curves of sampled and prop records ---------------------------------------------------
+    def curve(self, fc: int, level: float, span: float, flat_start: bool, flat_end: bool) -> Spline:
+        """A smooth spline through random poses 6-12 frames apart spanning ``span`` from
+        ``level`` (the sampled and prop records' arrays)."""
         rng = self.rng
         knots = [0]
         while knots[-1] < fc - 1:
-            knots.append(min(knots[-1] + rng.randint(*KNOT_SPACING), fc - 1))
+            knots.append(min(knots[-1] + rng.randint(*SMOOTH_SPACING), fc - 1))
         if len(knots) > 2 and knots[-1] - knots[-2] < 3:
-            del knots[-2]  # no short last segment: it would make a steep end
+            del knots[-2]
         raw = [rng.uniform(-0.5, 0.5) for _ in knots]
-        if loop:
-            raw[-1] = raw[0]
         lo, hi = min(raw), max(raw)
         scale = span / (hi - lo) if hi > lo else 0.0
-        values = [level + (r - raw[0]) * scale for r in raw]
-        slopes = []
-        for i in range(len(knots)):  # Catmull-Rom tangents, per frame
-            a, b = max(i - 1, 0), min(i + 1, len(knots) - 1)
-            if loop and i in (0, len(knots) - 1):
-                a, b = len(knots) - 2, 1
-                slope = ((values[b] - values[0]) / (knots[b] - knots[0])
-                         + (values[-1] - values[a]) / (knots[-1] - knots[a])) / 2
-            else:
-                slope = (values[b] - values[a]) / (knots[b] - knots[a]) if b > a else 0.0
-            slopes.append(slope)
-        if loop:
-            slopes[-1] = slopes[0]
-        if flat_start:
-            slopes[0] = 0.0
-        if flat_end:
-            slopes[-1] = 0.0
-        zero_start, zero_end = min(zero_start, len(knots) - 1), min(zero_end, len(knots) - 1)
-        for i in list(range(zero_start)) + list(range(len(knots) - zero_end, len(knots))):
-            values[i] = slopes[i] = 0.0
-        return _Curve(knots, values, slopes)
+        return Spline.through(knots, [level + (r - raw[0]) * scale for r in raw], loop=False,
+                              flat_start=flat_start, flat_end=flat_end, held=[False] * len(knots))
 
-    def key_frames(self, curve: _Curve, fc: int, n_inner: int, forced: list[int]) -> list[int]:
-        """Keys where the curve departs most from the Hermite through the keys so far
-        (after the first, last and ``forced`` frames)."""
-        v, m = (a.tolist() for a in curve.at(np.arange(fc)))
-        keys = sorted({0, fc - 1, *forced})
-        err = [0.0] * fc
-
-        def update(k0: int, k1: int) -> None:  # the error between two adjacent keys
-            d = k1 - k0
-            v0, v1, m0, m1 = v[k0], v[k1], m[k0] * d, m[k1] * d
-            for f in range(k0 + 1, k1):  # plain floats: these spans are a few frames long
-                u = (f - k0) / d
-                u2 = u * u
-                u3 = u2 * u
-                approx = ((2 * u3 - 3 * u2 + 1) * v0 + (u3 - 2 * u2 + u) * m0
-                          + (-2 * u3 + 3 * u2) * v1 + (u3 - u2) * m1)
-                err[f] = abs(approx - v[f])
-            err[k0] = err[k1] = -1.0
-
-        for k0, k1 in zip(keys, keys[1:]):
-            update(k0, k1)
-        for _ in range(min(n_inner, max(fc - 2, 0)) - len(keys) + 2):
-            best = max(range(fc), key=err.__getitem__)
-            if err[best] < 0:
-                break
-            i = bisect.bisect(keys, best)
-            keys.insert(i, best)
-            update(keys[i - 1], best)
-            update(best, keys[i + 1])
-        return keys
-
-    def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool) -> Track:
+    # --- keyframed records --------------------------------------------------------------------
+    def bone_draws(self, bone: int, fc: int, style: RecordStyle, shared_frames: list[int],
+                   shared_latent: list[float], done: dict[int, BonePoses], human: bool) -> _BoneDraws:
+        """A bone's poses (on the record's frames or its own; leaning on its mirror's when
+        that was drawn on the same frames) and its latent draws."""
         rng = self.rng
-        cls = rig_class(rig)
-        stats = self.slots.get(slot_name(cls, bone, slot)) or self.slots[slot_name("other", bone, slot)]
+        partner = done.get(MIRRORED_BONES.get(bone, -1)) if human else None
+        if partner is not None:  # a mirrored limb poses on its partner's frames
+            frames = partner.frames
+            on_record = frames is shared_frames
+        else:
+            on_record = rng.random() < RECORD_FRAMES
+            frames = shared_frames if on_record else pose_frames(rng, fc, style.burst)
+        mirror = partner.latent if partner is not None else None
+        poses = BonePoses(rng, frames, style, shared_latent if on_record else None, mirror)
+        done[bone] = poses
+        return _BoneDraws(poses, priority(rng, fc, frames, poses.latent),
+                          blend(style.state, rng.random(), STATE_WEIGHTS[0]),
+                          blend(style.density, rng.random(), DENSITY_WEIGHTS[0]),
+                          blend(style.span, rng.random(), SPAN_WEIGHTS[0]))
+
+    def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool, style: RecordStyle,
+              draws: _BoneDraws) -> _Keys:
+        """One track: unused (every key code 0), constant or moving, as the slot's shares say
+        (the bone's and the record's latent state tip the choice, the shares stay)."""
+        rng = self.rng
+        stats = self.slots.get(slot_name(rig_class(rig), bone, slot)) or \
+            self.slots[slot_name("other", bone, slot)]
         channel, axis = SLOTS[slot]
-        if rng.random() < stats["zero"]:
-            return track_from_values(bone, channel, axis, [0, fc - 1], [0.0, 0.0], codes=[0, 0], rig=rig)
-        level = _quantile(rng, stats["level"], self.sq)
-        if fc < 2 or rng.random() < stats["constant"] or not stats["span"]:
-            codes = self.p["codes"]
+        state = blend(draws.state, rng.random(), STATE_WEIGHTS[1])
+        if state < stats["zero"]:
+            return _Keys(bone, channel, axis, [0, fc - 1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0, 0])
+        level = _quantile(rng, stats["level"], self.slot_quantiles)
+        constant = stats["zero"] + (1 - stats["zero"]) * stats["constant"]
+        if fc < 2 or state < constant or not stats["span"]:
+            codes = self.codes
             first = int(_pick(rng, dict(zip("0123", codes["constant_first"]))))
             last = int(_pick(rng, dict(zip("0123", codes["constant_last"]))))
             value = 0.0 if 0 in (first, last) else level
-            return track_from_values(bone, channel, axis, [0, fc - 1], [value, value],
-                                     codes=[first, last], rig=rig)
-        span = _quantile(rng, stats["span"], self.sq)
-        density = _quantile(rng, stats["density"], self.sq)
-        return self.moving_track(bone, channel, axis, fc, rig, loop, level, span, density)
+            return _Keys(bone, channel, axis, [0, fc - 1], [value, value], [0.0, 0.0], [0.0, 0.0],
+                         [first, last])
+        span = quantile_draw(blend(draws.span, rng.random(), SPAN_WEIGHTS[1]), stats["span"],
+                             self.slot_quantiles)
+        density = quantile_draw(blend(draws.density, rng.random(), DENSITY_WEIGHTS[1]),
+                                stats["density"], self.slot_quantiles)
+        return self.moving_track(bone, channel, axis, fc, rig, loop, level, span, density,
+                                 style, draws)
 
-    def moving_track(self, bone, channel, axis, fc, rig, loop, level, span, density) -> Track:
+    def moving_spline(self, fc: int, level: float, span: float, loop: bool, first: int, last: int,
+                      draws: _BoneDraws) -> tuple[Spline, list[int]]:
+        """The axis's curve through its bone's poses, scaled to ``span`` from ``level``, and
+        the frames of its leading/trailing code-0 runs (poses made 0 and flat)."""
         rng = self.rng
-        codes = self.p["codes"]
-        first = int(_pick(rng, dict(zip("0123", codes["first"]))))
-        last = int(_pick(rng, dict(zip("0123", codes["last"]))))
-        if loop:
-            last = first
-        run = codes["zero_run_longer"]
+        run = self.codes["zero_run_longer"]
         zero_start = 0 if first else 2 if fc > 12 and rng.random() < run else 1
         zero_end = (zero_start if loop else 0 if last else 2 if fc > 12 and rng.random() < run
                     else 1)
-        curve = self.curve(fc, level, span, loop, first == 1, last == 1, zero_start, zero_end)
-        zero_frames = set(curve.knots[:zero_start].tolist()) | (
-            set(curve.knots[len(curve.knots) - zero_end:].tolist()) if zero_end else set())
+        poses = draws.poses
+        raw = poses.axis(loop)
+        lo, hi = min(raw), max(raw)
+        scale = span / (hi - lo) if hi > lo else 0.0
+        values = [level + (r - raw[0]) * scale for r in raw]
+        spline = Spline.through(poses.frames, values, loop=loop, flat_start=first == 1,
+                                flat_end=last == 1, held=poses.held)
+        n = len(poses.frames)
+        zero_start, zero_end = min(zero_start, n - 1), min(zero_end, n - 1)
+        zeros = list(range(zero_start)) + list(range(n - zero_end, n))
+        spline.values[zeros] = 0.0
+        spline.slopes[zeros] = 0.0
+        return spline, sorted({poses.frames[i] for i in zeros})
+
+    def moving_track(self, bone, channel, axis, fc, rig, loop, level, span, density,
+                     style: RecordStyle, draws: _BoneDraws) -> _Keys:
+        """A moving track: keys the first of its bone's priority frames, values and slopes
+        from its spline, codes as the profile's shares say."""
+        rng = self.rng
+        codes = self.codes
+        first = int(_pick(rng, dict(zip("0123", codes["first"]))))
+        last = int(_pick(rng, dict(zip("0123", codes["last"]))))
+        if first == 3 and rng.random() >= style.code3:  # code 3 keys keep to their records
+            first = 2
+        if last == 3 and rng.random() >= style.code3:
+            last = 2
+        if loop:
+            last = first
+        spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws)
         n_inner = int(density * max(fc - 2, 0) + rng.random())
-        frames = self.key_frames(curve, fc, n_inner, sorted(zero_frames))
-        fr = np.asarray(frames)
-        values, slopes = curve.at(fr)
-        values, slopes = values.tolist(), (slopes * FPS).tolist()
-        n = len(frames)
+        order = draws.order if rng.random() >= OWN_ORDER else \
+            priority(rng, fc, draws.poses.frames, draws.poses.latent)
+        frames = key_frames(order, fc, n_inner, zero_frames)
+        values = spline.at(np.asarray(frames))[0].tolist()
+        slopes = [m * FPS for m in smooth_slopes(frames, values, loop)]  # the keys' own curve
+        c = self.inner_codes(values, style)
+        c[0], c[-1] = first, last
+        zero = set(zero_frames)
+        for j, f in enumerate(frames):  # code-0 runs where the curve was made 0 and flat
+            if f in zero:
+                c[j] = 0
+        s_in, s_out = self.key_slopes(c, values, slopes)
+        if len(frames) > 3 and rng.random() < self.profile["repeated_frames_per_key"] * len(frames) * 1.3:
+            j = rng.randrange(1, len(frames) - 2)  # a step: a second key on the same frame
+            frames.insert(j + 1, frames[j])
+            values.insert(j + 1, values[j] + span * rng.uniform(-0.1, 0.1))
+            s_in.insert(j + 1, 0.0)
+            s_out.insert(j + 1, 0.0)
+            c.insert(j + 1, 1)
+        # code 2 needs equal slopes after rounding: let the encoder choose between 2 and 3
+        # where the draw said "one slope" (code 3 stays 3, equal slopes or not)
+        return _Keys(bone, channel, axis, frames, values, s_in, s_out,
+                     [cc if cc != 2 else None for cc in c])
+
+    def inner_codes(self, values: list[float], style: RecordStyle) -> list[int]:
+        """Codes of the keys between the first and the last: flat tangents (1) mostly at
+        extrema, split tangents (3) at the record's own rate, else one slope (2)."""
+        rng = self.rng
+        inner = self.codes["inner"]
+        ext_share = inner[1] * self.codes["code1_at_extrema"] + inner[2] * self.codes["code2_at_extrema"]
+        p1_ext = inner[1] * self.codes["code1_at_extrema"] / max(ext_share, 1e-9)
+        p1_other = inner[1] * (1 - self.codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
+        p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3, 0.9)
+        n = len(values)
         c = [2] * n
-        inner = codes["inner"]
-        ext_share = inner[1] * codes["code1_at_extrema"] + inner[2] * codes["code2_at_extrema"]
-        p1_ext = inner[1] * codes["code1_at_extrema"] / max(ext_share, 1e-9)
-        p1_other = inner[1] * (1 - codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
         for j in range(1, n - 1):
             extremum = (values[j] - values[j - 1]) * (values[j + 1] - values[j]) <= 0
             if rng.random() < (p1_ext if extremum else p1_other):
                 c[j] = 1
-            elif rng.random() < inner[3] / max(inner[2] + inner[3], 1e-9):
+            elif rng.random() < p3:
                 c[j] = 3
-        c[0], c[-1] = first, last
-        for j, f in enumerate(frames):  # code-0 runs where the curve was made 0 and flat
-            if f in zero_frames:
-                c[j] = 0
+        return c
+
+    def key_slopes(self, c: list[int], values: list[float], slopes: list[float]
+                   ) -> tuple[list[float], list[float]]:
+        """(in, out) slopes per key: flat for codes 0 and 1 (code 0 also zeroes the value),
+        split about the curve's slope for code 3."""
+        rng = self.rng
+        codes = self.codes
+        n = len(c)
         s_in, s_out = list(slopes), list(slopes)
         for j in range(n):
             if c[j] in (0, 1):
@@ -246,52 +280,51 @@ class _Realistic:
                     s_in[j] = 0.0
                 elif j == n - 1 and rng.random() < codes["code3_last_out_zero"]:
                     s_out[j] = 0.0
-                else:  # a kink: the two sides differ a little
-                    s_in[j] = slopes[j] * rng.uniform(0.6, 1.0)
-                    s_out[j] = slopes[j] * rng.uniform(1.0, 1.4)
-        if n > 3 and rng.random() < self.p["repeated_frames_per_key"] * n * 1.3:
-            j = rng.randrange(1, n - 2)  # a step: a second key on the same frame
-            frames.insert(j + 1, frames[j])
-            values.insert(j + 1, values[j] + span * rng.uniform(-0.1, 0.1))
-            s_in.insert(j + 1, 0.0)
-            s_out.insert(j + 1, 0.0)
-            c.insert(j + 1, 1)
-        # code 2 needs equal slopes after rounding; code 3 different ones: let the encoder choose
-        # between 1/2/3 only where the draw said "valued with a slope"
-        enc_codes = [cc if cc in (0, 1) else None for cc in c]
-        track = track_from_values(bone, channel, axis, frames, values, s_in, s_out,
-                                  codes=_resolve_codes(enc_codes, s_in, s_out, channel), rig=rig)
-        return track
+                else:
+                    s_in[j], s_out[j] = code3_slopes(rng, slopes[j])
+        return s_in, s_out
 
     # --- records ------------------------------------------------------------------------------
     def frame_count(self) -> int:
-        return max(2, int(round(_quantile(self.rng, self.p["frame_count"], self.q))))
+        return max(2, int(round(_quantile(self.rng, self.profile["frame_count"], self.quantiles))))
 
     def keyframed(self, loop: bool) -> Record:
         rng = self.rng
-        rigs = self.p["rigs"]
+        rigs = self.profile["rigs"]
         rig_entry = rng.choices(rigs, weights=[r["records"] for r in rigs])[0]
         layouts = rig_entry["layouts"]
         layout = rng.choices(layouts, weights=[lay["records"] for lay in layouts])[0]
         rig = int(rig_entry["rig"])
         fc = self.frame_count()
-        tracks = [self.track(bone, slot, fc, rig, loop)
-                  for bone, mask in layout["bones"] for slot in range(6) if mask >> (5 - slot) & 1]
-        return keyframed_record(fc, tracks, rig=rig)
+        style = RecordStyle.draw(rng)
+        shared_frames = pose_frames(rng, fc, style.burst)
+        shared_latent = walk(rng, shared_frames)
+        done: dict[int, BonePoses] = {}
+        tracks = []
+        for bone, mask in layout["bones"]:
+            draws = self.bone_draws(bone, fc, style, shared_frames, shared_latent, done,
+                                    rig_class(rig) == "human")
+            tracks += [self.track(bone, slot, fc, rig, loop, style, draws)
+                       for slot in range(6) if mask >> (5 - slot) & 1]
+        arrays = many_track_arrays([k.channel == "rot" for k in tracks], [k.frames for k in tracks],
+                                   [k.values for k in tracks], [k.slope_in for k in tracks],
+                                   [k.slope_out for k in tracks], [k.codes for k in tracks])
+        return keyframed_record(fc, [Track(k.bone, k.channel, k.axis, *a, rig=rig)
+                                     for k, a in zip(tracks, arrays)], rig=rig)
 
     def sampled(self) -> Record:
         """Header (frames, 0x8000|rig, stride, u4 mask, 21, 0), then per frame a binary16 root
         position and int16 angles, all smooth."""
         rng = self.rng
-        sp = self.p["sampled"]
+        sp = self.profile["sampled"]
         stride = int(_pick(rng, sp["len_frame"]))
         rig = int(_pick(rng, sp["rigs"]))
-        fc = max(2, int(round(_quantile(rng, sp["frame_count"], self.q))))
+        fc = max(2, int(round(_quantile(rng, sp["frame_count"], self.quantiles))))
         n_angles = (stride - 6) // 2
         frames = np.arange(fc)
-        root = [self.curve(fc, lv, sp_, False, False, False).at(frames)[0]
+        root = [self.curve(fc, lv, sp_, False, False).at(frames)[0]
                 for lv, sp_ in ((0.0, 0.1), (1.0, 0.05), (0.0, 0.6))]
-        angles = [self.curve(fc, rng.uniform(-0.3, 0.3), rng.uniform(0.0, 0.4), False, False,
+        angles = [self.curve(fc, rng.uniform(-0.3, 0.3), rng.uniform(0.0, 0.4), False,
                              False).at(frames)[0] for _ in range(n_angles)]
         # The bone mask must select exactly the frame's words (kinds.sampled_columns): the
         # retail file's two masks, bones 31/32/34/36 (16 words) and the rig-0xd set (49 words).
@@ -308,9 +341,9 @@ class _Realistic:
         the nodes point at: (frames + 1) x 3 scales for the first node, (frames + 1) int16
         angles per animated axis."""
         rng = self.rng
-        pp = self.p["prop"]
-        fc = max(2, int(round(_quantile(rng, pp["frame_count"], self.q))))
-        n_nodes = max(1, int(round(_quantile(rng, pp["nodes"], self.q))))
+        pp = self.profile["prop"]
+        fc = max(2, int(round(_quantile(rng, pp["frame_count"], self.quantiles))))
+        n_nodes = max(1, int(round(_quantile(rng, pp["nodes"], self.quantiles))))
         n = fc + 1
         frames = np.arange(n)
         nodes, arrays = bytearray(), bytearray()
@@ -319,13 +352,13 @@ class _Realistic:
             scale_ofs = 0
             if k == 0:
                 scale_ofs = ofs + len(arrays)
-                scale = self.curve(n, 1.0, 0.1, False, True, True).at(frames)[0]
+                scale = self.curve(n, 1.0, 0.1, True, True).at(frames)[0]
                 arrays += np.repeat(scale, 3).astype("<f2").tobytes()
             node = struct.pack("<H3e", scale_ofs, 1.0, 1.0, 1.0)
             for _ in range(3):
                 if rng.random() < 0.5:
                     angle_ofs = ofs + len(arrays)
-                    a = self.curve(n, rng.uniform(-1, 1), rng.uniform(0.1, 1.5), False, True,
+                    a = self.curve(n, rng.uniform(-1, 1), rng.uniform(0.1, 1.5), True,
                                    True).at(frames)[0]
                     arrays += struct.pack(f"<{n}h", *(_angle16(x) for x in a))
                     node += struct.pack("<Hh", angle_ofs, 0)
@@ -338,14 +371,14 @@ class _Realistic:
         return Record("prop", fc, rig_info=PROP_RIG_WORD, raw=raw)
 
     def record(self, loop: bool) -> Record:
-        kinds = self.p["kinds"]
+        kinds = self.profile["kinds"]
         kind = "keyframed" if loop else _pick(self.rng, kinds)
         return self.keyframed(loop) if kind == "keyframed" else getattr(self, kind)()
 
     # --- extra data -----------------------------------------------------------------------------
     def extra(self, fc: int) -> bytes:
         rng = self.rng
-        ep = self.p["extra"]
+        ep = self.profile["extra"]
         if rng.random() < ep["minimal"]:
             return bytes(16)
         flags = int(_pick(rng, ep["flags"]))
@@ -355,8 +388,8 @@ class _Realistic:
             cmds += bytes([op]) + bytes(EXTRA_COMMAND_SIZES[op & 0x1F] - 1)
         if rng.random() >= ep["event_list"]:
             return head + cmds + bytes(4)
-        n = max(0, int(round(_quantile(rng, ep["events"], self.q))))
-        frames = sorted(int(_quantile(rng, ep["event_frame"], self.q) * (fc - 1)) for _ in range(n))
+        n = max(0, int(round(_quantile(rng, ep["events"], self.quantiles))))
+        frames = sorted(int(_quantile(rng, ep["event_frame"], self.quantiles) * (fc - 1)) for _ in range(n))
         events = b"\x08\0\0\0"
         for f in frames:
             kind = int(_pick(rng, ep["event_types"]))
@@ -372,19 +405,6 @@ def _angle16(radians: float) -> int:
     """A 16-bit angle (0x10000 = one turn), wrapped into int16."""
     v = int(round(radians / _TWO_PI * 65536.0)) & 0xFFFF
     return v - 0x10000 if v >= 0x8000 else v
-
-
-def _resolve_codes(codes: list[int | None], s_in: list[float], s_out: list[float], channel: str):
-    """Codes for track_from_values: 0 and 1 as drawn; elsewhere 2 when the two slopes round to
-    the same binary16 word, else 3 (a code 2 or 3 whose slopes round to 0 stays 2 or 3)."""
-    scale = 1.0 / _TWO_PI if channel == "rot" else 1.0
-    out = []
-    for c, a, b in zip(codes, s_in, s_out):
-        if c is not None:
-            out.append(c)
-        else:
-            out.append(2 if np.float16(a * scale) == np.float16(b * scale) else 3)
-    return out
 
 
 def _name_group(rng: random.Random, profile: dict[str, Any], k: int) -> list[str]:
@@ -422,8 +442,8 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
     g = _Realistic(seed, profile or load_profile())
     rng = g.rng
     expected = sequences if sequences is not None else (target_size or 0) // _BYTES_PER_ENTRY
-    fallback = int(round(g.p["names"]["largest_group"] * expected))
-    ep = g.p["extra"]
+    fallback = int(round(g.profile["names"]["largest_group"] * expected))
+    ep = g.profile["extra"]
     records: list[Record] = []
     entries: list[Sequence] = []
     blocks: list[bytes] = []
@@ -435,18 +455,20 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
         if k == 0 and fallback >= 2:  # the game's file names one record by many fallback entries
             names = ["GEN_FALLBACK"] + [f"GEN_FALLBACK_{i}" for i in range(1, fallback)]
         else:
-            names = _name_group(rng, g.p, k)
+            names = _name_group(rng, g.profile, k)
             if k == 1:  # every file shows a mirrored pair and a loop, however small
                 names = [f"GEN_MOTION_{k:04d}_L", f"GEN_MOTION_{k:04d}_R"]
-            loop = k == 2 or rng.random() < g.p["names"]["loop"] * len(names)
+            loop = k == 2 or rng.random() < g.profile["names"]["loop"] * len(names)
             if loop:
                 names = [n + "_LP" for n in names]
         if k in (3, 4) and not loop:  # every file of five records or more has both rare kinds
             rec = g.sampled() if k == 3 else g.prop()
         else:
             rec = g.keyframed(False) if k == 0 else g.record(loop)
-        if sequences is not None:
+        if sequences is not None and len(names) > sequences - len(entries):
             names = names[:sequences - len(entries)]
+            if names[0].endswith(("_L", "_L_LP")):  # half a mirrored pair: one plain name
+                names = [f"GEN_MOTION_{k:04d}" + ("_LP" if loop else "")]
         records.append(rec)
         size += len(encode_record(rec))
         for name in names:
