@@ -25,7 +25,7 @@ LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 #: Modules inside a folder that other folders may import by path (the docs name them);
 #: anything else in a folder is reached through its face, the folder's ``__init__``.
 NAMED_MODULES = {"export.pack", "export.schema", "synth.generator", "synth.conformance",
-                 "synth.realistic", "synth.stats"}
+                 "synth.realistic", "synth.stats", "synth.realism"}
 
 
 def module_name(path: Path) -> str:

@@ -9,6 +9,8 @@ a real one: the profile holds statistics, not motion.
 """
 from __future__ import annotations
 
+import os
+
 import numpy as np
 import pytest
 
@@ -16,7 +18,12 @@ import motn_kaitai
 from motn_kaitai import evaluate, generate, to_bytes
 from motn_kaitai.synth import realism
 
-pytest.importorskip("sklearn", reason="the realism extra: pip install -e '.[realism]'")
+try:
+    import sklearn  # noqa: F401  (the classifier of realism.two_sample_auc)
+except ImportError:
+    if os.environ.get("CI"):
+        raise  # CI installs the realism extra (.ci/run): never skip there
+    pytest.skip("the realism extra: pip install -e '.[realism]'", allow_module_level=True)
 
 #: Records drawn from each side, and the classifier's size (quick, still telling).
 SAMPLE = 320
