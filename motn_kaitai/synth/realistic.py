@@ -416,6 +416,15 @@ def _name_group(rng: random.Random, profile: dict[str, Any], k: int) -> list[str
     return [base] + [f"{base}_ALIAS_{i}" for i in range(1, size)]
 
 
+def _fit_names(names: list[str], room: int, k: int, loop: bool) -> list[str]:
+    """At most ``room`` of ``names``; half a mirrored pair becomes one plain name."""
+    if len(names) <= room:
+        return names
+    if names[0].endswith(("_L", "_L_LP")):
+        return [f"GEN_MOTION_{k:04d}" + ("_LP" if loop else "")]
+    return names[:room]
+
+
 #: Bytes per entry of the game's file, to size the fallback alias group for a target size.
 _BYTES_PER_ENTRY = 1170
 
@@ -465,10 +474,8 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
             rec = g.sampled() if k == 3 else g.prop()
         else:
             rec = g.keyframed(False) if k == 0 else g.record(loop)
-        if sequences is not None and len(names) > sequences - len(entries):
-            names = names[:sequences - len(entries)]
-            if names[0].endswith(("_L", "_L_LP")):  # half a mirrored pair: one plain name
-                names = [f"GEN_MOTION_{k:04d}" + ("_LP" if loop else "")]
+        if sequences is not None:
+            names = _fit_names(names, sequences - len(entries), k, loop)
         records.append(rec)
         size += len(encode_record(rec))
         for name in names:
