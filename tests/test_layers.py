@@ -27,7 +27,7 @@ LAYER = {name: i for i, layer in enumerate(LAYERS) for name in layer}
 #: anything else in a folder is reached through its face, the folder's ``__init__``.
 NAMED_MODULES = {"export.pack", "export.schema", "export.merge", "export.gltf", "export.rig",
                  "synth.generator", "synth.conformance",
-                 "synth.realistic", "synth.stats"}
+                 "synth.realistic", "synth.stats", "synth.realism"}
 
 
 def module_name(path: Path) -> str:
