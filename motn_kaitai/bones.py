@@ -117,3 +117,17 @@ def bone_id(name: str, rig: int = 0) -> int | None:
         if found is not None and found.lower() == wanted:
             return i
     return None
+
+
+def _mirrors() -> dict[int, int]:
+    ids = {name: bone for bone, name in HUMAN_BONES.items()}
+    out = {}
+    for bone, name in HUMAN_BONES.items():
+        for a, b in (("Right", "Left"), ("Left", "Right")):
+            if name.startswith(a) and name.replace(a, b, 1) in ids:
+                out[bone] = ids[name.replace(a, b, 1)]
+    return out
+
+
+#: Human-rig bone id -> the id of its mirror (RightArm <-> LeftArm), from the names above.
+MIRRORED_BONES: dict[int, int] = _mirrors()
