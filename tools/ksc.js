@@ -50,9 +50,15 @@ async function expectedFiles() {
   return files;
 }
 
+// Python's bytecode cache is not output of the compiler (git ignores it too): whatever imports the
+// generated parser from the source tree may leave one there.
+const NOT_OUTPUT = new Set(["__pycache__"]);
+
 function listDir(rel) {
   const abs = path.join(ROOT, rel);
-  return fs.existsSync(abs) ? fs.readdirSync(abs).map((n) => path.join(rel, n)) : [];
+  return fs.existsSync(abs)
+    ? fs.readdirSync(abs).filter((n) => !NOT_OUTPUT.has(n)).map((n) => path.join(rel, n))
+    : [];
 }
 
 // ---- docs/motn.svg ------------------------------------------------------------------------------
