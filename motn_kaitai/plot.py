@@ -130,46 +130,8 @@ def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 1
     fig, axes = plt.subplots(rows, cols, figsize=size, squeeze=False)
     fig.subplots_adjust(left=0.85 / size[0], right=1 - 0.15 / size[0], bottom=0.5 / size[1],
                         top=1 - 1.2 / size[1], wspace=0.3, hspace=0.6)
-    for ax, (bone_id, channel, idx) in zip(axes.flat, groups):
-        label = CHANNEL_NAMES[channel]
-        no_data = False
-        for i in idx:
-            t = tracks[i]
-            colour = AXIS_COLOURS[t.axis]
-            axis_label = t.axis + (" (hinge)" if getattr(t, "hinge", False) else "")
-            ax.plot(frames, curves[:, i], color=colour, lw=1.4, label=axis_label)
-            if not keyed:
-                continue
-            vals = t.values_in(unit)
-            has_data = np.asarray(t.flags) != 0
-            ax.plot(t.frames[has_data], vals[has_data], "o", color=colour, ms=4)
-            if (~has_data).any():
-                ax.plot(t.frames[~has_data], vals[~has_data], "x", color=colour, ms=5)
-                no_data = True
-        if seq.kind == "prop":
-            ax.set_title(f"node {bone_id}: {label}", fontsize=10)
-        else:
-            ax.set_title(f"bone {bone_id} {tracks[idx[0]].bone_name or '?'}: {label}", fontsize=10)
-        ax.set_xlabel("frame (30 per second)", fontsize=8)
-        ax.set_ylabel("factor" if channel == "scale" else UNIT_NAMES[unit if channel == "rot" else "m"],
-                      fontsize=8)
-        ax.tick_params(labelsize=8)
-        ax.set_xlim(*frame_limits(seq.frame_count))
-        drawn = [curves[:, i] for i in idx] + ([tracks[i].values_in(unit) for i in idx] if keyed else [])
-        finite = np.concatenate(drawn) if drawn else np.zeros(1)
-        finite = finite[np.isfinite(finite)]
-        if finite.size:
-            ax.set_ylim(*value_limits(float(finite.min()), float(finite.max()), unit, channel))
-        ax.grid(True, alpha=0.3)
-        handles, labels = ax.get_legend_handles_labels()
-        if keyed:
-            handles.append(plt.Line2D([], [], ls="", marker="o", color="0.3", ms=4))
-            labels.append("keys")
-        if no_data:
-            handles.append(plt.Line2D([], [], ls="", marker="x", color="0.3", ms=5))
-            labels.append("no data")
-        ax.legend(handles, labels, fontsize=7, loc="best", ncol=len(handles), handlelength=1.2,
-                  columnspacing=0.8)
+    for ax, panel in zip(axes.flat, groups):
+        _draw_panel(plt, ax, seq, tracks, curves, frames, panel, unit, keyed)
     for ax in list(axes.flat)[len(groups):]:
         ax.set_visible(False)
     which = f", bone {bone}" if bone is not None else ""
@@ -183,6 +145,51 @@ def render(seq, fmt: str = "png", *, bone: int | str | None = None, dpi: int = 1
     fig.savefig(buf, format=fmt, dpi=dpi, metadata=_METADATA[fmt])
     plt.close(fig)
     return buf.getvalue()
+
+
+
+def _draw_panel(plt, ax, seq, tracks, curves, frames, panel, unit: str, keyed: bool) -> None:
+    """One panel: the curves of one bone's channel, its keys marked, axes labelled and scaled."""
+    bone_id, channel, idx = panel
+    label = CHANNEL_NAMES[channel]
+    no_data = False
+    for i in idx:
+        t = tracks[i]
+        colour = AXIS_COLOURS[t.axis]
+        axis_label = t.axis + (" (hinge)" if getattr(t, "hinge", False) else "")
+        ax.plot(frames, curves[:, i], color=colour, lw=1.4, label=axis_label)
+        if not keyed:
+            continue
+        vals = t.values_in(unit)
+        has_data = np.asarray(t.flags) != 0
+        ax.plot(t.frames[has_data], vals[has_data], "o", color=colour, ms=4)
+        if (~has_data).any():
+            ax.plot(t.frames[~has_data], vals[~has_data], "x", color=colour, ms=5)
+            no_data = True
+    if seq.kind == "prop":
+        ax.set_title(f"node {bone_id}: {label}", fontsize=10)
+    else:
+        ax.set_title(f"bone {bone_id} {tracks[idx[0]].bone_name or '?'}: {label}", fontsize=10)
+    ax.set_xlabel("frame (30 per second)", fontsize=8)
+    ax.set_ylabel("factor" if channel == "scale" else UNIT_NAMES[unit if channel == "rot" else "m"],
+                  fontsize=8)
+    ax.tick_params(labelsize=8)
+    ax.set_xlim(*frame_limits(seq.frame_count))
+    drawn = [curves[:, i] for i in idx] + ([tracks[i].values_in(unit) for i in idx] if keyed else [])
+    finite = np.concatenate(drawn) if drawn else np.zeros(1)
+    finite = finite[np.isfinite(finite)]
+    if finite.size:
+        ax.set_ylim(*value_limits(float(finite.min()), float(finite.max()), unit, channel))
+    ax.grid(True, alpha=0.3)
+    handles, labels = ax.get_legend_handles_labels()
+    if keyed:
+        handles.append(plt.Line2D([], [], ls="", marker="o", color="0.3", ms=4))
+        labels.append("keys")
+    if no_data:
+        handles.append(plt.Line2D([], [], ls="", marker="x", color="0.3", ms=5))
+        labels.append("no data")
+    ax.legend(handles, labels, fontsize=7, loc="best", ncol=len(handles), handlelength=1.2,
+              columnspacing=0.8)
 
 
 #: No dates or tool versions in the files, so the same plot gives the same bytes.

@@ -157,3 +157,22 @@ def test_the_model_layer_does_not_reach_up():
     graph = _graph()
     for m in ("tracks", "records", "model", "merge"):
         assert graph[m] <= allowed, (m, graph[m] - allowed)
+
+
+def test_modules_and_functions_stay_small():
+    """No module over 800 lines and no function over 80 (docs/ARCHITECTURE.md); a vectorised
+    decoder may be longer where splitting would cost speed, and its docstring says so."""
+    too_long = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        if "_generated" in path.parts:
+            continue
+        text = path.read_text()
+        name = module_name(path)
+        if text.count("\n") > 800:
+            too_long.append(f"{name}: {text.count(chr(10))} lines")
+        for node in ast.walk(ast.parse(text)):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                length = node.end_lineno - node.lineno + 1
+                if length > 80 and "on purpose" not in (ast.get_docstring(node) or ""):
+                    too_long.append(f"{name}.{node.name}: {length} lines")
+    assert not too_long, too_long

@@ -243,3 +243,63 @@ def with_place(exc: DumpError, doc: Any) -> DumpError:
     if not words or words in exc.reason:
         return exc
     return DumpError(exc.path, f"{exc.reason} ({words})")
+
+
+# ---- reading one field of a JSON object, with its path for errors
+
+
+# --- small typed getters ------------------------------------------------------------------------
+
+def _type_name(value: Any) -> str:
+    return "null" if value is None else {bool: "boolean", int: "integer", float: "number",
+                                         str: "string", list: "array", dict: "object"}.get(
+        type(value), type(value).__name__)
+
+
+def _field(obj: dict, key: str, path: str, kind: type | tuple, *, what: str,
+           optional: bool = False, default: Any = None) -> Any:
+    if key not in obj:
+        if optional:
+            return default
+        raise DumpError(path, f"missing field {key!r}")
+    value = obj[key]
+    if not isinstance(value, kind) or (isinstance(value, bool) and kind is not bool):
+        raise DumpError(f"{path}.{key}" if path else key, f"expected {what}, got {_type_name(value)}")
+    return value
+
+
+def _int(obj: dict, key: str, path: str, lo: int, hi: int, **kw) -> int:
+    value = _field(obj, key, path, int, what="an integer", **kw)
+    if value is not None and not lo <= value <= hi:
+        raise DumpError(f"{path}.{key}" if path else key, f"{value} is outside {lo}..{hi}")
+    return value
+
+
+def _hex_opt(obj: dict, key: str, path: str) -> bytes | None:
+    """The bytes of an optional hex field (None when absent or null)."""
+    if obj.get(key) is None:
+        return None
+    return _hex(obj, key, path)
+
+
+_HEX_TEXT = re.compile(r"(?:[0-9a-f]{2})*")
+
+
+def _hex(obj: dict, key: str, path: str) -> bytes:
+    """Bytes given as lowercase hex, two digits per byte, nothing else (no spaces, no
+    prefix, no capitals): exactly what the schema of ``motn schema`` accepts."""
+    value = _field(obj, key, path, str, what="a hex string")
+    if _HEX_TEXT.fullmatch(value) is None:
+        raise DumpError(f"{path}.{key}" if path else key,
+                        "expected bytes as lowercase hex digits, two per byte, nothing else")
+    return bytes.fromhex(value)
+
+
+def _object(value: Any, path: str) -> dict:
+    if not isinstance(value, dict):
+        raise DumpError(path, f"expected an object, got {_type_name(value)}")
+    return value
+
+
+def _array(obj: dict, key: str, path: str) -> list:
+    return _field(obj, key, path, list, what="an array")

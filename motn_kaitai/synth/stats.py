@@ -159,65 +159,11 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
     bones = np.concatenate([np.asarray(t.bone) for t in tables])
     slots = np.concatenate([np.asarray(t.slot) for t in tables])
 
-    # rigs and their bone/channel layouts
-    rigs: dict[int, Counter] = {}
-    for r, t in zip(kf, tables):
-        rigs.setdefault(r.rig, Counter())[tuple(map(tuple, _layout(t)))] += 1
-    rig_list = [{"rig": rig, "records": sum(c.values()),
-                 "layouts": [{"records": n, "bones": [list(b) for b in lay]}
-                             for lay, n in c.most_common()]}
-                for rig, c in sorted(rigs.items())]
+    rig_list = _rig_layouts(kf, tables)
 
-    # per slot (a human-rig bone's channel; other rigs pooled per channel): how its tracks look
-    slot_key = np.array([slot_name(c, b, s) for c, b, s in
-                         zip(track_class.tolist(), bones.tolist(), slots.tolist())])
-    inner_per_frame = np.maximum(n_keys - 2, 0) / np.maximum(fcs - 2, 1)
-    slot_stats: dict[str, Any] = {}
-    for key in sorted(set(slot_key.tolist()), key=_slot_order):
-        sel = slot_key == key
-        valued = sel & ~all_zero
-        moving = valued & (span > 0)
-        slot_stats[key] = [int(sel.sum()), _share(np.sum(sel & all_zero), sel.sum()),
-                           _share(np.sum(valued & (span == 0)), valued.sum()),
-                           _q(level[valued], SLOT_QUANTILES), _q(span[moving], SLOT_QUANTILES),
-                           _q(inner_per_frame[moving & (fcs > 2)], SLOT_QUANTILES)]
+    slot_stats = _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs)
 
-    code, first, last = k["code"], k["first"], k["last"]
-    inner_keys = ~first & ~last
-    valued_track = np.repeat(~all_zero, n_keys)
-    moving_track = np.repeat(~all_zero & (span > 0), n_keys)
-    n = len(code)
-    prv, nxt = np.maximum(np.arange(n) - 1, 0), np.minimum(np.arange(n) + 1, n - 1)
-
-    def shares(sel):
-        c = np.bincount(code[sel], minlength=4)
-        return [_share(x, c.sum()) for x in c]
-
-    # code 0 inside valued tracks: leading and trailing runs
-    lead = first & (code == 0) & valued_track
-    trail = last & (code == 0) & valued_track
-    ext = inner_keys & moving_track & (code > 0) & (code[prv] > 0) & (code[nxt] > 0) & (
-        ((k["value"] >= k["value"][prv]) & (k["value"] >= k["value"][nxt]))
-        | ((k["value"] <= k["value"][prv]) & (k["value"] <= k["value"][nxt])))
-    moving_inner = inner_keys & moving_track & (code > 0)
-    codes = {
-        "first": shares(first & moving_track), "inner": shares(inner_keys & moving_track),
-        "last": shares(last & moving_track),
-        "constant_first": shares(first & valued_track & ~moving_track),
-        "constant_last": shares(last & valued_track & ~moving_track),
-        "leading_zero": _share(lead.sum(), np.sum(first & moving_track)),
-        "trailing_zero": _share(trail.sum(), np.sum(last & moving_track)),
-        "zero_run_longer": _share(np.sum(lead & (code[nxt] == 0) & ~last[nxt])
-                                  + np.sum(trail & (code[prv] == 0) & ~first[prv]),
-                                  lead.sum() + trail.sum()),
-        "code1_at_extrema": _share(np.sum(ext & (code == 1)), np.sum(moving_inner & (code == 1))),
-        "code2_at_extrema": _share(np.sum(ext & (code == 2)), np.sum(moving_inner & (code == 2))),
-        "code3_first_in_zero": _share(np.sum(first & (code == 3) & (k["slope"] == 0)),
-                                      np.sum(first & (code == 3))),
-        "code3_last_out_zero": _share(np.sum(last & (code == 3) & (k["slope_out"] == 0)),
-                                      np.sum(last & (code == 3))),
-    }
-    repeated = np.sum(inner_keys & (k["frame"] == k["frame"][prv]) & ~first)
+    codes, repeated, n = _code_stats(k, all_zero, n_keys, span)
 
     # names and sharing
     entries = [s.name for s in motn.sequences]
@@ -259,6 +205,78 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
                   "largest_group": _share(max(big, default=0), len(entries))},
         "extra": _extra_profile(motn, entries),
     }
+
+
+def _rig_layouts(kf: list[Record], tables: list[KeyTable]) -> list[dict[str, Any]]:
+    """Per rig, how many records use it and their bone/channel layouts, most common first."""
+    rigs: dict[int, Counter] = {}
+    for r, t in zip(kf, tables):
+        rigs.setdefault(r.rig, Counter())[tuple(map(tuple, _layout(t)))] += 1
+    rig_list = [{"rig": rig, "records": sum(c.values()),
+                 "layouts": [{"records": n, "bones": [list(b) for b in lay]}
+                             for lay, n in c.most_common()]}
+                for rig, c in sorted(rigs.items())]
+    return rig_list
+
+
+def _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs) -> dict[str, Any]:
+    """Per slot (a human-rig bone's channel; other rigs pooled per channel): how its tracks
+    look (counts, shares of empty and constant tracks, quantiles of level, span, key density)."""
+    slot_key = np.array([slot_name(c, b, s) for c, b, s in
+                         zip(track_class.tolist(), bones.tolist(), slots.tolist())])
+    inner_per_frame = np.maximum(n_keys - 2, 0) / np.maximum(fcs - 2, 1)
+    slot_stats: dict[str, Any] = {}
+    for key in sorted(set(slot_key.tolist()), key=_slot_order):
+        sel = slot_key == key
+        valued = sel & ~all_zero
+        moving = valued & (span > 0)
+        slot_stats[key] = [int(sel.sum()), _share(np.sum(sel & all_zero), sel.sum()),
+                           _share(np.sum(valued & (span == 0)), valued.sum()),
+                           _q(level[valued], SLOT_QUANTILES), _q(span[moving], SLOT_QUANTILES),
+                           _q(inner_per_frame[moving & (fcs > 2)], SLOT_QUANTILES)]
+    return slot_stats
+
+
+def _code_stats(k: dict[str, np.ndarray], all_zero, n_keys, span) -> tuple[dict[str, Any], int, int]:
+    """Shares of the block-4 codes by key position, the code-0 runs, codes at extrema and
+    code-3 slopes; with the count of repeated inner frames and the number of keys."""
+    code, first, last = k["code"], k["first"], k["last"]
+    inner_keys = ~first & ~last
+    valued_track = np.repeat(~all_zero, n_keys)
+    moving_track = np.repeat(~all_zero & (span > 0), n_keys)
+    n = len(code)
+    prv, nxt = np.maximum(np.arange(n) - 1, 0), np.minimum(np.arange(n) + 1, n - 1)
+
+    def shares(sel):
+        c = np.bincount(code[sel], minlength=4)
+        return [_share(x, c.sum()) for x in c]
+
+    # code 0 inside valued tracks: leading and trailing runs
+    lead = first & (code == 0) & valued_track
+    trail = last & (code == 0) & valued_track
+    ext = inner_keys & moving_track & (code > 0) & (code[prv] > 0) & (code[nxt] > 0) & (
+        ((k["value"] >= k["value"][prv]) & (k["value"] >= k["value"][nxt]))
+        | ((k["value"] <= k["value"][prv]) & (k["value"] <= k["value"][nxt])))
+    moving_inner = inner_keys & moving_track & (code > 0)
+    codes = {
+        "first": shares(first & moving_track), "inner": shares(inner_keys & moving_track),
+        "last": shares(last & moving_track),
+        "constant_first": shares(first & valued_track & ~moving_track),
+        "constant_last": shares(last & valued_track & ~moving_track),
+        "leading_zero": _share(lead.sum(), np.sum(first & moving_track)),
+        "trailing_zero": _share(trail.sum(), np.sum(last & moving_track)),
+        "zero_run_longer": _share(np.sum(lead & (code[nxt] == 0) & ~last[nxt])
+                                  + np.sum(trail & (code[prv] == 0) & ~first[prv]),
+                                  lead.sum() + trail.sum()),
+        "code1_at_extrema": _share(np.sum(ext & (code == 1)), np.sum(moving_inner & (code == 1))),
+        "code2_at_extrema": _share(np.sum(ext & (code == 2)), np.sum(moving_inner & (code == 2))),
+        "code3_first_in_zero": _share(np.sum(first & (code == 3) & (k["slope"] == 0)),
+                                      np.sum(first & (code == 3))),
+        "code3_last_out_zero": _share(np.sum(last & (code == 3) & (k["slope_out"] == 0)),
+                                      np.sum(last & (code == 3))),
+    }
+    repeated = np.sum(inner_keys & (k["frame"] == k["frame"][prv]) & ~first)
+    return codes, int(repeated), n
 
 
 def parse_extra(block: bytes) -> dict[str, Any] | None:
