@@ -122,7 +122,7 @@ def load_input(file: str | None) -> Input:
 
 
 def find_sequence(inp: Input, key: str):
-    from ..export import lookup
+    from ..model import lookup
     try:
         return lookup(inp.motn, key)
     except KeyError as exc:

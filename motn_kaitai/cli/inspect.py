@@ -121,7 +121,7 @@ def _info_file(inp: Input, as_json: bool) -> int:
 
 def _value_range(track, unit: RotationUnit) -> tuple[float, float, str]:
     """(lowest, highest, unit) of a track's key values."""
-    from ..export import value_unit
+    from ..model import value_unit
     vals = track.values_in(unit)
     return float(vals.min()), float(vals.max()), value_unit(track.channel, unit)
 

@@ -95,7 +95,7 @@ def _table_blocks(labels: list[str], columns: list[list[str]], frames, width: in
 
 def cmd_sample(args: argparse.Namespace) -> int:
     from .. import limits
-    from ..export import value_unit
+    from ..model import value_unit
     file_first(list(args.items), "sample")
     file, key = file_and_seq(list(args.items), "sample")
     out = out_arg(args, file)
