@@ -53,7 +53,7 @@ def euler_matrices(angles, order: str = EULER_ORDER) -> np.ndarray:
     return out
 
 
-def _multiply(p: np.ndarray, q: np.ndarray) -> np.ndarray:
+def quaternion_product(p: np.ndarray, q: np.ndarray) -> np.ndarray:
     """Hamilton product p ⊗ q of (x, y, z, w) quaternions."""
     px, py, pz, pw = np.moveaxis(p, -1, 0)
     qx, qy, qz, qw = np.moveaxis(q, -1, 0)
@@ -76,5 +76,5 @@ def euler_quaternions(angles, order: str = EULER_ORDER) -> np.ndarray:
         q = np.zeros(half.shape + (4,))
         q[..., _AXIS_INDEX[axis]] = np.sin(half)
         q[..., 3] = np.cos(half)
-        out = _multiply(out, q)
+        out = quaternion_product(out, q)
     return out

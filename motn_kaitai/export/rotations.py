@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..rotation import quaternion_product
+
 IDENTITY = np.array([0.0, 0.0, 0.0, 1.0])
 
 
@@ -25,16 +27,7 @@ def axis_angle(axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
 
 def multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """The Hamilton product a ⊗ b (b applied first), broadcast over leading axes."""
-    a = np.asarray(a, dtype=np.float64)
-    b = np.asarray(b, dtype=np.float64)
-    ax, ay, az, aw = a[..., 0], a[..., 1], a[..., 2], a[..., 3]
-    bx, by, bz, bw = b[..., 0], b[..., 1], b[..., 2], b[..., 3]
-    out = np.empty(np.broadcast_shapes(a.shape, b.shape))
-    out[..., 0] = aw * bx + ax * bw + ay * bz - az * by
-    out[..., 1] = aw * by - ax * bz + ay * bw + az * bx
-    out[..., 2] = aw * bz + ax * by - ay * bx + az * bw
-    out[..., 3] = aw * bw - ax * bx - ay * by - az * bz
-    return out
+    return quaternion_product(np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64))
 
 
 def conjugate(q: np.ndarray) -> np.ndarray:
