@@ -106,8 +106,16 @@ def test_other_examples_name_what_exists(doc, command):
         for w in words[3:]:
             if not w.startswith("-"):
                 assert (ROOT / w.split("::")[0]).is_file(), f"{doc}: no test file {w}"
+    elif words[:2] == ["pip", "install"]:  # the extras it names are the package's
+        import tomllib
+        extras = set(tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+                     ["optional-dependencies"])
+        for w in words[2:]:
+            if w.startswith(".["):
+                named = set(w[2:].rstrip("]").split(","))
+                assert named <= extras, f"{doc}: no extra {sorted(named - extras)} in pyproject.toml"
     else:
-        pytest.fail(f"{doc}: `{command}` is neither a motn command, a tool nor a test run")
+        pytest.fail(f"{doc}: `{command}` is neither a motn command, a tool, a test run nor an install")
 
 
 @pytest.mark.parametrize("doc,n,code", _blocks("python"), ids=[f"{d} #{n}" for d, n, _ in _blocks("python")])
