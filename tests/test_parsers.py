@@ -22,6 +22,7 @@ import pytest
 
 import motn_kaitai
 from motn_kaitai.cli import main
+from motn_kaitai.layout import HINGE_AXIS
 from motn_kaitai.spec_dump import spec_dump_text
 
 from test_js import assert_same, load_reference
@@ -192,7 +193,9 @@ def tracks_of(record: dict[str, Any]) -> list[dict[str, Any]]:
                 out.append({"bone_id": 0, "channel": ch, "axis": axis,
                             "keyframes": per_frame([f[key][i] for f in frames])})
         for j, bone in enumerate(frames[0]["bones"] if frames else []):
-            for i, axis in enumerate("xyz"[:len(bone["angles"])]):
+            # a hinge bone's one angle turns about layout.HINGE_AXIS (docs/SEMANTICS.md)
+            axes = "xyz" if len(bone["angles"]) == 3 else HINGE_AXIS
+            for i, axis in enumerate(axes):
                 out.append({"bone_id": bone["bone_id"], "channel": "rot", "axis": axis,
                             "keyframes": per_frame([f["bones"][j]["angles"][i] for f in frames])})
         return out
