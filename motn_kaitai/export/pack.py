@@ -197,7 +197,10 @@ def _extra_blocks(doc: dict, issues: FieldIssues) -> tuple[list[bytes], dict[int
         path = f"extra_blocks[{i}]"
         b = _object(b, path)
         check_known(b, "extra_block", path, issues)
-        for n, event in enumerate(b.get("events") or []):
+        events = b.get("events")
+        if events is not None and type(events) is not list:
+            raise DumpError(f"{path}.events", f"expected an array or null, got {_type_name(events)}")
+        for n, event in enumerate(events or []):
             check_known(event, "event", f"{path}.events[{n}]", issues)
         bid = _int(b, "id", path, 0, 1 << 62)
         if bid in block_by_id:

@@ -144,13 +144,19 @@ def _key_word(key: Any, j: int, stored: int, decoded: float, channel: Channel, p
             raise DumpError(f"{path}.{slope}", "a per-frame track has no slopes (0); "
                                                f"only values can be edited: {_HOW}")
     value = key.get("value")
+    words = key.get("words")
+    if value is not None and words is not None and words != [stored]:
+        # the track was dumped from other bytes than 'raw' holds now: which one was edited
+        # cannot be told, so neither silently undoes the other
+        raise DumpError(f"{path}.words", f"{words!r}, but 'raw' holds [{stored}] for this frame: "
+                                         f"'raw' and 'frame_tracks' disagree (edit one of them, "
+                                         f"or drop 'frame_tracks' to pack 'raw' as it is)")
     if value is not None:
         if type(value) not in (int, float) or not math.isfinite(value):
             raise DumpError(f"{path}.value", "expected a finite number")
         if value == decoded:
             return stored
         return _encode(float(value), channel, unit, path)
-    words = key.get("words")
     if words is None:
         return stored
     if type(words) is not list or len(words) != 1 or type(words[0]) is not int \

@@ -295,6 +295,10 @@ def _decoded(words: list[int], scale: float) -> tuple[float, float, float]:
 
 
 def _key_canon(key: dict, scale: float) -> tuple:
+    if key.get("words") is None:  # a new key: encoded from its value and slopes (0 if absent)
+        s_in, s_out = key.get("slope_in"), key.get("slope_out")
+        s_in, s_out = (s_out if s_in is None else s_in), (s_in if s_out is None else s_out)
+        return key["frame"], (float(key["value"]), float(s_in or 0), float(s_out or 0))
     decoded = _decoded(key["words"], scale)
     asked = tuple(decoded[i] if key.get(f) is None else float(key[f])
                   for i, f in enumerate(("value", "slope_in", "slope_out")))

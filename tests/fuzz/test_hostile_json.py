@@ -335,3 +335,48 @@ def test_dumping_many_aliases_of_a_heavy_record_is_bounded_by_what_is_written(tm
     rc, err = _cli(capsys, "dump", str(path), "--format", "csv", "-o", str(tmp_path / "d.csv"))
     assert rc == 2 and "MAX_EXPORT_KEYS" in _one_error_line(err)
 
+
+
+# --- found by the long JSON campaign (seed 26) --------------------------------------------------
+
+def test_events_that_are_not_an_array_are_refused_by_their_path():
+    data = surfaces.own_blocks_file()
+    doc = surfaces.dump(motn_kaitai.load(data), data)
+    for bad in (-1, "x", {"frame": 1}):
+        doc["extra_blocks"][0]["events"] = bad
+        with pytest.raises(MotnError) as exc:
+            pack_dict(doc)
+        assert surfaces.is_refusal(exc.value, "extra_blocks[0].events"), str(exc.value)
+
+
+def test_an_edit_of_a_sampled_raw_is_not_undone_by_its_unedited_frame_tracks():
+    data = surfaces.struct_built()
+    doc = surfaces.dump(motn_kaitai.load(data), data)
+    k = surfaces.record_index(doc, "sampled")
+    record = doc["records"][k]
+    raw = bytearray.fromhex(record["raw"])
+    raw[-1] ^= 0x40  # a byte of the last frame's last word: inside the frame data
+    record["raw"] = raw.hex()
+    with pytest.raises(MotnError) as exc:
+        pack_dict(doc)
+    assert surfaces.is_refusal(exc.value, f"records[{k}].frame_tracks"), str(exc.value)
+    assert "disagree" in str(exc.value)
+    del record["frame_tracks"]  # 'raw' alone: packed as it is
+    back = motn_kaitai.load(pack_dict(doc))
+    assert bytes(back.records[k].raw) == bytes(raw)
+
+
+def test_a_key_whose_words_are_removed_is_encoded_from_its_value():
+    data = motn_kaitai.to_bytes(motn_kaitai.generate(1))
+    doc = surfaces.dump(motn_kaitai.load(data), data)
+    k = surfaces.record_index(doc, "keyframed")
+    t, j = next((t, j) for t, track in enumerate(doc["records"][k]["tracks"])
+                for j, key in enumerate(track["keyframes"][1:-1], 1) if key["value"])
+    key = doc["records"][k]["tracks"][t]["keyframes"][j]
+    del key["words"]
+    key["value"] *= 0.5
+    packed = pack_dict(doc)
+    again = surfaces.dump(motn_kaitai.load(packed), packed)["records"][k]["tracks"][t]["keyframes"][j]
+    assert again["frame"] == key["frame"]
+    assert again["value"] == pytest.approx(key["value"], rel=2 ** -10)
+    assert again["value"] != pytest.approx(key["value"] * 2, rel=2 ** -10)
