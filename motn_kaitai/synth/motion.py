@@ -16,7 +16,7 @@ draws that structure; ``realistic`` turns its key frames, values and slopes into
 - :class:`Spline`: the C1 cubic through an axis's poses, evaluated by the library's own
   Hermite segment (:func:`motn_kaitai.evaluate.hermite_cubic`); a track's stored curve is
   the same kind of cubic through its own keys (:func:`smooth_slopes`).
-- :func:`key_frames`: a track's keys, the first of the bone's priority list of frames (its
+- :func:`key_frames`: a track's keys, the first of the bone's :class:`KeyOrder` of frames (its
   pose frames first), so a sparser axis's keys are a subset of a denser one's.
 
 Only ``random.Random`` and IEEE-exact arithmetic (+, -, *, /) are used, so the bytes do not
@@ -33,29 +33,41 @@ import numpy as np
 
 from ..evaluate import cubic_at, cubic_slope_at, hermite_cubic
 
-__all__ = ["RecordStyle", "blend", "pose_frames", "BonePoses", "Spline", "key_frames",
-           "quantile_draw", "code3_slopes", "smooth_slopes", "priority"]
+__all__ = ["RecordStyle", "blend", "gap_scale", "pose_frames", "BonePoses", "Spline", "key_frames",
+           "quantile_draw", "code3_slopes", "smooth_slopes", "c2_slopes", "KeyOrder"]
 
 #: Weight of the record's latent in a bone's draw, and of the bone's in a track's (state:
 #: unused / constant / moving; density: keys per frame; span: how far it moves).
-STATE_WEIGHTS = (0.55, 0.6)
+STATE_WEIGHTS = (0.8, 0.6)
 DENSITY_WEIGHTS = (0.6, 0.6)
 SPAN_WEIGHTS = (0.45, 0.45)
 #: Pose gaps: short (1-3 frames) with the record's burst share, else medium, sometimes long.
 SHORT_GAP, MEDIUM_GAP, LONG_GAP = (1, 3), (4, 10), (11, 24)
 #: Share of a bone's latent that comes from the record's, of an axis's from its bone's, and of
 #: a mirrored limb's from its partner's.
-RECORD_SHARE, BONE_SHARE, MIRROR_SHARE = (0.2, 0.7), (0.3, 0.95), 0.85
+RECORD_SHARE, BONE_SHARE, MIRROR_SHARE = (0.2, 0.7), (0.1, 0.9), 0.85
+#: Pose gaps against key gaps (1: a bone poses about as often as its tracks key), the mean
+#: gap of :func:`pose_frames` at scale 1, and the bounds of the scale.
+POSES_PER_KEY, MEAN_GAP, GAP_SCALE_RANGE = 0.7, 7.3, (0.3, 4.0)
+#: Ranges of a record's style draws: share of short pose gaps, chance of a hold, of an end
+#: hold and of a return to the first pose.
+BURST, HOLD, END_HOLD, RETURN = (0.0, 0.3), (0.0, 0.6), (0.3, 0.95), (0.0, 0.5)
+#: Share of its end-to-start drift that a walk gives back, drawn per walk (above 1 it swings
+#: back past its start: motion that goes out and comes back).
+BRIDGE = (0.0, 1.5)
+#: A key's slope: this share of the C2 spline's through the keys, the rest of the secant's
+#: between its neighbours (the game's slopes lie between the two, docs/REALISM.md).
+C2_SHARE = 0.3
 #: Share of pose frames whose neighbour frames come next in the key order.
-NEAR_SHARE = 1.0
+NEAR_SHARE = 0.3
 #: How much of a pose's speed carries to the next (the rest is drawn afresh).
-WALK_MEMORY = 0.8
+WALK_MEMORY = 0.6
 #: Pose noise on top of the walk, relative to its range (turns between poses).
 WALK_JITTER = 0.9
 #: A bone poses on the record's frames with this probability (else on frames of its own).
 RECORD_FRAMES = 0.75
 #: An axis takes its keys in its own order (not its bone's) with this probability.
-OWN_ORDER = 0.3
+OWN_ORDER = 0.5
 #: Per-record code-3 rate relative to the profile's share: quantiles of the multiplier (a third
 #: of the records have none, a few have many), its probabilities, and its mean (to divide by).
 CODE3_RATE = ([0.0, 0.0, 0.3, 1.0, 2.3, 4.0, 12.0, 20.0],
@@ -113,32 +125,52 @@ class RecordStyle:
     def draw(cls, rng: random.Random) -> RecordStyle:
         code3 = quantile_draw(rng.random(), *CODE3_RATE) / 1.12  # 1.12: the table's mean
         return cls(state=rng.random(), density=rng.random(), span=rng.random(),
-                   burst=rng.uniform(0.05, 0.45), hold=rng.uniform(0.0, 0.35),
-                   end_hold=rng.uniform(0.1, 0.8), ret=rng.uniform(0.0, 0.5), code3=code3)
+                   burst=rng.uniform(*BURST), hold=rng.uniform(*HOLD),
+                   end_hold=rng.uniform(*END_HOLD), ret=rng.uniform(*RETURN), code3=code3)
 
 
-def pose_frames(rng: random.Random, frame_count: int, burst: float) -> list[int]:
+def gap_scale(keys_per_frame: float) -> float:
+    """How much longer than :func:`pose_frames`'s own gaps a bone's pose gaps are, so that
+    it poses about as often as its tracks key (dense keys carry detail, sparse ones do not)."""
+    if keys_per_frame <= 0.0:
+        return GAP_SCALE_RANGE[1]
+    return min(max(POSES_PER_KEY / (keys_per_frame * MEAN_GAP), GAP_SCALE_RANGE[0]),
+               GAP_SCALE_RANGE[1])
+
+
+def pose_frames(rng: random.Random, frame_count: int, burst: float, scale: float = 1.0
+                ) -> list[int]:
     """Frames 0 .. frame_count - 1 with poses between: gaps short with share ``burst``,
-    else medium, one in five of those long."""
+    else medium, one in five of those long, medium and long ones ``scale`` times as long."""
     last = frame_count - 1
     frames = [0]
     while frames[-1] < last:
         r = rng.random()
-        gap = SHORT_GAP if r < burst else LONG_GAP if r > 1 - (1 - burst) * 0.2 else MEDIUM_GAP
-        frames.append(min(frames[-1] + rng.randint(*gap), last))
+        if r < burst:
+            step = rng.randint(*SHORT_GAP)
+        else:
+            gap = LONG_GAP if r > 1 - (1 - burst) * 0.2 else MEDIUM_GAP
+            step = max(1, int(rng.randint(*gap) * scale + 0.5))
+        frames.append(min(frames[-1] + step, last))
     if len(frames) > 2 and frames[-1] - frames[-2] < 2:
         del frames[-2]  # no one-frame last segment: it would make a steep end
+    if len(frames) == 2 and last > 1:  # a pose between: a return or a loop has somewhere to go
+        frames.insert(1, rng.randint(1, last - 1))
     return frames
 
 
 def walk(rng: random.Random, frames: list[int]) -> list[float]:
     """Pose values on ``frames`` that move with a wandering speed (not white noise: a pose
-    a frame after another is near it), scaled into [-0.5, 0.5]."""
+    a frame after another is near it), pulled part of the way back to where they began
+    (motion goes out and comes back), scaled into [-0.5, 0.5]."""
     speed, value, out = 0.0, 0.0, [0.0]
     for f0, f1 in zip(frames, frames[1:]):
         speed = WALK_MEMORY * speed + (1 - WALK_MEMORY) * rng.uniform(-1.0, 1.0)
         value += speed * (f1 - f0)
         out.append(value)
+    pull, length = rng.uniform(*BRIDGE) * out[-1], frames[-1] - frames[0]
+    if length > 0:
+        out = [v - pull * (f - frames[0]) / length for v, f in zip(out, frames)]
     size = max(out) - min(out)
     out = [v + WALK_JITTER * size * rng.uniform(-0.5, 0.5) for v in out]
     lo, hi = min(out), max(out)
@@ -170,6 +202,8 @@ class BonePoses:
         self.returns = n > 2 and rng.random() < style.ret
         if n > 3 and rng.random() < style.end_hold:
             self.held[-1] = True
+        if n > 1 and all(self.held[1:]):  # a bone that never leaves its first pose is constant
+            self.held[rng.randrange(1, n)] = False
 
     def axis(self, loop: bool) -> list[float]:
         """One axis's raw poses: the bone's latent mixed with the axis's own, holds applied,
@@ -177,16 +211,27 @@ class BonePoses:
         rng = self.rng
         w = rng.uniform(*BONE_SHARE)
         sign = 1.0 if rng.random() < 0.5 else -1.0
-        raw = [sign * w * v + (1 - w) * o for v, o in zip(self.latent, walk(rng, self.frames))]
-        for i in range(1, len(raw)):
-            if self.held[i]:
-                raw[i] = raw[i - 1]
-        if loop or self.returns:  # the last pose (and the hold it ends) back at the first
-            j = len(raw) - 1
-            while j > 1 and self.held[j]:
-                j -= 1
-            raw[j:] = [raw[0]] * (len(raw) - j)
+        free = [sign * w * v + (1 - w) * o for v, o in zip(self.latent, walk(rng, self.frames))]
+        raw = self._closed(self._holding(free), loop)
+        if max(raw) == min(raw):  # holds and the return left nothing to move: no holds then
+            raw = self._closed(free, loop)
         return raw
+
+    def _holding(self, raw: list[float]) -> list[float]:
+        out = raw[:]
+        for i in range(1, len(out)):
+            if self.held[i]:
+                out[i] = out[i - 1]
+        return out
+
+    def _closed(self, raw: list[float], loop: bool) -> list[float]:
+        """The last pose (and the hold it ends) back at the first, for a loop or a return."""
+        if not (loop or self.returns):
+            return raw
+        j = len(raw) - 1
+        while j > 1 and self.held[j]:
+            j -= 1
+        return raw[:j] + [raw[0]] * (len(raw) - j)
 
 
 class Spline:
@@ -214,6 +259,20 @@ class Spline:
         if loop:
             slopes[-1] = slopes[0]
         return cls(knots, values, slopes)
+
+    def values_at(self, frames: list[int]) -> list[float]:
+        """The values at a few ``frames`` (the same arithmetic as :meth:`at`, without numpy's
+        per-call cost: a track's keys are a handful of frames)."""
+        knots, values, slopes = self.knots.tolist(), self.values.tolist(), self.slopes.tolist()
+        last = len(knots) - 2
+        out = []
+        for f in frames:
+            seg = min(max(bisect.bisect_right(knots, f) - 1, 0), last)
+            d = float(knots[seg + 1] - knots[seg])
+            v0 = values[seg]
+            c1, c2, c3 = hermite_cubic(values[seg + 1] - v0, slopes[seg] * d, slopes[seg + 1] * d)
+            out.append(cubic_at((f - knots[seg]) / d, v0, c1, c2, c3))
+        return out
 
     def at(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(values, slopes per frame) at ``frames``."""
@@ -244,38 +303,83 @@ def smooth_slopes(frames: list[int], values: list[float], loop: bool) -> list[fl
     return out
 
 
-def priority(rng: random.Random, frame_count: int, poses: list[int], latent: list[float]
-             ) -> list[int]:
+def c2_slopes(frames: list[int], values: list[float], fixed: dict[int, float]) -> list[float]:
+    """Per point the slope per frame of the C2 cubic spline through the points (continuous
+    curvature, natural at free ends), with the slopes of ``fixed`` points given (flat keys):
+    at a key of such a curve the curve's central difference is its slope, as in the game's
+    file (docs/REALISM.md). Solved as one tridiagonal system (Thomas: +, -, *, / only)."""
+    n = len(frames)
+    if n < 2:
+        return [0.0] * n
+    inv = [1.0 / (frames[i + 1] - frames[i]) for i in range(n - 1)]
+    rise = [(values[i + 1] - values[i]) * inv[i] * inv[i] for i in range(n - 1)]
+    lower, diag, upper, rhs = [0.0] * n, [0.0] * n, [0.0] * n, [0.0] * n
+    for i in range(n):
+        if i in fixed:
+            diag[i], rhs[i] = 1.0, fixed[i]
+            continue
+        if i > 0:
+            lower[i], diag[i], rhs[i] = inv[i - 1], 2.0 * inv[i - 1], 3.0 * rise[i - 1]
+        if i < n - 1:
+            upper[i] = inv[i]
+            diag[i] += 2.0 * inv[i]
+            rhs[i] += 3.0 * rise[i]
+    for i in range(1, n):  # forward sweep
+        w = lower[i] / diag[i - 1]
+        diag[i] -= w * upper[i - 1]
+        rhs[i] -= w * rhs[i - 1]
+    out = [0.0] * n
+    out[-1] = rhs[-1] / diag[-1]
+    for i in range(n - 2, -1, -1):
+        out[i] = (rhs[i] - upper[i] * out[i + 1]) / diag[i]
+    return out
+
+
+class KeyOrder:
     """A bone's inner frames in the order its tracks take keys: its inner pose frames, those
     where the bone turns most first (a random draw weighted by the change around the pose),
-    then the frames beside them (pinning the curve's shape there), then the others at random."""
-    weights = [abs(latent[i + 1] - latent[i]) + abs(latent[i] - latent[i - 1]) + 0.05
-               for i in range(1, len(poses) - 1)]
-    drawn = sorted(zip((w * rng.random() for w in weights), poses[1:-1]), reverse=True)
-    inner = [f for _, f in drawn]
-    taken = set(inner)
-    near = []
-    for f in inner:
-        if rng.random() >= NEAR_SHARE:
-            continue
-        for g in (f + 1, f - 1) if rng.random() < 0.5 else (f - 1, f + 1):
-            if 0 < g < frame_count - 1 and g not in taken:
-                taken.add(g)
-                near.append(g)
-    rest = [f for f in range(1, frame_count - 1) if f not in taken]
-    rng.shuffle(rest)
-    return inner + near + rest
+    then the frames beside them (pinning the curve's shape there), then the others at random,
+    drawn only as far as a track asks (a dense track of a long record would otherwise pay
+    for shuffling every frame)."""
+
+    def __init__(self, rng: random.Random, frame_count: int, poses: list[int],
+                 latent: list[float]) -> None:
+        weights = [abs(latent[i + 1] - latent[i]) + abs(latent[i] - latent[i - 1]) + 0.05
+                   for i in range(1, len(poses) - 1)]
+        drawn = sorted(zip((w * rng.random() for w in weights), poses[1:-1]), reverse=True)
+        order = [f for _, f in drawn]
+        taken = set(order)
+        for f in order[:]:
+            if rng.random() >= NEAR_SHARE:
+                continue
+            for g in (f + 1, f - 1) if rng.random() < 0.5 else (f - 1, f + 1):
+                if 0 < g < frame_count - 1 and g not in taken:
+                    taken.add(g)
+                    order.append(g)
+        self.rng, self.frame_count, self.order, self.taken = rng, frame_count, order, taken
+
+    def first(self, n: int) -> list[int]:
+        """The first ``n`` frames of the order (fewer when the record has fewer inner frames)."""
+        inner = max(self.frame_count - 2, 0)
+        n = min(n, inner)
+        order, taken = self.order, self.taken
+        if len(order) < n:
+            rest = [f for f in range(1, self.frame_count - 1) if f not in taken]
+            picked = self.rng.sample(rest, n - len(order))
+            order.extend(picked)
+            taken.update(picked)
+        return order[:n]
 
 
-def key_frames(order: list[int], frame_count: int, n_inner: int, forced: list[int]) -> list[int]:
+def key_frames(order: KeyOrder, frame_count: int, n_inner: int, forced: list[int]) -> list[int]:
     """Frames 0 and frame_count - 1, the ``forced`` ones and the first of ``order`` up to
     ``n_inner`` inner keys in all."""
     keys = {0, frame_count - 1, *forced}
     want = len(keys) + max(n_inner - (len(keys) - 2), 0)
-    for f in order:
+    for f in order.first(n_inner + len(forced)):  # enough, whichever forced frames it meets
         if len(keys) >= want:
             break
-        keys.add(f)  # a forced frame met again adds nothing
+        keys.add(f)
     return sorted(keys)
 
 

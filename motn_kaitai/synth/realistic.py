@@ -43,9 +43,9 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
                       TRAILER_LEN, Axis, Channel, event_arg_size)
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
-from .motion import (DENSITY_WEIGHTS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS, STATE_WEIGHTS,
-                     BonePoses, RecordStyle, Spline, blend, code3_slopes, key_frames, pose_frames,
-                     priority, quantile_draw, smooth_slopes, walk)
+from .motion import (C2_SHARE, DENSITY_WEIGHTS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS, STATE_WEIGHTS,
+                     BonePoses, KeyOrder, RecordStyle, Spline, blend, c2_slopes, code3_slopes, gap_scale,
+                     key_frames, pose_frames, quantile_draw, smooth_slopes, walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -90,7 +90,7 @@ class _BoneDraws:
     (state, density, span; blended once more per track)."""
 
     poses: BonePoses
-    order: list[int]
+    order: KeyOrder
     state: float
     density: float
     span: float
@@ -115,6 +115,10 @@ class _Realistic:
         self.slot_quantiles: list[float] = profile["slot_quantiles"]
         self.slots = {k: dict(zip(SLOT_FIELDS, v)) for k, v in profile["slots"].items()}
         self.codes: dict[str, Any] = profile["codes"]
+        moving = [v for v in self.slots.values() if v["density"]]
+        weight = sum(v["tracks"] for v in moving) or 1
+        self.pooled_density = [sum(v["tracks"] * v["density"][q] for v in moving) / weight
+                               for q in range(len(self.slot_quantiles))]
 
     # --- curves of sampled and prop records ---------------------------------------------------
     def curve(self, fc: int, level: float, span: float, flat_start: bool, flat_end: bool) -> Spline:
@@ -133,25 +137,37 @@ class _Realistic:
                               flat_start=flat_start, flat_end=flat_end, held=[False] * len(knots))
 
     # --- keyframed records --------------------------------------------------------------------
-    def bone_draws(self, bone: int, fc: int, style: RecordStyle, shared_frames: list[int],
-                   shared_latent: list[float], done: dict[int, BonePoses], human: bool) -> _BoneDraws:
-        """A bone's poses (on the record's frames or its own; leaning on its mirror's when
-        that was drawn on the same frames) and its latent draws."""
+    def keys_per_frame(self, u: float, rig: int | None = None, bone: int | None = None) -> float:
+        """The keys per frame at probability ``u`` of a bone's rotation (else position)
+        tracks, or with no bone of all the profile's slots pooled."""
+        if bone is not None and rig is not None:
+            for slot in (3, 4, 5, 0, 1, 2):
+                stats = self.slots.get(slot_name(rig_class(rig), bone, slot))
+                if stats and stats["density"]:
+                    return quantile_draw(u, stats["density"], self.slot_quantiles)
+        return quantile_draw(u, self.pooled_density, self.slot_quantiles)
+
+    def bone_draws(self, bone: int, rig: int, fc: int, style: RecordStyle,
+                   shared_frames: list[int], shared_latent: list[float],
+                   done: dict[int, BonePoses]) -> _BoneDraws:
+        """A bone's latent draws and its poses (on the record's frames or its own, as often
+        as its tracks key; leaning on its mirror's when that was drawn on the same frames)."""
         rng = self.rng
-        partner = done.get(MIRRORED_BONES.get(bone, -1)) if human else None
+        state = blend(style.state, rng.random(), STATE_WEIGHTS[0])
+        density = blend(style.density, rng.random(), DENSITY_WEIGHTS[0])
+        span = blend(style.span, rng.random(), SPAN_WEIGHTS[0])
+        partner = done.get(MIRRORED_BONES.get(bone, -1)) if rig_class(rig) == "human" else None
         if partner is not None:  # a mirrored limb poses on its partner's frames
             frames = partner.frames
             on_record = frames is shared_frames
         else:
             on_record = rng.random() < RECORD_FRAMES
-            frames = shared_frames if on_record else pose_frames(rng, fc, style.burst)
+            frames = shared_frames if on_record else pose_frames(
+                rng, fc, style.burst, gap_scale(self.keys_per_frame(density, rig, bone)))
         mirror = partner.latent if partner is not None else None
         poses = BonePoses(rng, frames, style, shared_latent if on_record else None, mirror)
         done[bone] = poses
-        return _BoneDraws(poses, priority(rng, fc, frames, poses.latent),
-                          blend(style.state, rng.random(), STATE_WEIGHTS[0]),
-                          blend(style.density, rng.random(), DENSITY_WEIGHTS[0]),
-                          blend(style.span, rng.random(), SPAN_WEIGHTS[0]))
+        return _BoneDraws(poses, KeyOrder(rng, fc, frames, poses.latent), state, density, span)
 
     def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool, style: RecordStyle,
               draws: _BoneDraws) -> _Keys:
@@ -220,16 +236,27 @@ class _Realistic:
         spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws)
         n_inner = int(density * max(fc - 2, 0) + rng.random())
         order = draws.order if rng.random() >= OWN_ORDER else \
-            priority(rng, fc, draws.poses.frames, draws.poses.latent)
+            KeyOrder(rng, fc, draws.poses.frames, draws.poses.latent)
         frames = key_frames(order, fc, n_inner, zero_frames)
-        values = spline.at(np.asarray(frames))[0].tolist()
-        slopes = [m * FPS for m in smooth_slopes(frames, values, loop)]  # the keys' own curve
+        values = spline.values_at(frames)
+        if max(values) == min(values) and fc > 2:  # a return or a loop closed on too few keys:
+            inner = list(range(1, fc - 1))         # key where the curve is farthest from them
+            away = [abs(v - values[0]) for v in spline.values_at(inner)]
+            frames = sorted({*frames, inner[away.index(max(away))]})
+            values = spline.values_at(frames)
         c = self.inner_codes(values, style)
         c[0], c[-1] = first, last
         zero = set(zero_frames)
         for j, f in enumerate(frames):  # code-0 runs where the curve was made 0 and flat
             if f in zero:
                 c[j] = 0
+        if loop:  # the keys' own curve: periodic through the loop, else C2 about flat keys
+            slopes = [m * FPS for m in smooth_slopes(frames, values, loop)]
+        else:
+            flat = {j: 0.0 for j, code in enumerate(c) if code in (0, 1)}
+            local = smooth_slopes(frames, values, loop)
+            slopes = [(C2_SHARE * m + (1 - C2_SHARE) * k) * FPS
+                      for m, k in zip(c2_slopes(frames, values, flat), local)]
         s_in, s_out = self.key_slopes(c, values, slopes)
         if len(frames) > 3 and rng.random() < self.profile["repeated_frames_per_key"] * len(frames) * 1.3:
             j = rng.randrange(1, len(frames) - 2)  # a step: a second key on the same frame
@@ -297,13 +324,13 @@ class _Realistic:
         rig = int(rig_entry["rig"])
         fc = self.frame_count()
         style = RecordStyle.draw(rng)
-        shared_frames = pose_frames(rng, fc, style.burst)
+        shared_frames = pose_frames(rng, fc, style.burst,
+                                    gap_scale(self.keys_per_frame(style.density)))
         shared_latent = walk(rng, shared_frames)
         done: dict[int, BonePoses] = {}
         tracks = []
         for bone, mask in layout["bones"]:
-            draws = self.bone_draws(bone, fc, style, shared_frames, shared_latent, done,
-                                    rig_class(rig) == "human")
+            draws = self.bone_draws(bone, rig, fc, style, shared_frames, shared_latent, done)
             tracks += [self.track(bone, slot, fc, rig, loop, style, draws)
                        for slot in range(6) if mask >> (5 - slot) & 1]
         arrays = many_track_arrays([k.channel == "rot" for k in tracks], [k.frames for k in tracks],

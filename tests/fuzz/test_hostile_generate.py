@@ -33,7 +33,7 @@ def test_generate_beyond_its_profile_limits_is_refused_before_building(profile, 
 @pytest.mark.parametrize("argv, what", [
     (["--sequences", "4094"], "MAX_GENERATE_SEQUENCES"),
     (["--profile", "realistic", "--sequences", "4094"], "MAX_GENERATE_SEQUENCES"),
-    (["--profile", "realistic", "--target-size", "400k"], "MAX_GENERATE_SIZE"),
+    (["--profile", "realistic", "--target-size", "1793k"], "MAX_GENERATE_SIZE"),
     (["--target-size", "4M"], "--target-size"),
 ])
 def test_the_cli_refuses_generate_beyond_the_limits(tmp_path, capsys, argv, what):
