@@ -60,9 +60,10 @@ def realistic_auc(real_features, realistic_features) -> tuple[float, float]:
             _auc(real_features, realistic_features, "tracks"))
 
 
-#: What the profile reaches now on this sample (docs/REALISM.md: 0.975 and 0.906): a guard
-#: against sliding back towards round two's 1.000 / 0.986 while the goal is open.
-RECORD_TODAY, TRACK_TODAY = 0.99, 0.94
+#: What the profile reaches now on this sample (docs/REALISM.md: 0.960 and 0.891; 0.975 and
+#: 0.906 before round three's second session): a guard against sliding back while the goal
+#: is open.
+RECORD_TODAY, TRACK_TODAY = 0.98, 0.92
 
 
 def test_realistic_records_are_no_easier_to_tell_than_today(realistic_auc):
@@ -70,8 +71,8 @@ def test_realistic_records_are_no_easier_to_tell_than_today(realistic_auc):
     assert record <= RECORD_TODAY and track <= TRACK_TODAY, realistic_auc
 
 
-@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.975, "
-                   "track 0.906 on this sample (docs/REALISM.md); strict, so reaching the "
+@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.960, "
+                   "track 0.891 on this sample (docs/REALISM.md); strict, so reaching the "
                    "goal fails here until this mark goes")
 def test_realistic_records_reach_the_goal(realistic_auc):
     record, track = realistic_auc
@@ -119,8 +120,9 @@ def _moving_curves(motn: motn_kaitai.MotnFile) -> dict[tuple[int, int], np.ndarr
 def test_no_generated_track_follows_a_real_one(real_path):
     """For every moving generated track (8 frames or more), the nearest real track of the same
     frame count and channel is at least 1 % of its range away at some frame. (Measured at the
-    merge of issue 27's generator: the nearest pair is 1.8 % apart, a 17-frame ease-in, the
-    generic shape any smooth generator draws; the next are 2.3 % and 2.6 %.)"""
+    merge of issue 27's generator: the nearest pair was 1.8 % apart, a 17-frame ease-in, the
+    generic shape any smooth generator draws; after round three's second session the nearest
+    are 3.2 %, 4.5 % and 4.7 %.)"""
     real = _moving_curves(motn_kaitai.load(real_path))
     made = _moving_curves(_generated("realistic", sequences=400))
     nearest = []

@@ -37,8 +37,9 @@ __all__ = ["RecordStyle", "blend", "gap_scale", "pose_frames", "BonePoses", "Spl
            "quantile_draw", "code3_slopes", "smooth_slopes", "c2_slopes", "KeyOrder"]
 
 #: Weight of the record's latent in a bone's draw, and of the bone's in a track's (state:
-#: unused / constant / moving; density: keys per frame; span: how far it moves).
+#: unused or used; still: constant or moving; density: keys per frame; span: how far it moves).
 STATE_WEIGHTS = (0.8, 0.6)
+STILL_WEIGHTS = (0.8, 0.6)
 DENSITY_WEIGHTS = (0.6, 0.6)
 SPAN_WEIGHTS = (0.45, 0.45)
 #: Pose gaps: short (1-3 frames) with the record's burst share, else medium, sometimes long.
@@ -58,6 +59,8 @@ BRIDGE = (0.0, 1.5)
 #: A key's slope: this share of the C2 spline's through the keys, the rest of the secant's
 #: between its neighbours (the game's slopes lie between the two, docs/REALISM.md).
 C2_SHARE = 0.3
+#: How far a mirrored limb's axis leans on its partner's same axis, and how often in phase.
+MIRROR_AXIS_SHARE, MIRROR_IN_PHASE = (0.6, 1.0), 0.65
 #: Share of pose frames whose neighbour frames come next in the key order.
 NEAR_SHARE = 0.3
 #: How much of a pose's speed carries to the next (the rest is drawn afresh).
@@ -72,6 +75,11 @@ OWN_ORDER = 0.5
 #: of the records have none, a few have many), its probabilities, and its mean (to divide by).
 CODE3_RATE = ([0.0, 0.0, 0.3, 1.0, 2.3, 4.0, 12.0, 20.0],
               [0.0, 0.36, 0.5, 0.75, 0.9, 0.95, 0.99, 1.0])
+#: Per-record code-1 rate relative to the profile's share (quantiles and probabilities):
+#: some records key mostly flat tangents, others hardly any.
+CODE1_RATE = ([0.25, 0.45, 0.7, 1.0, 1.4, 1.8, 2.3], [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0])
+#: Weight of the record's ``flat`` draw in a track's first and last codes.
+FLAT_ENDS = 0.6
 #: Code-3 keys: share whose two slopes are equal, and quantiles of out / in for the others.
 CODE3_EQUAL = 0.27
 CODE3_RATIO = ([0.02, 0.03, 0.27, 0.67, 1.35, 8.0, 16.0], [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0])
@@ -87,6 +95,13 @@ def quantile_draw(u: float, points: list[float], probabilities: list[float]) -> 
     p0, p1 = probabilities[i], probabilities[i + 1]
     t = (u - p0) / (p1 - p0) if p1 > p0 else 0.0
     return points[i] + t * (points[i + 1] - points[i])
+
+
+def quantile_mean(points: list[float], probabilities: list[float]) -> float:
+    """The mean of the distribution :func:`quantile_draw` draws from."""
+    span = probabilities[-1] - probabilities[0]
+    return sum((p1 - p0) * (x0 + x1) / 2 for x0, x1, p0, p1 in
+               zip(points, points[1:], probabilities, probabilities[1:])) / span
 
 
 def blend(shared: float, own: float, weight: float) -> float:
@@ -112,7 +127,8 @@ def blend(shared: float, own: float, weight: float) -> float:
 class RecordStyle:
     """A record's latent draws, each a uniform in [0, 1) unless said otherwise."""
 
-    state: float      #: low: many unused and constant tracks (a static record)
+    state: float      #: low: many unused tracks
+    still: float      #: low: many constant tracks among the used ones (a static record)
     density: float    #: low: few keys per frame
     span: float       #: low: small moves
     burst: float      #: share of short pose gaps
@@ -120,13 +136,18 @@ class RecordStyle:
     end_hold: float   #: chance that a bone settles into a hold at the end
     ret: float        #: chance that a bone returns to its first pose at the end
     code3: float      #: multiplier of the profile's code-3 share (0 for a third of records)
+    code1: float = 1.0  #: multiplier of the profile's code-1 (flat tangent) share
+    flat: float = 0.5   #: the uniform behind ``code1``: high, flat first and last keys too
 
     @classmethod
     def draw(cls, rng: random.Random) -> RecordStyle:
         code3 = quantile_draw(rng.random(), *CODE3_RATE) / 1.12  # 1.12: the table's mean
-        return cls(state=rng.random(), density=rng.random(), span=rng.random(),
+        flat = rng.random()
+        code1 = quantile_draw(flat, *CODE1_RATE) / quantile_mean(*CODE1_RATE)
+        return cls(state=rng.random(), still=rng.random(), density=rng.random(), span=rng.random(),
                    burst=rng.uniform(*BURST), hold=rng.uniform(*HOLD),
-                   end_hold=rng.uniform(*END_HOLD), ret=rng.uniform(*RETURN), code3=code3)
+                   end_hold=rng.uniform(*END_HOLD), ret=rng.uniform(*RETURN), code3=code3,
+                   code1=code1, flat=flat)
 
 
 def gap_scale(keys_per_frame: float) -> float:
@@ -186,17 +207,22 @@ class BonePoses:
     """
 
     def __init__(self, rng: random.Random, frames: list[int], style: RecordStyle,
-                 record: list[float] | None, mirror: list[float] | None) -> None:
+                 record: list[float] | None, partner: BonePoses | None) -> None:
         self.rng, self.frames = rng, frames
         n = len(frames)
         own = walk(rng, frames)
         if record is not None:
             w = rng.uniform(*RECORD_SHARE)
             own = [w * r + (1 - w) * o for r, o in zip(record, own)]
-        if mirror is not None:
+        #: The mirrored limb's poses (on the same frames), whose axes this bone's lean on.
+        self.partner = partner
+        if partner is not None:
             sign = 1.0 if rng.random() < 0.5 else -1.0
-            own = [MIRROR_SHARE * sign * m + (1 - MIRROR_SHARE) * o for m, o in zip(mirror, own)]
-        self.latent = own
+            own = [MIRROR_SHARE * sign * m + (1 - MIRROR_SHARE) * o
+                   for m, o in zip(partner.latent, own)]
+        self.latent: list[float] = own
+        #: Each axis's raw poses as drawn, by (channel, axis), for the mirrored limb.
+        self.axes: dict[tuple[str, str], list[float]] = {}
         #: Pose i repeats pose i - 1 (a hold): the bone's axes hold together.
         self.held = [False] + [rng.random() < style.hold for _ in range(n - 1)]
         self.returns = n > 2 and rng.random() < style.ret
@@ -205,13 +231,19 @@ class BonePoses:
         if n > 1 and all(self.held[1:]):  # a bone that never leaves its first pose is constant
             self.held[rng.randrange(1, n)] = False
 
-    def axis(self, loop: bool) -> list[float]:
-        """One axis's raw poses: the bone's latent mixed with the axis's own, holds applied,
-        a return (or a loop) closing on the first pose."""
+    def axis(self, loop: bool, key: tuple[str, str]) -> list[float]:
+        """One axis's raw poses: the bone's latent mixed with the axis's own (and, for a
+        mirrored limb, with its partner's same axis, in or out of phase), holds applied, a
+        return (or a loop) closing on the first pose."""
         rng = self.rng
         w = rng.uniform(*BONE_SHARE)
         sign = 1.0 if rng.random() < 0.5 else -1.0
         free = [sign * w * v + (1 - w) * o for v, o in zip(self.latent, walk(rng, self.frames))]
+        other = self.partner.axes.get(key) if self.partner is not None else None
+        if other is not None:
+            lean = rng.uniform(*MIRROR_AXIS_SHARE) * (1.0 if rng.random() < MIRROR_IN_PHASE else -1.0)
+            free = [lean * m + (1 - abs(lean)) * v for m, v in zip(other, free)]
+        self.axes[key] = free
         raw = self._closed(self._holding(free), loop)
         if max(raw) == min(raw):  # holds and the return left nothing to move: no holds then
             raw = self._closed(free, loop)

@@ -43,9 +43,10 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
                       TRAILER_LEN, Axis, Channel, event_arg_size)
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
-from .motion import (C2_SHARE, DENSITY_WEIGHTS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS, STATE_WEIGHTS,
-                     BonePoses, KeyOrder, RecordStyle, Spline, blend, c2_slopes, code3_slopes, gap_scale,
-                     key_frames, pose_frames, quantile_draw, smooth_slopes, walk)
+from .motion import (C2_SHARE, DENSITY_WEIGHTS, FLAT_ENDS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS,
+                     STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, KeyOrder, RecordStyle, Spline, blend,
+                     c2_slopes, code3_slopes, gap_scale, key_frames, pose_frames, quantile_draw,
+                     smooth_slopes, walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -69,6 +70,22 @@ def _pick(rng: random.Random, weights: dict[str, float]) -> str:
     return rng.choices(keys, weights=[weights[k] for k in keys])[0]
 
 
+#: First and last codes in the order a rising ``flat`` draw meets them (code 1 last).
+_END_ORDER = (0, 2, 3, 1)
+
+
+def _end_code(u: float, shares: list[float]) -> int:
+    """The code at ``u`` of the profile's first/last-code shares, code 1 at the top: records
+    with many flat inner tangents start and end flat more often, and the shares stay."""
+    total = sum(shares)
+    acc = 0.0
+    for code in _END_ORDER:
+        acc += shares[code] / total
+        if u < acc:
+            return code
+    return _END_ORDER[-1]
+
+
 @dataclass
 class _Keys:
     """A track's keys before encoding (values in metres or radians, slopes per second; a
@@ -87,11 +104,12 @@ class _Keys:
 @dataclass
 class _BoneDraws:
     """What the tracks of one bone share: its poses, its key priority and its latent draws
-    (state, density, span; blended once more per track)."""
+    (state, still, density, span; blended once more per track)."""
 
     poses: BonePoses
     order: KeyOrder
     state: float
+    still: float
     density: float
     span: float
 
@@ -154,6 +172,7 @@ class _Realistic:
         as its tracks key; leaning on its mirror's when that was drawn on the same frames)."""
         rng = self.rng
         state = blend(style.state, rng.random(), STATE_WEIGHTS[0])
+        still = blend(style.still, rng.random(), STILL_WEIGHTS[0])
         density = blend(style.density, rng.random(), DENSITY_WEIGHTS[0])
         span = blend(style.span, rng.random(), SPAN_WEIGHTS[0])
         partner = done.get(MIRRORED_BONES.get(bone, -1)) if rig_class(rig) == "human" else None
@@ -164,10 +183,10 @@ class _Realistic:
             on_record = rng.random() < RECORD_FRAMES
             frames = shared_frames if on_record else pose_frames(
                 rng, fc, style.burst, gap_scale(self.keys_per_frame(density, rig, bone)))
-        mirror = partner.latent if partner is not None else None
-        poses = BonePoses(rng, frames, style, shared_latent if on_record else None, mirror)
+        poses = BonePoses(rng, frames, style, shared_latent if on_record else None, partner)
         done[bone] = poses
-        return _BoneDraws(poses, KeyOrder(rng, fc, frames, poses.latent), state, density, span)
+        return _BoneDraws(poses, KeyOrder(rng, fc, frames, poses.latent), state, still, density,
+                          span)
 
     def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool, style: RecordStyle,
               draws: _BoneDraws) -> _Keys:
@@ -181,8 +200,8 @@ class _Realistic:
         if state < stats["zero"]:
             return _Keys(bone, channel, axis, [0, fc - 1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0, 0])
         level = _quantile(rng, stats["level"], self.slot_quantiles)
-        constant = stats["zero"] + (1 - stats["zero"]) * stats["constant"]
-        if fc < 2 or state < constant or not stats["span"]:
+        still = blend(draws.still, rng.random(), STILL_WEIGHTS[1])  # constant, given it is used
+        if fc < 2 or still < stats["constant"] or not stats["span"]:
             codes = self.codes
             first = int(_pick(rng, dict(zip("0123", codes["constant_first"]))))
             last = int(_pick(rng, dict(zip("0123", codes["constant_last"]))))
@@ -197,7 +216,7 @@ class _Realistic:
                                  style, draws)
 
     def moving_spline(self, fc: int, level: float, span: float, loop: bool, first: int, last: int,
-                      draws: _BoneDraws) -> tuple[Spline, list[int]]:
+                      draws: _BoneDraws, key: tuple[str, str]) -> tuple[Spline, list[int]]:
         """The axis's curve through its bone's poses, scaled to ``span`` from ``level``, and
         the frames of its leading/trailing code-0 runs (poses made 0 and flat)."""
         rng = self.rng
@@ -206,7 +225,7 @@ class _Realistic:
         zero_end = (zero_start if loop else 0 if last else 2 if fc > 12 and rng.random() < run
                     else 1)
         poses = draws.poses
-        raw = poses.axis(loop)
+        raw = poses.axis(loop, key)
         lo, hi = min(raw), max(raw)
         scale = span / (hi - lo) if hi > lo else 0.0
         values = [level + (r - raw[0]) * scale for r in raw]
@@ -225,15 +244,16 @@ class _Realistic:
         from its spline, codes as the profile's shares say."""
         rng = self.rng
         codes = self.codes
-        first = int(_pick(rng, dict(zip("0123", codes["first"]))))
-        last = int(_pick(rng, dict(zip("0123", codes["last"]))))
+        first = _end_code(blend(style.flat, rng.random(), FLAT_ENDS), codes["first"])
+        last = _end_code(blend(style.flat, rng.random(), FLAT_ENDS), codes["last"])
         if first == 3 and rng.random() >= style.code3:  # code 3 keys keep to their records
             first = 2
         if last == 3 and rng.random() >= style.code3:
             last = 2
         if loop:
             last = first
-        spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws)
+        spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws,
+                                                 (channel, axis))
         n_inner = int(density * max(fc - 2, 0) + rng.random())
         order = draws.order if rng.random() >= OWN_ORDER else \
             KeyOrder(rng, fc, draws.poses.frames, draws.poses.latent)
@@ -276,8 +296,10 @@ class _Realistic:
         rng = self.rng
         inner = self.codes["inner"]
         ext_share = inner[1] * self.codes["code1_at_extrema"] + inner[2] * self.codes["code2_at_extrema"]
-        p1_ext = inner[1] * self.codes["code1_at_extrema"] / max(ext_share, 1e-9)
-        p1_other = inner[1] * (1 - self.codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
+        p1_ext = min(inner[1] * self.codes["code1_at_extrema"] / max(ext_share, 1e-9)
+                     * style.code1, 0.95)
+        p1_other = min(inner[1] * (1 - self.codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
+                       * style.code1, 0.95)
         p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3, 0.9)
         n = len(values)
         c = [2] * n
