@@ -112,7 +112,7 @@ def blend(shared: float, own: float, weight: float) -> float:
     while draws blended with the same ``shared`` value are alike.
     """
     a, b = weight, 1.0 - weight
-    lo, hi = min(a, b), max(a, b)
+    lo, hi = (a, b) if a < b else (b, a)
     x = a * shared + b * own
     if lo <= 0.0:
         return x
@@ -271,9 +271,7 @@ class Spline:
     with the library's Hermite segment."""
 
     def __init__(self, knots: list[int], values: list[float], slopes: list[float]) -> None:
-        self.knots = np.asarray(knots, dtype=np.int64)
-        self.values = np.asarray(values, dtype=np.float64)
-        self.slopes = np.asarray(slopes, dtype=np.float64)
+        self.knots, self.values, self.slopes = list(knots), list(values), list(slopes)
 
     @classmethod
     def through(cls, knots: list[int], values: list[float], *, loop: bool, flat_start: bool,
@@ -293,13 +291,15 @@ class Spline:
         return cls(knots, values, slopes)
 
     def values_at(self, frames: list[int]) -> list[float]:
-        """The values at a few ``frames`` (the same arithmetic as :meth:`at`, without numpy's
-        per-call cost: a track's keys are a handful of frames)."""
-        knots, values, slopes = self.knots.tolist(), self.values.tolist(), self.slopes.tolist()
+        """The values at a few ascending ``frames`` (the same arithmetic as :meth:`at`,
+        without numpy's per-call cost: a track's keys are a handful of frames)."""
+        knots, values, slopes = self.knots, self.values, self.slopes
         last = len(knots) - 2
         out = []
+        seg = 0
         for f in frames:
-            seg = min(max(bisect.bisect_right(knots, f) - 1, 0), last)
+            while seg < last and knots[seg + 1] <= f:
+                seg += 1
             d = float(knots[seg + 1] - knots[seg])
             v0 = values[seg]
             c1, c2, c3 = hermite_cubic(values[seg + 1] - v0, slopes[seg] * d, slopes[seg + 1] * d)
@@ -308,13 +308,14 @@ class Spline:
 
     def at(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(values, slopes per frame) at ``frames``."""
-        knots = self.knots
+        knots = np.asarray(self.knots, dtype=np.int64)
+        values = np.asarray(self.values, dtype=np.float64)
+        slopes = np.asarray(self.slopes, dtype=np.float64)
         seg = np.clip(np.searchsorted(knots, frames, side="right") - 1, 0, len(knots) - 2)
         d = (knots[seg + 1] - knots[seg]).astype(np.float64)
         u = (frames - knots[seg]) / d
-        v0 = self.values[seg]
-        c1, c2, c3 = hermite_cubic(self.values[seg + 1] - v0, self.slopes[seg] * d,
-                                   self.slopes[seg + 1] * d)
+        v0 = values[seg]
+        c1, c2, c3 = hermite_cubic(values[seg + 1] - v0, slopes[seg] * d, slopes[seg + 1] * d)
         return cubic_at(u, v0, c1, c2, c3), cubic_slope_at(u, c1, c2, c3) / d
 
 
@@ -324,14 +325,16 @@ def smooth_slopes(frames: list[int], values: list[float], loop: bool) -> list[fl
     the median, docs/WRITING.md); one-sided at the ends, periodic for a loop; 0 beside a
     step."""
     n = len(frames)
-    out = [0.0] * n
-    for i in range(n):
-        a, b = max(i - 1, 0), min(i + 1, n - 1)
-        if loop and i in (0, n - 1) and n > 2:
-            h = frames[1] - frames[0] + frames[-1] - frames[-2]
-            out[i] = (values[1] - values[0] + values[-1] - values[-2]) / h if h > 0 else 0.0
-        elif frames[b] > frames[a]:
-            out[i] = (values[b] - values[a]) / (frames[b] - frames[a])
+    if n < 2:
+        return [0.0] * n
+    # neighbours of each point (itself at the ends): the secant over them
+    prev_f, next_f = [frames[0], *frames[:-1]], [*frames[1:], frames[-1]]
+    prev_v, next_v = [values[0], *values[:-1]], [*values[1:], values[-1]]
+    out = [(v1 - v0) / (f1 - f0) if f1 > f0 else 0.0
+           for f0, f1, v0, v1 in zip(prev_f, next_f, prev_v, next_v)]
+    if loop and n > 2:
+        h = frames[1] - frames[0] + frames[-1] - frames[-2]
+        out[0] = out[-1] = (values[1] - values[0] + values[-1] - values[-2]) / h if h > 0 else 0.0
     return out
 
 

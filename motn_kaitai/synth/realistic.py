@@ -234,8 +234,8 @@ class _Realistic:
         n = len(poses.frames)
         zero_start, zero_end = min(zero_start, n - 1), min(zero_end, n - 1)
         zeros = list(range(zero_start)) + list(range(n - zero_end, n))
-        spline.values[zeros] = 0.0
-        spline.slopes[zeros] = 0.0
+        for i in zeros:
+            spline.values[i] = spline.slopes[i] = 0.0
         return spline, sorted({poses.frames[i] for i in zeros})
 
     def moving_track(self, bone, channel, axis, fc, rig, loop, level, span, density,
