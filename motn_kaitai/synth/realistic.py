@@ -43,9 +43,10 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
                       TRAILER_LEN, Axis, Channel, event_arg_size)
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
-from .motion import (DENSITY_WEIGHTS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS, STATE_WEIGHTS,
-                     BonePoses, RecordStyle, Spline, blend, code3_slopes, key_frames, pose_frames,
-                     priority, quantile_draw, smooth_slopes, walk)
+from .motion import (C2_SHARE, DENSITY_WEIGHTS, FLAT_ENDS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS,
+                     STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, KeyOrder, RecordStyle, Spline, blend,
+                     c2_slopes, code3_slopes, gap_scale, key_frames, pose_frames, quantile_draw,
+                     smooth_slopes, walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -69,6 +70,22 @@ def _pick(rng: random.Random, weights: dict[str, float]) -> str:
     return rng.choices(keys, weights=[weights[k] for k in keys])[0]
 
 
+#: First and last codes in the order a rising ``flat`` draw meets them (code 1 last).
+_END_ORDER = (0, 2, 3, 1)
+
+
+def _end_code(u: float, shares: list[float]) -> int:
+    """The code at ``u`` of the profile's first/last-code shares, code 1 at the top: records
+    with many flat inner tangents start and end flat more often, and the shares stay."""
+    total = sum(shares)
+    acc = 0.0
+    for code in _END_ORDER:
+        acc += shares[code] / total
+        if u < acc:
+            return code
+    return _END_ORDER[-1]
+
+
 @dataclass
 class _Keys:
     """A track's keys before encoding (values in metres or radians, slopes per second; a
@@ -87,11 +104,12 @@ class _Keys:
 @dataclass
 class _BoneDraws:
     """What the tracks of one bone share: its poses, its key priority and its latent draws
-    (state, density, span; blended once more per track)."""
+    (state, still, density, span; blended once more per track)."""
 
     poses: BonePoses
-    order: list[int]
+    order: KeyOrder
     state: float
+    still: float
     density: float
     span: float
 
@@ -115,6 +133,10 @@ class _Realistic:
         self.slot_quantiles: list[float] = profile["slot_quantiles"]
         self.slots = {k: dict(zip(SLOT_FIELDS, v)) for k, v in profile["slots"].items()}
         self.codes: dict[str, Any] = profile["codes"]
+        moving = [v for v in self.slots.values() if v["density"]]
+        weight = sum(v["tracks"] for v in moving) or 1
+        self.pooled_density = [sum(v["tracks"] * v["density"][q] for v in moving) / weight
+                               for q in range(len(self.slot_quantiles))]
 
     # --- curves of sampled and prop records ---------------------------------------------------
     def curve(self, fc: int, level: float, span: float, flat_start: bool, flat_end: bool) -> Spline:
@@ -133,25 +155,38 @@ class _Realistic:
                               flat_start=flat_start, flat_end=flat_end, held=[False] * len(knots))
 
     # --- keyframed records --------------------------------------------------------------------
-    def bone_draws(self, bone: int, fc: int, style: RecordStyle, shared_frames: list[int],
-                   shared_latent: list[float], done: dict[int, BonePoses], human: bool) -> _BoneDraws:
-        """A bone's poses (on the record's frames or its own; leaning on its mirror's when
-        that was drawn on the same frames) and its latent draws."""
+    def keys_per_frame(self, u: float, rig: int | None = None, bone: int | None = None) -> float:
+        """The keys per frame at probability ``u`` of a bone's rotation (else position)
+        tracks, or with no bone of all the profile's slots pooled."""
+        if bone is not None and rig is not None:
+            for slot in (3, 4, 5, 0, 1, 2):
+                stats = self.slots.get(slot_name(rig_class(rig), bone, slot))
+                if stats and stats["density"]:
+                    return quantile_draw(u, stats["density"], self.slot_quantiles)
+        return quantile_draw(u, self.pooled_density, self.slot_quantiles)
+
+    def bone_draws(self, bone: int, rig: int, fc: int, style: RecordStyle,
+                   shared_frames: list[int], shared_latent: list[float],
+                   done: dict[int, BonePoses]) -> _BoneDraws:
+        """A bone's latent draws and its poses (on the record's frames or its own, as often
+        as its tracks key; leaning on its mirror's when that was drawn on the same frames)."""
         rng = self.rng
-        partner = done.get(MIRRORED_BONES.get(bone, -1)) if human else None
+        state = blend(style.state, rng.random(), STATE_WEIGHTS[0])
+        still = blend(style.still, rng.random(), STILL_WEIGHTS[0])
+        density = blend(style.density, rng.random(), DENSITY_WEIGHTS[0])
+        span = blend(style.span, rng.random(), SPAN_WEIGHTS[0])
+        partner = done.get(MIRRORED_BONES.get(bone, -1)) if rig_class(rig) == "human" else None
         if partner is not None:  # a mirrored limb poses on its partner's frames
             frames = partner.frames
             on_record = frames is shared_frames
         else:
             on_record = rng.random() < RECORD_FRAMES
-            frames = shared_frames if on_record else pose_frames(rng, fc, style.burst)
-        mirror = partner.latent if partner is not None else None
-        poses = BonePoses(rng, frames, style, shared_latent if on_record else None, mirror)
+            frames = shared_frames if on_record else pose_frames(
+                rng, fc, style.burst, gap_scale(self.keys_per_frame(density, rig, bone)))
+        poses = BonePoses(rng, frames, style, shared_latent if on_record else None, partner)
         done[bone] = poses
-        return _BoneDraws(poses, priority(rng, fc, frames, poses.latent),
-                          blend(style.state, rng.random(), STATE_WEIGHTS[0]),
-                          blend(style.density, rng.random(), DENSITY_WEIGHTS[0]),
-                          blend(style.span, rng.random(), SPAN_WEIGHTS[0]))
+        return _BoneDraws(poses, KeyOrder(rng, fc, frames, poses.latent), state, still, density,
+                          span)
 
     def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool, style: RecordStyle,
               draws: _BoneDraws) -> _Keys:
@@ -165,8 +200,8 @@ class _Realistic:
         if state < stats["zero"]:
             return _Keys(bone, channel, axis, [0, fc - 1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0, 0])
         level = _quantile(rng, stats["level"], self.slot_quantiles)
-        constant = stats["zero"] + (1 - stats["zero"]) * stats["constant"]
-        if fc < 2 or state < constant or not stats["span"]:
+        still = blend(draws.still, rng.random(), STILL_WEIGHTS[1])  # constant, given it is used
+        if fc < 2 or still < stats["constant"] or not stats["span"]:
             codes = self.codes
             first = int(_pick(rng, dict(zip("0123", codes["constant_first"]))))
             last = int(_pick(rng, dict(zip("0123", codes["constant_last"]))))
@@ -181,7 +216,7 @@ class _Realistic:
                                  style, draws)
 
     def moving_spline(self, fc: int, level: float, span: float, loop: bool, first: int, last: int,
-                      draws: _BoneDraws) -> tuple[Spline, list[int]]:
+                      draws: _BoneDraws, key: tuple[str, str]) -> tuple[Spline, list[int]]:
         """The axis's curve through its bone's poses, scaled to ``span`` from ``level``, and
         the frames of its leading/trailing code-0 runs (poses made 0 and flat)."""
         rng = self.rng
@@ -190,7 +225,7 @@ class _Realistic:
         zero_end = (zero_start if loop else 0 if last else 2 if fc > 12 and rng.random() < run
                     else 1)
         poses = draws.poses
-        raw = poses.axis(loop)
+        raw = poses.axis(loop, key)
         lo, hi = min(raw), max(raw)
         scale = span / (hi - lo) if hi > lo else 0.0
         values = [level + (r - raw[0]) * scale for r in raw]
@@ -199,8 +234,8 @@ class _Realistic:
         n = len(poses.frames)
         zero_start, zero_end = min(zero_start, n - 1), min(zero_end, n - 1)
         zeros = list(range(zero_start)) + list(range(n - zero_end, n))
-        spline.values[zeros] = 0.0
-        spline.slopes[zeros] = 0.0
+        for i in zeros:
+            spline.values[i] = spline.slopes[i] = 0.0
         return spline, sorted({poses.frames[i] for i in zeros})
 
     def moving_track(self, bone, channel, axis, fc, rig, loop, level, span, density,
@@ -209,27 +244,39 @@ class _Realistic:
         from its spline, codes as the profile's shares say."""
         rng = self.rng
         codes = self.codes
-        first = int(_pick(rng, dict(zip("0123", codes["first"]))))
-        last = int(_pick(rng, dict(zip("0123", codes["last"]))))
+        first = _end_code(blend(style.flat, rng.random(), FLAT_ENDS), codes["first"])
+        last = _end_code(blend(style.flat, rng.random(), FLAT_ENDS), codes["last"])
         if first == 3 and rng.random() >= style.code3:  # code 3 keys keep to their records
             first = 2
         if last == 3 and rng.random() >= style.code3:
             last = 2
         if loop:
             last = first
-        spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws)
+        spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws,
+                                                 (channel, axis))
         n_inner = int(density * max(fc - 2, 0) + rng.random())
         order = draws.order if rng.random() >= OWN_ORDER else \
-            priority(rng, fc, draws.poses.frames, draws.poses.latent)
+            KeyOrder(rng, fc, draws.poses.frames, draws.poses.latent)
         frames = key_frames(order, fc, n_inner, zero_frames)
-        values = spline.at(np.asarray(frames))[0].tolist()
-        slopes = [m * FPS for m in smooth_slopes(frames, values, loop)]  # the keys' own curve
+        values = spline.values_at(frames)
+        if max(values) == min(values) and fc > 2:  # a return or a loop closed on too few keys:
+            inner = list(range(1, fc - 1))         # key where the curve is farthest from them
+            away = [abs(v - values[0]) for v in spline.values_at(inner)]
+            frames = sorted({*frames, inner[away.index(max(away))]})
+            values = spline.values_at(frames)
         c = self.inner_codes(values, style)
         c[0], c[-1] = first, last
         zero = set(zero_frames)
         for j, f in enumerate(frames):  # code-0 runs where the curve was made 0 and flat
             if f in zero:
                 c[j] = 0
+        if loop:  # the keys' own curve: periodic through the loop, else C2 about flat keys
+            slopes = [m * FPS for m in smooth_slopes(frames, values, loop)]
+        else:
+            flat = {j: 0.0 for j, code in enumerate(c) if code in (0, 1)}
+            local = smooth_slopes(frames, values, loop)
+            slopes = [(C2_SHARE * m + (1 - C2_SHARE) * k) * FPS
+                      for m, k in zip(c2_slopes(frames, values, flat), local)]
         s_in, s_out = self.key_slopes(c, values, slopes)
         if len(frames) > 3 and rng.random() < self.profile["repeated_frames_per_key"] * len(frames) * 1.3:
             j = rng.randrange(1, len(frames) - 2)  # a step: a second key on the same frame
@@ -249,8 +296,10 @@ class _Realistic:
         rng = self.rng
         inner = self.codes["inner"]
         ext_share = inner[1] * self.codes["code1_at_extrema"] + inner[2] * self.codes["code2_at_extrema"]
-        p1_ext = inner[1] * self.codes["code1_at_extrema"] / max(ext_share, 1e-9)
-        p1_other = inner[1] * (1 - self.codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
+        p1_ext = min(inner[1] * self.codes["code1_at_extrema"] / max(ext_share, 1e-9)
+                     * style.code1, 0.95)
+        p1_other = min(inner[1] * (1 - self.codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
+                       * style.code1, 0.95)
         p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3, 0.9)
         n = len(values)
         c = [2] * n
@@ -297,13 +346,13 @@ class _Realistic:
         rig = int(rig_entry["rig"])
         fc = self.frame_count()
         style = RecordStyle.draw(rng)
-        shared_frames = pose_frames(rng, fc, style.burst)
+        shared_frames = pose_frames(rng, fc, style.burst,
+                                    gap_scale(self.keys_per_frame(style.density)))
         shared_latent = walk(rng, shared_frames)
         done: dict[int, BonePoses] = {}
         tracks = []
         for bone, mask in layout["bones"]:
-            draws = self.bone_draws(bone, fc, style, shared_frames, shared_latent, done,
-                                    rig_class(rig) == "human")
+            draws = self.bone_draws(bone, rig, fc, style, shared_frames, shared_latent, done)
             tracks += [self.track(bone, slot, fc, rig, loop, style, draws)
                        for slot in range(6) if mask >> (5 - slot) & 1]
         arrays = many_track_arrays([k.channel == "rot" for k in tracks], [k.frames for k in tracks],
