@@ -78,8 +78,14 @@ CODE3_RATE = ([0.0, 0.0, 0.3, 1.0, 2.3, 4.0, 12.0, 20.0],
 #: Per-record code-1 rate relative to the profile's share (quantiles and probabilities):
 #: some records key mostly flat tangents, others hardly any.
 CODE1_RATE = ([0.25, 0.45, 0.7, 1.0, 1.4, 1.8, 2.3], [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0])
+#: Per record, the chance that a track keys frames of its own (quantiles, probabilities):
+#: most records key a bone's axes together, a few key each axis apart.
+APART = ([0.0, 0.0, 0.05, 0.2, 0.9], [0.0, 0.4, 0.7, 0.88, 1.0])
 #: Weight of the record's ``flat`` draw in a track's first and last codes.
 FLAT_ENDS = 0.6
+#: Code-3 keys among the inner ones that are not code 1, on top of the profile's share: what
+#: the records that key flat tangents and the sparse records take back (tools/corpus-compare).
+CODE3_TOPUP = 1.4
 #: Code-3 keys: share whose two slopes are equal, and quantiles of out / in for the others.
 CODE3_EQUAL = 0.27
 CODE3_RATIO = ([0.02, 0.03, 0.27, 0.67, 1.35, 8.0, 16.0], [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0])
@@ -138,6 +144,7 @@ class RecordStyle:
     code3: float      #: multiplier of the profile's code-3 share (0 for a third of records)
     code1: float = 1.0  #: multiplier of the profile's code-1 (flat tangent) share
     flat: float = 0.5   #: the uniform behind ``code1``: high, flat first and last keys too
+    apart: float = 0.0  #: chance that a track keys frames of its own, not its bone's
 
     @classmethod
     def draw(cls, rng: random.Random) -> RecordStyle:
@@ -147,7 +154,8 @@ class RecordStyle:
         return cls(state=rng.random(), still=rng.random(), density=rng.random(), span=rng.random(),
                    burst=rng.uniform(*BURST), hold=rng.uniform(*HOLD),
                    end_hold=rng.uniform(*END_HOLD), ret=rng.uniform(*RETURN), code3=code3,
-                   code1=code1, flat=flat)
+                   code1=code1, flat=flat,
+                   apart=quantile_draw(rng.random(), *APART))
 
 
 def gap_scale(keys_per_frame: float) -> float:

@@ -43,10 +43,10 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
                       TRAILER_LEN, Axis, Channel, event_arg_size)
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
-from .motion import (C2_SHARE, DENSITY_WEIGHTS, FLAT_ENDS, OWN_ORDER, RECORD_FRAMES, SPAN_WEIGHTS,
-                     STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, KeyOrder, RecordStyle, Spline, blend,
-                     c2_slopes, code3_slopes, gap_scale, key_frames, pose_frames, quantile_draw,
-                     smooth_slopes, walk)
+from .motion import (C2_SHARE, CODE3_TOPUP, DENSITY_WEIGHTS, FLAT_ENDS, OWN_ORDER, RECORD_FRAMES,
+                     SPAN_WEIGHTS, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, KeyOrder, RecordStyle,
+                     Spline, blend, c2_slopes, code3_slopes, gap_scale, key_frames, pose_frames,
+                     quantile_draw, smooth_slopes, walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -255,8 +255,14 @@ class _Realistic:
         spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws,
                                                  (channel, axis))
         n_inner = int(density * max(fc - 2, 0) + rng.random())
-        order = draws.order if rng.random() >= OWN_ORDER else \
-            KeyOrder(rng, fc, draws.poses.frames, draws.poses.latent)
+        r = rng.random()
+        if r < style.apart:  # keys of its own: on frames drawn for this axis, not its bone's
+            own = pose_frames(rng, fc, style.burst, gap_scale(density))
+            order = KeyOrder(rng, fc, own, [0.0] * len(own))
+        elif r < style.apart + OWN_ORDER * (1 - style.apart):
+            order = KeyOrder(rng, fc, draws.poses.frames, draws.poses.latent)
+        else:
+            order = draws.order
         frames = key_frames(order, fc, n_inner, zero_frames)
         values = spline.values_at(frames)
         if max(values) == min(values) and fc > 2:  # a return or a loop closed on too few keys:
@@ -300,7 +306,7 @@ class _Realistic:
                      * style.code1, 0.95)
         p1_other = min(inner[1] * (1 - self.codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
                        * style.code1, 0.95)
-        p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3, 0.9)
+        p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3 * CODE3_TOPUP, 0.9)
         n = len(values)
         c = [2] * n
         for j in range(1, n - 1):
