@@ -10,7 +10,9 @@ A case is one mutant of a base dump (:func:`bases`). Properties (:func:`check`):
 - **no silent loss or invention**: what the mutant asks for (:func:`canon`: the file
   fields, each entry's name, record and extra block, each written record's kind, frame
   count, rig word and keys or raw bytes, each block's events) is what a fresh dump of the
-  packed file says, keys re-encoded within binary16 rounding;
+  packed file says, keys re-encoded within binary16 rounding; a sampled or prop record's
+  per-frame values where they differ from its words (the unit changed under them), within
+  what binary16 or 1/65536 turn holds;
 - **the parsers agree**: ``load(parser="kaitai")`` of the packed bytes gives the same
   names, damaged entries, decoded content and rebuilt bytes as the numpy path
   (``properties.disagreement``), and the same dump.
@@ -305,6 +307,49 @@ def _key_canon(key: dict, scale: float) -> tuple:
     return key["frame"], asked
 
 
+def _frame_value(word: int, encoding: str, turn: float) -> float:
+    if encoding == "angle16":
+        return float(np.int16(np.uint16(word))) / 65536.0 * turn
+    return float(np.array([word], dtype=np.uint16).view(np.float16)[0])
+
+
+def _frame_canon(r: dict, unit: str) -> tuple[bool, list] | None:
+    """What a sampled or prop record's ``frame_tracks`` ask for (each key's value, else
+    what its word decodes to, in the document's unit), and whether that differs from the
+    words (a value edit, or the unit changed under the values: pack writes the values)."""
+    tracks = r.get("frame_tracks")
+    if not isinstance(tracks, list):
+        return None
+    edited, out = False, []
+    for t in tracks:
+        turn = _SCALES[unit] if t["encoding"] == "angle16" else 1.0
+        values = []
+        for key in t["keyframes"]:
+            decoded = _frame_value(key["words"][0], t["encoding"], turn)
+            asked = decoded if key.get("value") is None else float(key["value"])
+            edited |= asked != decoded
+            values.append(asked)
+        out.append((t["encoding"], turn, values))
+    return edited, out
+
+
+def _frames_close(asked: list, got: list) -> bool:
+    """Per-frame values equal within what their encoding can hold (1/65536 turn; binary16)."""
+    if [len(a[2]) for a in asked] != [len(g[2]) for g in got]:
+        return False
+    for (encoding, turn, va), (_, _, vg) in zip(asked, got):
+        a, g = np.asarray(va), np.asarray(vg)
+        if encoding == "angle16":
+            step = turn / 65536.0  # wrapped: an angle past half a turn comes back negative
+            diff = np.abs((a - g + turn / 2) % turn - turn / 2)
+            ok = diff <= step / 2 + 1e-12 * turn
+        else:
+            ok = (a == g) | (np.abs(a - g) <= np.maximum(np.abs(a), 2.0 ** -14) * 2.0 ** -11)
+        if not ok.all():
+            return False
+    return True
+
+
 def canon(doc: dict, *, as_packed: bool) -> dict:
     """What a document says about the file (see the module docstring). ``as_packed``: the
     records pack keeps are the used ones and those flagged ``orphan``."""
@@ -326,6 +371,11 @@ def canon(doc: dict, *, as_packed: bool) -> dict:
                                 for k in t["keyframes"]]) for t in r["tracks"]]
         else:
             item["raw"] = r["raw"]
+            frames = _frame_canon(r, unit) if r["kind"] in ("sampled", "prop") else None
+            if frames is not None:
+                edited, item["frames"] = frames
+                if edited:  # the values win: raw's frame words follow them (a prop node's
+                    item["raw"] = "(follows frame_tracks)"  # constant may become an array)
         out_records.append(item)
     file = doc["file"]
     pad = file.get("name_padding")
@@ -350,8 +400,14 @@ def differences(asked: dict, got: dict, unit: str) -> list[str]:
     if len(asked["records"]) != len(got["records"]):
         return out + ["silent loss: record count"]
     for a, g in zip(asked["records"], got["records"]):
-        if {k: v for k, v in a.items() if k != "tracks"} != {k: v for k, v in g.items() if k != "tracks"}:
+        if a.get("raw") == "(follows frame_tracks)":
+            g = {**g, "raw": a["raw"]}
+        plain = ("tracks", "frames")
+        if {k: v for k, v in a.items() if k not in plain} != {k: v for k, v in g.items() if k not in plain}:
             out.append(f"silent loss: record fields ({a['kind']})")
+            continue
+        if "frames" in a and not _frames_close(a["frames"], g.get("frames", [])):
+            out.append(f"silent loss: frame values ({a['kind']})")
             continue
         if "tracks" not in a:
             continue

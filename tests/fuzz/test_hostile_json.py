@@ -380,3 +380,23 @@ def test_a_key_whose_words_are_removed_is_encoded_from_its_value():
     assert again["frame"] == key["frame"]
     assert again["value"] == pytest.approx(key["value"], rel=2 ** -10)
     assert again["value"] != pytest.approx(key["value"] * 2, rel=2 ** -10)
+
+
+def test_a_changed_rotation_unit_reads_every_value_in_it_sampled_and_prop_too():
+    """The dump's values are in its unit: changing ``units.rotation`` without converting
+    them packs those numbers in the new unit, per-frame tracks as keyframed ones (the JSON
+    campaign's oracle had taken a sampled or prop record's raw bytes as what was asked)."""
+    data = surfaces.struct_built()
+    doc = surfaces.dump(motn_kaitai.load(data), data)
+    doc["units"]["rotation"] = "deg"
+    packed = pack_dict(doc)
+    again = export.dump_dict(motn_kaitai.load(packed), unit="deg")
+    checked = 0
+    for kind in ("sampled", "prop"):
+        k = surfaces.record_index(doc, kind)
+        for asked, got in zip(doc["records"][k]["frame_tracks"], again["records"][k]["frame_tracks"]):
+            for a, g in zip(asked["keyframes"], got["keyframes"]):
+                if asked["encoding"] == "angle16":
+                    assert abs(a["value"] - g["value"]) <= 360 / 65536 / 2 + 1e-9, (kind, a, g)
+                    checked += a["value"] != 0
+    assert checked > 0  # some angle moved: the record was rewritten in degrees
