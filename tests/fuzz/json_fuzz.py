@@ -17,8 +17,9 @@ A case is one mutant of a base dump (:func:`bases`). Properties (:func:`check`):
   names, damaged entries, decoded content and rebuilt bytes as the numpy path
   (``properties.disagreement``), and the same dump.
 
-Fields the modder issue (25) owns are not mutated: ``frame_tracks`` and the
-``sampled``/``prop`` views (read-only today, editable there) and unknown fields.
+Every field is mutated, ``frame_tracks`` (the first three keys of each) and the
+``sampled``/``prop`` views too (issue 25 made per-frame values editable); unknown fields are
+not added.
 """
 from __future__ import annotations
 
@@ -44,8 +45,20 @@ import surfaces
 
 #: Informative fields pack does not read (docs/DUMP-JSON.md "Packing a dump").
 INFORMATIVE = re.compile(r"(^|\.)(index|data_ofs|bone_name|error|tool|source|frame_rate)\b")
-#: The modder issue's surfaces: not mutated here.
-NOT_MUTATED = re.compile(r"frame_tracks|\.sampled\b|\.prop\b")
+#: Per-frame tracks and keys mutated: a record's first four tracks, a track's first three keys
+#: (issue 25 made ``frame_tracks`` editable; their read-only parts and the ``sampled``/``prop``
+#: views are refused by path), so they do not crowd out the other fields (all of them: 69 % of
+#: a small file's leaves).
+MUTATED_FRAME_TRACKS, MUTATED_FRAME_KEYS = 4, 3
+_FRAME_PATH = re.compile(r"frame_tracks\[(\d+)\](?:\.keyframes\[(\d+)\])?")
+
+
+def _mutated(path: str) -> bool:
+    m = _FRAME_PATH.search(path)
+    return m is None or (int(m[1]) < MUTATED_FRAME_TRACKS
+                         and (m[2] is None or int(m[2]) < MUTATED_FRAME_KEYS))
+
+
 #: Whole-document refusals that have no narrower path.
 DOCUMENT_ERRORS = ("malformed JSON", "version-1 dump", "missing field")
 
@@ -81,7 +94,7 @@ def base_doc(label: str) -> dict:
 def _base_paths(label: str) -> tuple[tuple[str, Any], ...]:
     """(path, value) of every mutable value of the base's dump, computed once per base:
     a mutant's paths are the base's (a stacked mutation may find one gone: skipped)."""
-    return tuple((p, v) for p, v in leaves(base_doc(label)) if not NOT_MUTATED.search(p))
+    return tuple((p, v) for p, v in leaves(base_doc(label)) if _mutated(p))
 
 
 _CURRENT: list[str] = [""]  # the base being mutated (its cached paths)
@@ -325,9 +338,11 @@ def _frame_canon(r: dict, unit: str) -> tuple[bool, list] | None:
         turn = _SCALES[unit] if t["encoding"] == "angle16" else 1.0
         values = []
         for key in t["keyframes"]:
-            decoded = _frame_value(key["words"][0], t["encoding"], turn)
-            asked = decoded if key.get("value") is None else float(key["value"])
-            edited |= asked != decoded
+            words, value = key.get("words"), key.get("value")
+            decoded = None if words is None else _frame_value(words[0], t["encoding"], turn)
+            asked = decoded if value is None else float(value)  # None: neither (the stored word)
+            # a value that is not its words', or words alone (a word edit): pack writes them
+            edited |= (value is not None and asked != decoded) or (value is None and words is not None)
             values.append(asked)
         out.append((t["encoding"], turn, values))
     return edited, out
@@ -338,7 +353,8 @@ def _frames_close(asked: list, got: list) -> bool:
     if [len(a[2]) for a in asked] != [len(g[2]) for g in got]:
         return False
     for (encoding, turn, va), (_, _, vg) in zip(asked, got):
-        a, g = np.asarray(va), np.asarray(vg)
+        keep = [x is not None for x in va]  # a key with neither value nor words: not asked
+        a, g = np.asarray(va, dtype=object)[keep].astype(float), np.asarray(vg)[keep]
         if encoding == "angle16":
             step = turn / 65536.0  # wrapped: an angle past half a turn comes back negative
             diff = np.abs((a - g + turn / 2) % turn - turn / 2)
