@@ -60,7 +60,7 @@ def realistic_auc(real_features, realistic_features) -> tuple[float, float]:
             _auc(real_features, realistic_features, "tracks"))
 
 
-#: What the profile reaches now on this sample (docs/REALISM.md: 0.960 and 0.891; 0.975 and
+#: What the profile reaches now on this sample (docs/REALISM.md: 0.952 and 0.892; 0.975 and
 #: 0.906 before round three's second session): a guard against sliding back while the goal
 #: is open.
 RECORD_TODAY, TRACK_TODAY = 0.98, 0.92
@@ -71,8 +71,8 @@ def test_realistic_records_are_no_easier_to_tell_than_today(realistic_auc):
     assert record <= RECORD_TODAY and track <= TRACK_TODAY, realistic_auc
 
 
-@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.960, "
-                   "track 0.891 on this sample (docs/REALISM.md); strict, so reaching the "
+@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.952, "
+                   "track 0.892 on this sample (docs/REALISM.md); strict, so reaching the "
                    "goal fails here until this mark goes")
 def test_realistic_records_reach_the_goal(realistic_auc):
     record, track = realistic_auc
