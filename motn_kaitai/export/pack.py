@@ -24,7 +24,7 @@ import orjson
 from .document import DUMP_FORMAT, DUMP_FORMAT_VERSION, FRAME_RATE, bulk_objects
 from ..errors import MotnError
 from ..decode import decode_keyframed
-from ..layout import MAX_ENTRIES, record_kind
+from ..layout import MAX_ENTRIES, MAX_U1_INNER_KEYS, record_kind
 from ..model import AXES, CHANNELS, KINDS, MotnFile, Record, Sequence, rotation_scale
 from .pack_fields import (DumpError, FieldIssues, check_known, describe,
                           find_duplicates, members_of_dump, with_place)
@@ -253,6 +253,8 @@ def _records(doc: dict, opts: PackOptions, unit: str
         else:
             wide = _field(r, "wide_key_counts", path, bool, what="a boolean", optional=True,
                           default=False)
+            if r.get("wide_key_counts") is False:
+                _check_narrow(r, path)
             as_loaded = _hex_opt(r, "raw", path)  # bytes the tracks cannot say, if any
             rec = Record(kind, frame_count, rig_info=rig_info, tracks=[], wide_key_counts=wide,
                          raw=as_loaded)
@@ -351,6 +353,18 @@ def _check_informative_lists(doc: dict) -> None:
                 _int(r, "data_ofs", path, 0, 1 << 62)
             for view in ("sampled", "prop"):
                 _field(r, view, path, dict, what="an object", optional=True)
+
+
+def _check_narrow(r: dict, path: str) -> None:
+    """``wide_key_counts: false`` cannot be written for a track of more than 255 inner keys
+    (u1 counts): refused rather than widened without a word (left out, the writer widens)."""
+    tracks = r.get("tracks")
+    for i, t in enumerate(tracks if type(tracks) is list else []):
+        keys = t.get("keyframes") if type(t) is dict else None
+        if type(keys) is list and len(keys) - 2 > MAX_U1_INNER_KEYS:
+            raise DumpError(f"{path}.wide_key_counts",
+                            f"false, but tracks[{i}] has {len(keys) - 2} inner keys (more than "
+                            f"{MAX_U1_INNER_KEYS}: the counts must be u16): set it true or drop it")
 
 
 def _check_events(block: dict, data: bytes, path: str) -> None:

@@ -381,7 +381,9 @@ def canon(doc: dict, *, as_packed: bool) -> dict:
         item: dict[str, Any] = {"kind": r["kind"], "frame_count": r["frame_count"],
                                 "rig_info": r["rig_info"]}
         if r["kind"] == "keyframed" and "error" not in r:
-            item["wide"] = bool(r.get("wide_key_counts", False))
+            # the writer widens the counts where a track has more than 255 inner keys
+            item["wide"] = bool(r.get("wide_key_counts", False)) or any(
+                len(t["keyframes"]) - 2 > 255 for t in r["tracks"])
             item["tracks"] = [(t["bone_id"], t["channel"], t["axis"],
                                [_key_canon(k, _SCALES[unit] if t["channel"] == "rot" else 1.0)
                                 for k in t["keyframes"]]) for t in r["tracks"]]

@@ -400,3 +400,20 @@ def test_a_changed_rotation_unit_reads_every_value_in_it_sampled_and_prop_too():
                     assert abs(a["value"] - g["value"]) <= 360 / 65536 / 2 + 1e-9, (kind, a, g)
                     checked += a["value"] != 0
     assert checked > 0  # some angle moved: the record was rewritten in degrees
+
+
+def test_narrow_key_counts_are_refused_where_a_track_needs_wide_ones():
+    """``wide_key_counts: false`` on a record with a track of more than 255 inner keys was
+    widened without a word; left out, the writer still chooses (the JSON campaign's case
+    38994 deleted it)."""
+    model = motn_kaitai.generate(2)
+    data = motn_kaitai.to_bytes(model)
+    doc = surfaces.dump(motn_kaitai.load(data), data)
+    k = next(k for k, r in enumerate(doc["records"]) if r["kind"] == "keyframed"
+             and any(len(t["keyframes"]) - 2 > 255 for t in r["tracks"]))
+    doc["records"][k]["wide_key_counts"] = False
+    with pytest.raises(MotnError) as exc:
+        pack_dict(doc)
+    assert surfaces.is_refusal(exc.value, f"records[{k}].wide_key_counts"), str(exc.value)
+    del doc["records"][k]["wide_key_counts"]
+    assert motn_kaitai.load(pack_dict(doc)).records[k].wide_key_counts
