@@ -27,8 +27,8 @@ MAX_PLOT_POINTS = 4000
 MAX_TITLE_NAME = 80
 #: Sequences and target size (bytes) one ``generate`` builds at most, per profile: what
 #: runs in under 10 s on the 2-core project machine (CPU time measured at 2,048 coverage
-#: sequences: 4.5 s; a realistic file of the game file's size, 1,545 sequences: 8.4 s
-#: with both cores busy; docs/WRITING.md). The realistic bound admits a file the size of
+#: sequences: 4.5 s; a realistic file of the game file's size, 1,536 sequences: 7.5 s,
+#: 10.5 s with both cores busy; docs/WRITING.md). The realistic bound admits a file the size of
 #: the game's (1,826,800 bytes), which the realism test (tools/realism) compares against.
 #: The file format's own bound, 4,094 entries, took 9-10 s (coverage).
 MAX_GENERATE_SEQUENCES = {"coverage": 2048, "realistic": 1600}
