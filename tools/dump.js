@@ -307,9 +307,14 @@ function main() {
   return wantPositions && result.problems.length ? 1 : 0;
 }
 
-try {
-  process.exitCode = main();
-} catch (err) {
-  console.error(`dump.js: error: ${errorText(err)}`);
-  process.exitCode = 2;
+// tools/parsers/javascript/spec_dump.js loads the parser and names fields the same way.
+module.exports = { keepingSourcePaths, loadParser, fieldName };
+
+if (require.main === module) {
+  try {
+    process.exitCode = main();
+  } catch (err) {
+    console.error(`dump.js: error: ${errorText(err)}`);
+    process.exitCode = 2;
+  }
 }

@@ -13,51 +13,11 @@ const ROOT = path.resolve(__dirname, "..", "..", "..");
 const MODULES = path.join(ROOT, "tools", "node_modules");
 const KaitaiStream = require(path.join(MODULES, "kaitai-struct", "KaitaiStream.js"));
 
-// The generated code hands each validation error its spec path ("/types/keyframed_body/seq/7")
-// after the arguments the runtime's error classes keep; keep it.
-function keepingSourcePaths(KS) {
-  const wrapped = {};
-  for (const name of Object.keys(KS)) {
-    const Base = KS[name];
-    if (!/^Validation\w+Error$/.test(name) || typeof Base !== "function") continue;
-    wrapped[name] = function (...args) {
-      const err = new Base(...args.slice(0, Base.length));
-      err.srcPath = args[Base.length + 1];
-      return err;
-    };
-  }
-  return new Proxy(KS, { get: (target, prop) => (prop in wrapped ? wrapped[prop] : target[prop]) });
-}
-
-// Motn.js requires 'kaitai-struct/KaitaiStream', which Node cannot resolve from generated/.
-function loadParser() {
-  const file = path.join(ROOT, "generated", "javascript", "Motn.js");
-  const module = { exports: {} };
-  const runtime = keepingSourcePaths(KaitaiStream);
-  const localRequire = (name) => (name === "kaitai-struct/KaitaiStream" ? runtime : require(name));
-  new Function("exports", "require", "module", fs.readFileSync(file, "utf8"))(module.exports, localRequire, module);
-  return module.exports.Motn;
-}
-
-let ksy = null;
-// "/types/keyframed_body/seq/7" -> "keyframed_body.check_block3_end"
-function fieldName(srcPath) {
-  if (ksy === null) ksy = require(path.join(MODULES, "js-yaml")).load(fs.readFileSync(path.join(ROOT, "motn.ksy"), "utf8"));
-  const parts = srcPath.split("/").filter(Boolean);
-  const names = [];
-  let node = ksy;
-  try {
-    for (let i = 0; i + 1 < parts.length; i += 2) {
-      const [key, sub] = [parts[i], parts[i + 1]];
-      if (key === "types") names.push(sub), (node = node.types[sub]);
-      else if (key === "seq") (node = node.seq[Number(sub)]), names.push(node.id);
-      else if (key === "instances") names.push(sub), (node = node.instances[sub]);
-    }
-  } catch (err) {
-    return srcPath;
-  }
-  return names.length ? names.join(".") : srcPath;
-}
+// The parser loaded with the runtime that keeps each validation error's spec path, and that
+// path put into the field name Python's MotnError uses: the same as tools/dump.js's.
+const dumpTool = require(path.join(ROOT, "tools", "dump.js"));
+const loadParser = () => dumpTool.loadParser(path.join(ROOT, "generated", "javascript"));
+const { fieldName } = dumpTool;
 
 function errorName(err) {
   if (err && err.srcPath) return fieldName(err.srcPath);
