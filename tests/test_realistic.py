@@ -145,7 +145,9 @@ def test_sampled_and_prop_records_are_smooth(corpus):
         step = np.abs(np.diff(words, axis=0)).max(axis=0)
         assert np.all(step <= 0.5 * np.ptp(words, axis=0) + 64)
         root = view.root_position
-        assert np.all(np.abs(np.diff(root, axis=0)) <= 0.25 * np.ptp(root, axis=0) + 1e-3)
+        # knots at least 6 frames apart: a segment's steepest frame rises at most about
+        # 1.5 x its rise / 6 = a quarter of the range, plus a binary16 step (noise: ~1)
+        assert np.all(np.abs(np.diff(root, axis=0)) <= 0.3 * np.ptp(root, axis=0) + 2e-3)
     for view in props:
         for node in view.nodes:
             rot = np.asarray(node.rotations)

@@ -13,11 +13,9 @@ draws that structure; ``realistic`` turns its key frames, values and slopes into
 - :func:`pose_frames`: a bone's pose frames, bursty (a few frames apart, then long gaps).
 - :class:`BonePoses`: a bone's latent pose values on those frames, shared by its axes (and
   partly by its mirror and the whole record), with holds, returns and end holds.
-- :class:`Spline`: the C1 cubic through an axis's poses, evaluated by the library's own
-  Hermite segment (:func:`motn_kaitai.evaluate.hermite_cubic`); a track's stored curve is
-  the same kind of cubic through its own keys (:func:`smooth_slopes`).
-- :func:`key_frames`: a track's keys, the first of the bone's :class:`KeyOrder` of frames (its
-  pose frames first), so a sparser axis's keys are a subset of a denser one's.
+- :class:`Spline`: the C1 cubic through an axis's poses (:func:`smooth_slopes`), evaluated by
+  the library's own Hermite segment (:func:`motn_kaitai.evaluate.hermite_cubic`): the dense
+  curve whose keys ``exporter`` keeps where a key-reducing exporter would.
 
 Only ``random.Random`` and IEEE-exact arithmetic (+, -, *, /) are used, so the bytes do not
 depend on the platform's math library. The constants below are shape parameters set against
@@ -33,8 +31,8 @@ import numpy as np
 
 from ..evaluate import cubic_at, cubic_slope_at, hermite_cubic
 
-__all__ = ["RecordStyle", "blend", "gap_scale", "pose_frames", "BonePoses", "Spline", "key_frames",
-           "quantile_draw", "code3_slopes", "smooth_slopes", "c2_slopes", "KeyOrder"]
+__all__ = ["RecordStyle", "blend", "gap_scale", "pose_frames", "BonePoses", "Spline",
+           "quantile_draw", "quantile_mean", "code3_slopes", "smooth_slopes"]
 
 #: Weight of the record's latent in a bone's draw, and of the bone's in a track's (state:
 #: unused or used; still: constant or moving; density: keys per frame; span: how far it moves).
@@ -42,6 +40,19 @@ STATE_WEIGHTS = (0.8, 0.6)
 STILL_WEIGHTS = (0.8, 0.6)
 DENSITY_WEIGHTS = (0.6, 0.6)
 SPAN_WEIGHTS = (0.45, 0.45)
+#: Weight of a record's context (its frame count's and track count's ranks) in its state
+#: draw: long records and records of many tracks leave fewer tracks unused.
+CONTEXT_STATE = 0.4
+#: Weight of a record's frame count's rank in its span draw: short clips move less.
+CONTEXT_SPAN = 0.3
+#: Weight of a track's span draw in its density draw: tracks that move far take more keys.
+SPAN_KEYS = 0.4
+#: A track's slope at its first and last frame against its curve's: clips start about as fast
+#: as they move and slow into their last frame (the last step a third of the mean at the median).
+START_EASE, END_EASE = (0.4, 1.0), (0.0, 0.6)
+#: Share of its last move that a clip keeps (it settles into its last pose), unless it loops or
+#: returns to its first.
+SETTLE = (0.0, 0.6)
 #: Pose gaps: short (1-3 frames) with the record's burst share, else medium, sometimes long.
 SHORT_GAP, MEDIUM_GAP, LONG_GAP = (1, 3), (4, 10), (11, 24)
 #: Share of a bone's latent that comes from the record's, of an axis's from its bone's, and of
@@ -53,24 +64,24 @@ POSES_PER_KEY, MEAN_GAP, GAP_SCALE_RANGE = 0.7, 7.3, (0.3, 4.0)
 #: Ranges of a record's style draws: share of short pose gaps, chance of a hold, of an end
 #: hold and of a return to the first pose.
 BURST, HOLD, END_HOLD, RETURN = (0.0, 0.3), (0.0, 0.6), (0.3, 0.95), (0.0, 0.5)
+#: Where, as a share of its poses, a returning bone is back at its first pose.
+RETURN_AT = (0.4, 1.0)
+#: How far from its first pose a return ends, at most, as a share of the axis's range.
+RETURN_MISS = 0.02
 #: Share of its end-to-start drift that a walk gives back, drawn per walk (above 1 it swings
 #: back past its start: motion that goes out and comes back).
 BRIDGE = (0.0, 1.5)
-#: A key's slope: this share of the C2 spline's through the keys, the rest of the secant's
-#: between its neighbours (the game's slopes lie between the two, docs/REALISM.md).
-C2_SHARE = 0.3
 #: How far a mirrored limb's axis leans on its partner's same axis, and how often in phase.
 MIRROR_AXIS_SHARE, MIRROR_IN_PHASE = (0.6, 1.0), 0.65
-#: Share of pose frames whose neighbour frames come next in the key order.
-NEAR_SHARE = 0.3
+#: How much more a frame weighs, when an exporter chooses a track's keys, that its bone's
+#: other axes already key (synth/exporter.py).
+BONE_KEYS = 0.3
 #: How much of a pose's speed carries to the next (the rest is drawn afresh).
 WALK_MEMORY = 0.6
 #: Pose noise on top of the walk, relative to its range (turns between poses).
 WALK_JITTER = 0.9
 #: A bone poses on the record's frames with this probability (else on frames of its own).
 RECORD_FRAMES = 0.75
-#: An axis takes its keys in its own order (not its bone's) with this probability.
-OWN_ORDER = 0.5
 #: Per-record code-3 rate relative to the profile's share: quantiles of the multiplier (a third
 #: of the records have none, a few have many), its probabilities, and its mean (to divide by).
 CODE3_RATE = ([0.0, 0.0, 0.3, 1.0, 2.3, 4.0, 12.0, 20.0],
@@ -85,7 +96,7 @@ APART = ([0.0, 0.0, 0.05, 0.2, 0.9], [0.0, 0.4, 0.7, 0.88, 1.0])
 FLAT_ENDS = 0.6
 #: Code-3 keys among the inner ones that are not code 1, on top of the profile's share: what
 #: the records that key flat tangents and the sparse records take back (tools/corpus-compare).
-CODE3_TOPUP = 1.4
+CODE3_TOPUP = 1.2
 #: Code-3 keys: share whose two slopes are equal, and quantiles of out / in for the others.
 CODE3_EQUAL = 0.27
 CODE3_RATIO = ([0.02, 0.03, 0.27, 0.67, 1.35, 8.0, 16.0], [0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0])
@@ -234,15 +245,20 @@ class BonePoses:
         #: Pose i repeats pose i - 1 (a hold): the bone's axes hold together.
         self.held = [False] + [rng.random() < style.hold for _ in range(n - 1)]
         self.returns = n > 2 and rng.random() < style.ret
+        #: The pose a return is back at the first by (the bone's axes return together).
+        self.return_at = int(n * rng.uniform(*RETURN_AT) + 0.5)
         if n > 3 and rng.random() < style.end_hold:
             self.held[-1] = True
         if n > 1 and all(self.held[1:]):  # a bone that never leaves its first pose is constant
             self.held[rng.randrange(1, n)] = False
 
-    def axis(self, loop: bool, key: tuple[str, str]) -> list[float]:
-        """One axis's raw poses: the bone's latent mixed with the axis's own (and, for a
-        mirrored limb, with its partner's same axis, in or out of phase), holds applied, a
-        return (or a loop) closing on the first pose."""
+    def axis(self, loop: bool, key: tuple[str, str], moving_ends: tuple[bool, bool] = (False, False)
+             ) -> tuple[list[float], list[bool]]:
+        """One axis's raw poses and which of them hold: the bone's latent mixed with the axis's
+        own (and, for a mirrored limb, with its partner's same axis, in or out of phase),
+        holds applied, a return (or a loop) closing on the first pose. ``moving_ends``: the
+        first or the last key has a slope (code 2 or 3), so the bone's holds at that end
+        do not reach this axis (the game's tracks that hold at an end key it flat)."""
         rng = self.rng
         w = rng.uniform(*BONE_SHARE)
         sign = 1.0 if rng.random() < 0.5 else -1.0
@@ -252,26 +268,43 @@ class BonePoses:
             lean = rng.uniform(*MIRROR_AXIS_SHARE) * (1.0 if rng.random() < MIRROR_IN_PHASE else -1.0)
             free = [lean * m + (1 - abs(lean)) * v for m, v in zip(other, free)]
         self.axes[key] = free
-        raw = self._closed(self._holding(free), loop)
+        held = self.held[:]
+        if moving_ends[0]:
+            for i in range(1, len(held)):
+                if not held[i]:
+                    break
+                held[i] = False
+        if moving_ends[1]:
+            for i in range(len(held) - 1, 0, -1):
+                if not held[i]:
+                    break
+                held[i] = False
+        raw = self._closed(self._holding(free, held), loop, held)
         if max(raw) == min(raw):  # holds and the return left nothing to move: no holds then
-            raw = self._closed(free, loop)
-        return raw
+            held = [False] * len(held)
+            raw = self._closed(free, loop, held)
+        return raw, held
 
-    def _holding(self, raw: list[float]) -> list[float]:
+    def _holding(self, raw: list[float], held: list[bool]) -> list[float]:
         out = raw[:]
         for i in range(1, len(out)):
-            if self.held[i]:
+            if held[i]:
                 out[i] = out[i - 1]
         return out
 
-    def _closed(self, raw: list[float], loop: bool) -> list[float]:
+    def _closed(self, raw: list[float], loop: bool, held: list[bool]) -> list[float]:
         """The last pose (and the hold it ends) back at the first, for a loop or a return."""
         if not (loop or self.returns):
             return raw
         j = len(raw) - 1
-        while j > 1 and self.held[j]:
+        while j > 1 and held[j]:
             j -= 1
-        return raw[:j] + [raw[0]] * (len(raw) - j)
+        if not loop:  # a return comes back part-way through and rests at the first pose
+            j = min(j, max(2, self.return_at))
+        back = raw[0]
+        if not loop:  # back near where it began, not to the digit
+            back += RETURN_MISS * (max(raw) - min(raw)) * self.rng.uniform(-1.0, 1.0)
+        return raw[:j] + [back] * (len(raw) - j)
 
 
 class Spline:
@@ -297,22 +330,6 @@ class Spline:
         if loop:
             slopes[-1] = slopes[0]
         return cls(knots, values, slopes)
-
-    def values_at(self, frames: list[int]) -> list[float]:
-        """The values at a few ascending ``frames`` (the same arithmetic as :meth:`at`,
-        without numpy's per-call cost: a track's keys are a handful of frames)."""
-        knots, values, slopes = self.knots, self.values, self.slopes
-        last = len(knots) - 2
-        out = []
-        seg = 0
-        for f in frames:
-            while seg < last and knots[seg + 1] <= f:
-                seg += 1
-            d = float(knots[seg + 1] - knots[seg])
-            v0 = values[seg]
-            c1, c2, c3 = hermite_cubic(values[seg + 1] - v0, slopes[seg] * d, slopes[seg + 1] * d)
-            out.append(cubic_at((f - knots[seg]) / d, v0, c1, c2, c3))
-        return out
 
     def at(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """(values, slopes per frame) at ``frames``."""
@@ -344,86 +361,6 @@ def smooth_slopes(frames: list[int], values: list[float], loop: bool) -> list[fl
         h = frames[1] - frames[0] + frames[-1] - frames[-2]
         out[0] = out[-1] = (values[1] - values[0] + values[-1] - values[-2]) / h if h > 0 else 0.0
     return out
-
-
-def c2_slopes(frames: list[int], values: list[float], fixed: dict[int, float]) -> list[float]:
-    """Per point the slope per frame of the C2 cubic spline through the points (continuous
-    curvature, natural at free ends), with the slopes of ``fixed`` points given (flat keys):
-    at a key of such a curve the curve's central difference is its slope, as in the game's
-    file (docs/REALISM.md). Solved as one tridiagonal system (Thomas: +, -, *, / only)."""
-    n = len(frames)
-    if n < 2:
-        return [0.0] * n
-    inv = [1.0 / (frames[i + 1] - frames[i]) for i in range(n - 1)]
-    rise = [(values[i + 1] - values[i]) * inv[i] * inv[i] for i in range(n - 1)]
-    lower, diag, upper, rhs = [0.0] * n, [0.0] * n, [0.0] * n, [0.0] * n
-    for i in range(n):
-        if i in fixed:
-            diag[i], rhs[i] = 1.0, fixed[i]
-            continue
-        if i > 0:
-            lower[i], diag[i], rhs[i] = inv[i - 1], 2.0 * inv[i - 1], 3.0 * rise[i - 1]
-        if i < n - 1:
-            upper[i] = inv[i]
-            diag[i] += 2.0 * inv[i]
-            rhs[i] += 3.0 * rise[i]
-    for i in range(1, n):  # forward sweep
-        w = lower[i] / diag[i - 1]
-        diag[i] -= w * upper[i - 1]
-        rhs[i] -= w * rhs[i - 1]
-    out = [0.0] * n
-    out[-1] = rhs[-1] / diag[-1]
-    for i in range(n - 2, -1, -1):
-        out[i] = (rhs[i] - upper[i] * out[i + 1]) / diag[i]
-    return out
-
-
-class KeyOrder:
-    """A bone's inner frames in the order its tracks take keys: its inner pose frames, those
-    where the bone turns most first (a random draw weighted by the change around the pose),
-    then the frames beside them (pinning the curve's shape there), then the others at random,
-    drawn only as far as a track asks (a dense track of a long record would otherwise pay
-    for shuffling every frame)."""
-
-    def __init__(self, rng: random.Random, frame_count: int, poses: list[int],
-                 latent: list[float]) -> None:
-        weights = [abs(latent[i + 1] - latent[i]) + abs(latent[i] - latent[i - 1]) + 0.05
-                   for i in range(1, len(poses) - 1)]
-        drawn = sorted(zip((w * rng.random() for w in weights), poses[1:-1]), reverse=True)
-        order = [f for _, f in drawn]
-        taken = set(order)
-        for f in order[:]:
-            if rng.random() >= NEAR_SHARE:
-                continue
-            for g in (f + 1, f - 1) if rng.random() < 0.5 else (f - 1, f + 1):
-                if 0 < g < frame_count - 1 and g not in taken:
-                    taken.add(g)
-                    order.append(g)
-        self.rng, self.frame_count, self.order, self.taken = rng, frame_count, order, taken
-
-    def first(self, n: int) -> list[int]:
-        """The first ``n`` frames of the order (fewer when the record has fewer inner frames)."""
-        inner = max(self.frame_count - 2, 0)
-        n = min(n, inner)
-        order, taken = self.order, self.taken
-        if len(order) < n:
-            rest = [f for f in range(1, self.frame_count - 1) if f not in taken]
-            picked = self.rng.sample(rest, n - len(order))
-            order.extend(picked)
-            taken.update(picked)
-        return order[:n]
-
-
-def key_frames(order: KeyOrder, frame_count: int, n_inner: int, forced: list[int]) -> list[int]:
-    """Frames 0 and frame_count - 1, the ``forced`` ones and the first of ``order`` up to
-    ``n_inner`` inner keys in all."""
-    keys = {0, frame_count - 1, *forced}
-    want = len(keys) + max(n_inner - (len(keys) - 2), 0)
-    for f in order.first(n_inner + len(forced)):  # enough, whichever forced frames it meets
-        if len(keys) >= want:
-            break
-        keys.add(f)
-    return sorted(keys)
 
 
 def code3_slopes(rng: random.Random, slope: float) -> tuple[float, float]:

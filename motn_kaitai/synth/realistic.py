@@ -9,12 +9,16 @@ quantiles only):
 - rigs in the real file's proportions, each record with one of the bone/channel layouts
   the real file uses for that rig (so only its bone ids per rig occur);
 - frame counts, and per bone channel the share of channels that are unused (every key
-  code 0), constant, or moving, with the channel's level, span and key density;
-- smooth curves: a cubic spline through random knots a few frames apart, keys placed where
-  the curve departs most from the keys so far (as a key-reducing exporter does), values and
-  slopes taken from the curve (slopes per second at 30 fps, so slope / finite difference
-  is about 30); flat tangents (code 1) mostly at extrema, split tangents (code 3) and
-  leading/trailing code-0 keys in the real shares;
+  code 0), constant, or moving (per track of the layout, for the common layouts), with the
+  channel's level, span and key density;
+- whole-record motion (``motion``): a bone's axes pose together on shared frames, mirrored
+  limbs lean on each other, records are busy or static as wholes; each moving track is a
+  dense curve through its bone's poses, and its keys are the frames a key-reducing exporter
+  keeps (``exporter``: where the cubic through the keys so far misses the curve most, the
+  bone's other axes' frames first), values and slopes taken from the curve there (slopes
+  per second at 30 fps, so slope / finite difference is about 30); flat tangents (code 1)
+  on a few tracks each, mostly at extrema, split tangents (code 3) and leading/trailing
+  code-0 keys (where the curve rests at 0) in the real shares;
 - loops that close (``*_LP`` names: periodic curves), mirrored ``_L``/``_R`` entries and
   aliases sharing a record (every file has a mirrored pair, a loop, and from five records
   on a sampled and a prop record), one
@@ -43,10 +47,11 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
                       TRAILER_LEN, Axis, Channel, event_arg_size)
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
-from .motion import (C2_SHARE, CODE3_TOPUP, DENSITY_WEIGHTS, FLAT_ENDS, OWN_ORDER, RECORD_FRAMES,
-                     SPAN_WEIGHTS, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, KeyOrder, RecordStyle,
-                     Spline, blend, c2_slopes, code3_slopes, gap_scale, key_frames, pose_frames,
-                     quantile_draw, smooth_slopes, walk)
+from .exporter import dense_curves, reduce_keys
+from .motion import (BONE_KEYS, CODE3_TOPUP, CONTEXT_SPAN, CONTEXT_STATE, DENSITY_WEIGHTS,
+                     END_EASE, FLAT_ENDS, RECORD_FRAMES, SETTLE, SPAN_KEYS, SPAN_WEIGHTS,
+                     START_EASE, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, RecordStyle, Spline,
+                     blend, code3_slopes, gap_scale, pose_frames, quantile_draw, walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -102,12 +107,28 @@ class _Keys:
 
 
 @dataclass
+class _Moving:
+    """A moving track before its keys are chosen (``_Realistic.keyed`` chooses them for all
+    of a record's moving tracks at once)."""
+
+    bone: int
+    channel: Channel
+    axis: Axis
+    span: float
+    first: int                #: its first key's code
+    last: int                 #: its last key's code
+    spline: Spline            #: the dense curve, through its bone's poses
+    zero_frames: list[int]    #: frames of its leading/trailing code-0 runs (keyed, value 0)
+    n_inner: int              #: keys it wants between the first and the last
+    apart: bool               #: it keys on its own, not leaning on its bone's other axes
+
+
+@dataclass
 class _BoneDraws:
-    """What the tracks of one bone share: its poses, its key priority and its latent draws
-    (state, still, density, span; blended once more per track)."""
+    """What the tracks of one bone share: its poses and its latent draws (state, still,
+    density, span; blended once more per track)."""
 
     poses: BonePoses
-    order: KeyOrder
     state: float
     still: float
     density: float
@@ -135,6 +156,8 @@ class _Realistic:
         self.codes: dict[str, Any] = profile["codes"]
         moving = [v for v in self.slots.values() if v["density"]]
         weight = sum(v["tracks"] for v in moving) or 1
+        self.layout_sizes = [(sum(bin(m).count("1") for _, m in lay["bones"]), lay["records"])
+                             for rig in profile["rigs"] for lay in rig["layouts"]]
         self.pooled_density = [sum(v["tracks"] * v["density"][q] for v in moving) / weight
                                for q in range(len(self.slot_quantiles))]
 
@@ -185,33 +208,34 @@ class _Realistic:
                 rng, fc, style.burst, gap_scale(self.keys_per_frame(density, rig, bone)))
         poses = BonePoses(rng, frames, style, shared_latent if on_record else None, partner)
         done[bone] = poses
-        return _BoneDraws(poses, KeyOrder(rng, fc, frames, poses.latent), state, still, density,
-                          span)
+        return _BoneDraws(poses, state, still, density, span)
 
     def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool, style: RecordStyle,
-              draws: _BoneDraws) -> _Keys:
-        """One track: unused (every key code 0), constant or moving, as the slot's shares say
-        (the bone's and the record's latent state tip the choice, the shares stay)."""
+              draws: _BoneDraws, shares: tuple[float, float] | None = None) -> _Keys | _Moving:
+        """One track: unused (every key code 0), constant or moving, as the layout's shares
+        for the track say where the profile has them (``shares``: unused, constant), else the
+        slot's (the bone's and the record's latent state tip the choice, the shares stay)."""
         rng = self.rng
         stats = self.slots.get(slot_name(rig_class(rig), bone, slot)) or \
             self.slots[slot_name("other", bone, slot)]
+        zero, constant = shares if shares is not None else (stats["zero"], stats["constant"])
         channel, axis = SLOTS[slot]
         state = blend(draws.state, rng.random(), STATE_WEIGHTS[1])
-        if state < stats["zero"]:
+        if state < zero:
             return _Keys(bone, channel, axis, [0, fc - 1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0, 0])
         level = _quantile(rng, stats["level"], self.slot_quantiles)
         still = blend(draws.still, rng.random(), STILL_WEIGHTS[1])  # constant, given it is used
-        if fc < 2 or still < stats["constant"] or not stats["span"]:
+        if fc < 2 or still < constant or not stats["span"]:
             codes = self.codes
             first = int(_pick(rng, dict(zip("0123", codes["constant_first"]))))
             last = int(_pick(rng, dict(zip("0123", codes["constant_last"]))))
             value = 0.0 if 0 in (first, last) else level
             return _Keys(bone, channel, axis, [0, fc - 1], [value, value], [0.0, 0.0], [0.0, 0.0],
                          [first, last])
-        span = quantile_draw(blend(draws.span, rng.random(), SPAN_WEIGHTS[1]), stats["span"],
-                             self.slot_quantiles)
-        density = quantile_draw(blend(draws.density, rng.random(), DENSITY_WEIGHTS[1]),
-                                stats["density"], self.slot_quantiles)
+        u_span = blend(draws.span, rng.random(), SPAN_WEIGHTS[1])
+        span = quantile_draw(u_span, stats["span"], self.slot_quantiles)
+        u_density = blend(u_span, blend(draws.density, rng.random(), DENSITY_WEIGHTS[1]), SPAN_KEYS)
+        density = quantile_draw(u_density, stats["density"], self.slot_quantiles)
         return self.moving_track(bone, channel, axis, fc, rig, loop, level, span, density,
                                  style, draws)
 
@@ -225,23 +249,35 @@ class _Realistic:
         zero_end = (zero_start if loop else 0 if last else 2 if fc > 12 and rng.random() < run
                     else 1)
         poses = draws.poses
-        raw = poses.axis(loop, key)
-        lo, hi = min(raw), max(raw)
-        scale = span / (hi - lo) if hi > lo else 0.0
-        values = [level + (r - raw[0]) * scale for r in raw]
-        spline = Spline.through(poses.frames, values, loop=loop, flat_start=first == 1,
-                                flat_end=last == 1, held=poses.held)
+        raw, held = poses.axis(loop, key, (first in (2, 3), last in (2, 3)))
         n = len(poses.frames)
         zero_start, zero_end = min(zero_start, n - 1), min(zero_end, n - 1)
+        if not (loop or poses.returns) and n > 2:  # the clip settles: its last move is short
+            raw[-1] = raw[-2] + (raw[-1] - raw[-2]) * rng.uniform(*SETTLE)
+        lo, hi = min(raw), max(raw)
+        scale = span / (hi - lo) if hi > lo else 0.0
+        # a code-0 run holds the value 0: the curve starts (ends) there, it does not jump
+        start = zero_start - 1 if zero_start else 0
+        values = [(0.0 if zero_start else level) + (r - raw[start]) * scale for r in raw]
+        end = n - zero_end
+        if zero_end and not loop and end > start:
+            f0, f1, v1 = poses.frames[start], poses.frames[end], values[end]
+            values = [v - v1 * min(max((f - f0) / (f1 - f0), 0.0), 1.0)
+                      for v, f in zip(values, poses.frames)]
+        spline = Spline.through(poses.frames, values, loop=loop, flat_start=first == 1,
+                                flat_end=last == 1, held=held)
+        if not loop:  # clips ease into their last frame more than out of their first
+            spline.slopes[0] *= rng.uniform(*START_EASE)
+            spline.slopes[-1] *= rng.uniform(*END_EASE)
         zeros = list(range(zero_start)) + list(range(n - zero_end, n))
         for i in zeros:
             spline.values[i] = spline.slopes[i] = 0.0
         return spline, sorted({poses.frames[i] for i in zeros})
 
     def moving_track(self, bone, channel, axis, fc, rig, loop, level, span, density,
-                     style: RecordStyle, draws: _BoneDraws) -> _Keys:
-        """A moving track: keys the first of its bone's priority frames, values and slopes
-        from its spline, codes as the profile's shares say."""
+                     style: RecordStyle, draws: _BoneDraws) -> _Moving:
+        """A moving track before its keys are chosen: end codes as the profile's shares say,
+        its curve through its bone's poses, how many keys it wants, whether it keys apart."""
         rng = self.rng
         codes = self.codes
         first = _end_code(blend(style.flat, rng.random(), FLAT_ENDS), codes["first"])
@@ -255,65 +291,90 @@ class _Realistic:
         spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws,
                                                  (channel, axis))
         n_inner = int(density * max(fc - 2, 0) + rng.random())
-        r = rng.random()
-        if r < style.apart:  # keys of its own: on frames drawn for this axis, not its bone's
-            own = pose_frames(rng, fc, style.burst, gap_scale(density))
-            order = KeyOrder(rng, fc, own, [0.0] * len(own))
-        elif r < style.apart + OWN_ORDER * (1 - style.apart):
-            order = KeyOrder(rng, fc, draws.poses.frames, draws.poses.latent)
-        else:
-            order = draws.order
-        frames = key_frames(order, fc, n_inner, zero_frames)
-        values = spline.values_at(frames)
+        apart = rng.random() < style.apart
+        return _Moving(bone, channel, axis, span, first, last, spline, zero_frames, n_inner, apart)
+
+    def keyed(self, plans: list[_Moving], fc: int, style: RecordStyle) -> list[_Keys]:
+        """The keys of a record's moving tracks: the frames an exporter keeps of their dense
+        curves (:func:`~motn_kaitai.synth.exporter.reduce_keys`), values and slopes from the curves there."""
+        values, slopes = dense_curves([p.spline.knots for p in plans],
+                                      [p.spline.values for p in plans],
+                                      [p.spline.slopes for p in plans], fc)
+        forced = np.zeros((len(plans), fc), dtype=bool)
+        for row, p in enumerate(plans):
+            forced[row, p.zero_frames] = True
+        bones = np.array([p.bone for p in plans], dtype=np.int64)
+        weight = np.array([0.0 if p.apart else BONE_KEYS for p in plans])
+        posed = np.zeros((len(plans), fc), dtype=bool)
+        for row, p in enumerate(plans):
+            posed[row, p.spline.knots] = True
+        keep = reduce_keys(values, slopes, np.array([p.n_inner for p in plans], dtype=np.int64),
+                           forced, bones, weight, posed)
+        if fc > 2:  # inside, the curve's central difference: what a frame-sampling exporter sees
+            slopes[:, 1:-1] = (values[:, 2:] - values[:, :-2]) / 2
+        rows, cols = np.nonzero(keep)  # row-major: each row's frames ascending
+        ends = np.cumsum(np.bincount(rows, minlength=len(plans))).tolist()
+        frames, at, per_second = cols.tolist(), values[rows, cols].tolist(), \
+            (slopes[rows, cols] * FPS).tolist()
+        return [self.finish(p, values[row], slopes[row], frames[a:b], at[a:b], per_second[a:b],
+                            style)
+                for row, (p, a, b) in enumerate(zip(plans, [0, *ends], ends))]
+
+    def finish(self, p: _Moving, curve: np.ndarray, curve_slopes: np.ndarray, frames: list[int],
+               values: list[float], slopes: list[float], style: RecordStyle) -> _Keys:
+        """A moving track's keys on ``frames`` (the curve's values and slopes per second
+        there): codes as the profile's shares say, slopes flat for codes 0 and 1, split for
+        code 3, now and then a step."""
+        rng = self.rng
+        fc = len(curve)
         if max(values) == min(values) and fc > 2:  # a return or a loop closed on too few keys:
-            inner = list(range(1, fc - 1))         # key where the curve is farthest from them
-            away = [abs(v - values[0]) for v in spline.values_at(inner)]
-            frames = sorted({*frames, inner[away.index(max(away))]})
-            values = spline.values_at(frames)
+            away = np.abs(curve[1:-1] - values[0])  # key where the curve is farthest from them
+            frames = sorted({*frames, int(np.argmax(away)) + 1})
+            values = curve[frames].tolist()
+            slopes = (curve_slopes[frames] * FPS).tolist()
         c = self.inner_codes(values, style)
-        c[0], c[-1] = first, last
-        zero = set(zero_frames)
+        c[0], c[-1] = p.first, p.last
+        zero = set(p.zero_frames)
         for j, f in enumerate(frames):  # code-0 runs where the curve was made 0 and flat
             if f in zero:
                 c[j] = 0
-        if loop:  # the keys' own curve: periodic through the loop, else C2 about flat keys
-            slopes = [m * FPS for m in smooth_slopes(frames, values, loop)]
-        else:
-            flat = {j: 0.0 for j, code in enumerate(c) if code in (0, 1)}
-            local = smooth_slopes(frames, values, loop)
-            slopes = [(C2_SHARE * m + (1 - C2_SHARE) * k) * FPS
-                      for m, k in zip(c2_slopes(frames, values, flat), local)]
         s_in, s_out = self.key_slopes(c, values, slopes)
         if len(frames) > 3 and rng.random() < self.profile["repeated_frames_per_key"] * len(frames) * 1.3:
             j = rng.randrange(1, len(frames) - 2)  # a step: a second key on the same frame
             frames.insert(j + 1, frames[j])
-            values.insert(j + 1, values[j] + span * rng.uniform(-0.1, 0.1))
+            values.insert(j + 1, values[j] + p.span * rng.uniform(-0.1, 0.1))
             s_in.insert(j + 1, 0.0)
             s_out.insert(j + 1, 0.0)
             c.insert(j + 1, 1)
         # code 2 needs equal slopes after rounding: let the encoder choose between 2 and 3
         # where the draw said "one slope" (code 3 stays 3, equal slopes or not)
-        return _Keys(bone, channel, axis, frames, values, s_in, s_out,
+        return _Keys(p.bone, p.channel, p.axis, frames, values, s_in, s_out,
                      [cc if cc != 2 else None for cc in c])
 
     def inner_codes(self, values: list[float], style: RecordStyle) -> list[int]:
-        """Codes of the keys between the first and the last: flat tangents (1) mostly at
-        extrema, split tangents (3) at the record's own rate, else one slope (2)."""
+        """Codes of the keys between the first and the last: flat tangents (1) on a few
+        tracks (the profile's share, tipped by the record's rate), a few keys each and
+        mostly at extrema; split tangents (3) at the record's own rate; else one slope (2)."""
         rng = self.rng
-        inner = self.codes["inner"]
-        ext_share = inner[1] * self.codes["code1_at_extrema"] + inner[2] * self.codes["code2_at_extrema"]
-        p1_ext = min(inner[1] * self.codes["code1_at_extrema"] / max(ext_share, 1e-9)
-                     * style.code1, 0.95)
-        p1_other = min(inner[1] * (1 - self.codes["code1_at_extrema"]) / max(1 - ext_share, 1e-9)
-                       * style.code1, 0.95)
-        p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3 * CODE3_TOPUP, 0.9)
+        codes = self.codes
         n = len(values)
         c = [2] * n
+        if n > 2 and rng.random() < min(codes["code1_tracks"] * style.code1, 0.95):
+            wanted = int(quantile_draw(rng.random(), codes["code1_keys"], self.quantiles)
+                         + rng.random())
+            turns = [j for j in range(1, n - 1)
+                     if (values[j] - values[j - 1]) * (values[j + 1] - values[j]) <= 0]
+            others = [j for j in range(1, n - 1) if j not in turns]
+            rng.shuffle(turns)
+            rng.shuffle(others)
+            for _ in range(max(wanted, 1)):  # a turn, as the profile's share says, if any is left
+                pool = turns if rng.random() < codes["code1_at_extrema"] else others
+                if pool:
+                    c[pool.pop()] = 1
+        inner = codes["inner"]
+        p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3 * CODE3_TOPUP, 0.9)
         for j in range(1, n - 1):
-            extremum = (values[j] - values[j - 1]) * (values[j + 1] - values[j]) <= 0
-            if rng.random() < (p1_ext if extremum else p1_other):
-                c[j] = 1
-            elif rng.random() < p3:
+            if c[j] == 2 and rng.random() < p3:
                 c[j] = 3
         return c
 
@@ -340,8 +401,19 @@ class _Realistic:
         return s_in, s_out
 
     # --- records ------------------------------------------------------------------------------
-    def frame_count(self) -> int:
-        return max(2, int(round(_quantile(self.rng, self.profile["frame_count"], self.quantiles))))
+    def frame_count(self) -> tuple[int, float]:
+        """A record's frame count and the uniform it was drawn at (long records are busier)."""
+        u = self.rng.random()
+        fc = quantile_draw(u, self.profile["frame_count"], self.quantiles)
+        return max(2, int(round(fc))), u
+
+    def size_rank(self, tracks: int) -> float:
+        """A uniform draw at the rank of ``tracks`` among the profile's layouts (by records):
+        records with many tracks leave fewer of them unused."""
+        below = sum(w for n, w in self.layout_sizes if n < tracks)
+        equal = sum(w for n, w in self.layout_sizes if n == tracks)
+        total = sum(w for _, w in self.layout_sizes) or 1
+        return (below + self.rng.random() * equal) / total
 
     def keyframed(self, loop: bool) -> Record:
         rng = self.rng
@@ -350,17 +422,25 @@ class _Realistic:
         layouts = rig_entry["layouts"]
         layout = rng.choices(layouts, weights=[lay["records"] for lay in layouts])[0]
         rig = int(rig_entry["rig"])
-        fc = self.frame_count()
+        fc, u_frames = self.frame_count()
         style = RecordStyle.draw(rng)
+        n_tracks = sum(bin(mask).count("1") for _, mask in layout["bones"])
+        context = blend(self.size_rank(n_tracks), u_frames, 0.5)
+        style.state = blend(context, style.state, CONTEXT_STATE)
+        style.span = blend(u_frames, style.span, CONTEXT_SPAN)
         shared_frames = pose_frames(rng, fc, style.burst,
                                     gap_scale(self.keys_per_frame(style.density)))
         shared_latent = walk(rng, shared_frames)
         done: dict[int, BonePoses] = {}
-        tracks = []
+        drawn: list[_Keys | _Moving] = []
+        shares = iter(zip(layout["zero"], layout["constant"]) if "zero" in layout else [])
         for bone, mask in layout["bones"]:
             draws = self.bone_draws(bone, rig, fc, style, shared_frames, shared_latent, done)
-            tracks += [self.track(bone, slot, fc, rig, loop, style, draws)
-                       for slot in range(6) if mask >> (5 - slot) & 1]
+            drawn += [self.track(bone, slot, fc, rig, loop, style, draws, next(shares, None))
+                      for slot in range(6) if mask >> (5 - slot) & 1]
+        plans = [t for t in drawn if isinstance(t, _Moving)]
+        keyed = iter(self.keyed(plans, fc, style) if plans else [])
+        tracks = [next(keyed) if isinstance(t, _Moving) else t for t in drawn]
         arrays = many_track_arrays([k.channel == "rot" for k in tracks], [k.frames for k in tracks],
                                    [k.values for k in tracks], [k.slope_in for k in tracks],
                                    [k.slope_out for k in tracks], [k.codes for k in tracks])

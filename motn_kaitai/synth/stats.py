@@ -32,6 +32,8 @@ __all__ = ["build_profile", "measure", "key_arrays", "rig_class", "QUANTILES", "
 
 #: Bumped when the profile's layout changes (the generator refuses other versions).
 PROFILE_VERSION = 1
+#: Layouts of at least this many records carry their own unused and constant shares per track.
+LAYOUT_SHARES_MIN = 20
 #: The probabilities at which the profile stores each distribution's quantiles.
 QUANTILES = (0.0, 0.05, 0.1, 0.25, 0.5, 0.75, 0.9, 0.95, 0.99, 1.0)
 #: The probabilities of the per-slot quantiles (level, span, density).
@@ -159,7 +161,7 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
     bones = np.concatenate([np.asarray(t.bone) for t in tables])
     slots = np.concatenate([np.asarray(t.slot) for t in tables])
 
-    rig_list = _rig_layouts(kf, tables)
+    rig_list = _rig_layouts(kf, tables, all_zero, span)
 
     slot_stats = _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs)
 
@@ -207,15 +209,36 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
     }
 
 
-def _rig_layouts(kf: list[Record], tables: list[KeyTable]) -> list[dict[str, Any]]:
-    """Per rig, how many records use it and their bone/channel layouts, most common first."""
+def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
+                 span: np.ndarray) -> list[dict[str, Any]]:
+    """Per rig, how many records use it and their bone/channel layouts, most common first;
+    a layout of at least LAYOUT_SHARES_MIN records also has, per track in layout order, the
+    share of its records that leave the track unused and, of the others, constant."""
     rigs: dict[int, Counter] = {}
+    states: dict[tuple, list[np.ndarray]] = {}
+    start = 0
     for r, t in zip(kf, tables):
-        rigs.setdefault(r.rig, Counter())[tuple(map(tuple, _layout(t)))] += 1
-    rig_list = [{"rig": rig, "records": sum(c.values()),
-                 "layouts": [{"records": n, "bones": [list(b) for b in lay]}
-                             for lay, n in c.most_common()]}
-                for rig, c in sorted(rigs.items())]
+        lay = tuple(map(tuple, _layout(t)))
+        rigs.setdefault(r.rig, Counter())[lay] += 1
+        end = start + t.n_tracks
+        order = {(b, s): i for i, (b, s) in enumerate(zip(np.asarray(t.bone).tolist(),
+                                                          np.asarray(t.slot).tolist()))}
+        pick = [start + order[(b, s)] for b, m in lay for s in range(6) if m >> (5 - s) & 1]
+        states.setdefault((r.rig, lay), []).append(
+            np.where(all_zero[pick], 0, np.where(span[pick] > 0, 2, 1)))
+        start = end
+    rig_list = []
+    for rig, c in sorted(rigs.items()):
+        layouts = []
+        for lay, n in c.most_common():
+            entry: dict[str, Any] = {"records": n, "bones": [list(b) for b in lay]}
+            if n >= LAYOUT_SHARES_MIN:
+                a = np.array(states[(rig, lay)])
+                used = (a > 0).sum(axis=0)
+                entry["zero"] = [_share(x, n) for x in (a == 0).sum(axis=0)]
+                entry["constant"] = [_share(x, u) for x, u in zip((a == 1).sum(axis=0), used)]
+            layouts.append(entry)
+        rig_list.append({"rig": rig, "records": sum(c.values()), "layouts": layouts})
     return rig_list
 
 
@@ -275,6 +298,13 @@ def _code_stats(k: dict[str, np.ndarray], all_zero, n_keys, span) -> tuple[dict[
         "code3_last_out_zero": _share(np.sum(last & (code == 3) & (k["slope_out"] == 0)),
                                       np.sum(last & (code == 3))),
     }
+    # flat tangents belong to tracks: most moving tracks have none, the others a few
+    track_of_key = np.repeat(np.arange(len(n_keys)), n_keys)
+    flat_keys = np.bincount(track_of_key[moving_inner & (code == 1)], minlength=len(n_keys))
+    keyed_inside = np.bincount(track_of_key[inner_keys & moving_track], minlength=len(n_keys)) > 0
+    codes["code1_tracks"] = _share(int(np.sum(keyed_inside & (flat_keys > 0))),
+                                   int(keyed_inside.sum()))
+    codes["code1_keys"] = _q(flat_keys[keyed_inside & (flat_keys > 0)])
     repeated = np.sum(inner_keys & (k["frame"] == k["frame"][prv]) & ~first)
     return codes, int(repeated), n
 
