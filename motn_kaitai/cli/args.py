@@ -304,6 +304,15 @@ def add_unit(p) -> None:
                         " positions are always metres")
 
 
+def add_selection(p) -> None:
+    """FILE and SEQ... as one positional list (``args.items``, split by :func:`split_file`)
+    and ``--grep PATTERN``: how dump and export choose sequences."""
+    p.add_argument("items", nargs="*", metavar="FILE|SEQ",
+                   help=FILE_HELP + "; sequence names or table indexes (default: all)")
+    p.add_argument("--grep", metavar="PATTERN",
+                   help="only names matching this regular expression (case-insensitive)")
+
+
 def add_output(p, what: str = "OUT") -> None:
     p.add_argument("-o", "--output", metavar=what,
                    help="write here (atomically) instead of stdout; - is stdout")

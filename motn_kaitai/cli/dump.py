@@ -9,7 +9,7 @@ from pathlib import Path
 from ..output import emit, emit_chunks
 from ..progress import progress
 from .args import (
-    CliError, EXIT_DAMAGED, EXIT_OK, FILE_HELP, add_command, add_output, add_unit, find_sequence,
+    CliError, EXIT_DAMAGED, EXIT_OK, add_command, add_output, add_selection, add_unit, find_sequence,
     file_first, grep_sequences, int_in, load_input, out_arg, read_bytes, report_left_out, source_name,
     split_file, warn,
 )
@@ -166,10 +166,7 @@ def add_parser(sub) -> None:
              "  motn dump motion.bin A_WALK_L_02 --dashgl -o walk-dashgl.json\n",
              usage="motn dump [-h] [FILE] [SEQ...] [--grep PATTERN] [--format {json,csv}] "
                    "[-o OUT] [--dashgl] [--indent N] [--unit {rad,deg,rev}]")
-    p.add_argument("items", nargs="*", metavar="FILE|SEQ",
-                   help=FILE_HELP + "; sequence names or table indexes (default: all)")
-    p.add_argument("--grep", metavar="PATTERN",
-                   help="only names matching this regular expression (case-insensitive)")
+    add_selection(p)
     p.add_argument("--format", choices=("json", "csv"), default="json", help="default: json")
     add_output(p)
     p.add_argument("--dashgl", action="store_true",

@@ -7,7 +7,7 @@ from pathlib import Path
 from ..layout import HALF_RULES
 from ..output import write_chunks_atomic
 from .args import (
-    CliError, EXIT_DAMAGED, EXIT_OK, FILE_HELP, PROG, add_command, find_sequence, grep_sequences,
+    CliError, EXIT_DAMAGED, EXIT_OK, PROG, add_command, add_selection, find_sequence, grep_sequences,
     load_input, out_arg, shown, split_file, warn, wrote,
 )
 
@@ -137,10 +137,7 @@ def add_parser(sub) -> None:
         "  motn export motion.bin A_WALK_L_02 --rig human -o walk-rig.glb\n",
         usage="motn export [-h] [FILE] [SEQ...] [--grep PATTERN] [--format {gltf,glb}] -o OUT "
               "[--rig RIG.json] [--half {ieee,game}]")
-    p.add_argument("items", nargs="*", metavar="FILE|SEQ",
-                   help=FILE_HELP + "; sequence names or table indexes (default: all)")
-    p.add_argument("--grep", metavar="PATTERN",
-                   help="only names matching this regular expression (case-insensitive)")
+    add_selection(p)
     p.add_argument("--format", choices=FORMATS,
                    help="gltf (JSON, buffer embedded) or glb (binary); default: from OUT's suffix")
     p.add_argument("-o", "--output", metavar="OUT", required=True, help="the file to write (atomically)")
