@@ -88,6 +88,13 @@ def count_width(frame_word: int) -> int:
     return 2 if frame_word & WIDE_COUNTS_BIT else 1
 
 
+def wide_key_counts(flag: bool, inner_counts) -> bool:
+    """Whether block 2 holds u2 key counts: when the record asks for them (``flag``) or a
+    track has more than MAX_U1_INNER_KEYS intermediate keys (``inner_counts``, per track)."""
+    counts = np.asarray(inner_counts)
+    return bool(flag) or bool(counts.size and counts.max() > MAX_U1_INNER_KEYS)
+
+
 def frame_width(frame_count: int) -> int:
     """Bytes per block-3 frame number: 2 when ``frame_count > 255``, else 1."""
     return 2 if frame_count > MAX_U1_FRAME_COUNT else 1

@@ -30,10 +30,10 @@ from .errors import MotnError
 from .kinds import decode_kind, encode_kind
 from .layout import (ATTRIBUTES_HIGH_SHIFT, BLOCK1_OFS, BONE_SHIFT, CHANNEL_BITS, ENTRY_SIZE,
                      FRAME_COUNT_MASK, HEADER_RESERVED_LEN, HEADER_SIZE,
-                     MAX_BONE_ID, MAX_ENTRIES, MAX_FRAME_COUNT, MAX_U1_INNER_KEYS,
+                     MAX_BONE_ID, MAX_ENTRIES, MAX_FRAME_COUNT,
                      NAME_POINTER_SIZE, NOT_KEYFRAMED_BIT, SLOT_INDEX, SLOTS as SLOTS_IN_ORDER,
                      TRAILER_LEN, WIDE_COUNTS_BIT,
-                     U2_MAX, U4_MAX, code_bytes, frame_width)
+                     U2_MAX, U4_MAX, code_bytes, frame_width, wide_key_counts)
 from .model import MotnFile, Record, Sequence, Track
 from .output import write_atomic
 from .validate import check_identity, check_keys, table_keeps_rules, track_label
@@ -109,8 +109,7 @@ def _encode_keyframed(record: Record, sequence, strict: bool) -> bytes:
         i = int(np.argmax(inner_counts))
         raise _err(f"{_track_label(i, record.tracks[i])}: {int(inner_counts[i])} intermediate keys "
                    f"do not fit u16", sequence=sequence, field="keyframed_body.num_inner_keys")
-    wide = bool(record.wide_key_counts) or bool(inner_counts.size
-                                                 and inner_counts.max() > MAX_U1_INNER_KEYS)
+    wide = wide_key_counts(record.wide_key_counts, inner_counts)
     u2_frames = frame_width(frame_count) == 2
     parts = [struct.pack(f"<{len(block1) + 1}H", *block1, 0)]
     ofs2 = BLOCK1_OFS + len(parts[0])

@@ -26,8 +26,8 @@ from ..errors import MotnError
 from ..evaluate import record_table
 from ..extra import decode_extra
 from ..kinds import encode_kind
-from ..layout import (HALF_EXP_MASK, HEADER_SIZE, MAX_U1_INNER_KEYS, TRAILER_LEN, RotationUnit,
-                      half_to_float)
+from ..layout import (HALF_EXP_MASK, HEADER_SIZE, TRAILER_LEN, RotationUnit, half_to_float,
+                      wide_key_counts)
 from ..model import MotnFile, Record, Sequence, Track, rotation_scale
 from ..writer import check_extra, extra_order, record_order, to_bytes
 
@@ -108,10 +108,9 @@ def _record_dict(rec: Record, rid: int, orphan: bool, unit: str,
     try:
         if rec.kind == "keyframed":
             out["tracks"] = tracks(rec)  # decodes; a damaged record raises
-            if not out["wide_key_counts"] and isinstance(out["tracks"], list):
-                # what the file holds: the writer widens the counts of a long track
-                out["wide_key_counts"] = any(len(t["keyframes"]) - 2 > MAX_U1_INNER_KEYS
-                                             for t in out["tracks"])
+            if isinstance(out["tracks"], list):  # what the file holds: the writer widens
+                out["wide_key_counts"] = wide_key_counts(   # the counts of a long track
+                    rec.wide_key_counts, [len(t["keyframes"]) - 2 for t in out["tracks"]])
             irregular = _irregular_original(rec, record_table(rec))
             if irregular is not None:  # bytes the tracks cannot say: pack keeps them if unedited
                 out["raw"] = irregular.hex()

@@ -23,7 +23,7 @@ from typing import Any
 import numpy as np
 
 from .._version import __version__
-from ..layout import MAX_U1_FRAME_COUNT, MAX_U1_INNER_KEYS, Axis, Channel
+from ..layout import MAX_U1_FRAME_COUNT, Axis, Channel, wide_key_counts
 from ..model import MotnFile
 from ..output import OutputError
 
@@ -152,8 +152,7 @@ def _keyframed_features(kf: list) -> list[str]:
     if any(r.frame_count > MAX_U1_FRAME_COUNT for r in kf):
         out.append("u2 frame numbers (frame count > 255)")
     tracks = [t for r in kf for t in r.tracks]
-    if any(r.wide_key_counts or any(t.num_keys - 2 > MAX_U1_INNER_KEYS for t in r.tracks)
-           for r in kf):
+    if any(wide_key_counts(r.wide_key_counts, [t.num_keys - 2 for t in r.tracks]) for r in kf):
         out.append("u2 key counts (bit 15 of the frame word)")
     masks = set()
     for r in kf:

@@ -13,9 +13,10 @@ draws that structure; ``realistic`` turns its key frames, values and slopes into
 - :func:`pose_frames`: a bone's pose frames, bursty (a few frames apart, then long gaps).
 - :class:`BonePoses`: a bone's latent pose values on those frames, shared by its axes (and
   partly by its mirror and the whole record), with holds, returns and end holds.
-- :class:`Spline`: the C1 cubic through an axis's poses (:func:`smooth_slopes`), evaluated by
-  the library's own Hermite segment (:func:`motn_kaitai.evaluate.hermite_cubic`): the dense
-  curve whose keys ``exporter`` keeps where a key-reducing exporter would.
+- :class:`Spline`: the C1 cubic through an axis's poses (:func:`smooth_slopes`), evaluated at
+  every frame by :func:`dense_curves` (the library's own Hermite segment,
+  :func:`motn_kaitai.evaluate.hermite_cubic`): the dense curve whose keys ``exporter`` keeps
+  where a key-reducing exporter would.
 
 Only ``random.Random`` and IEEE-exact arithmetic (+, -, *, /) are used, so the bytes do not
 depend on the platform's math library. The constants below are shape parameters set against
@@ -31,7 +32,7 @@ import numpy as np
 
 from ..evaluate import cubic_at, cubic_slope_at, hermite_cubic
 
-__all__ = ["RecordStyle", "blend", "gap_scale", "pose_frames", "BonePoses", "Spline",
+__all__ = ["RecordStyle", "blend", "gap_scale", "pose_frames", "BonePoses", "Spline", "dense_curves",
            "quantile_draw", "quantile_mean", "code3_slopes", "smooth_slopes"]
 
 #: Weight of the record's latent in a bone's draw, and of the bone's in a track's (state:
@@ -269,13 +270,11 @@ class BonePoses:
             free = [lean * m + (1 - abs(lean)) * v for m, v in zip(other, free)]
         self.axes[key] = free
         held = self.held[:]
-        if moving_ends[0]:
-            for i in range(1, len(held)):
-                if not held[i]:
-                    break
-                held[i] = False
-        if moving_ends[1]:
-            for i in range(len(held) - 1, 0, -1):
+        n = len(held)
+        for moving, inward in zip(moving_ends, (range(1, n), range(n - 1, 0, -1))):
+            if not moving:
+                continue
+            for i in inward:  # the end's run of holds, from the end in
                 if not held[i]:
                     break
                 held[i] = False
@@ -299,10 +298,9 @@ class BonePoses:
         j = len(raw) - 1
         while j > 1 and held[j]:
             j -= 1
-        if not loop:  # a return comes back part-way through and rests at the first pose
-            j = min(j, max(2, self.return_at))
         back = raw[0]
-        if not loop:  # back near where it began, not to the digit
+        if not loop:  # a return comes back part-way through, near where it began (not to
+            j = min(j, max(2, self.return_at))  # the digit), and rests there
             back += RETURN_MISS * (max(raw) - min(raw)) * self.rng.uniform(-1.0, 1.0)
         return raw[:j] + [back] * (len(raw) - j)
 
@@ -331,17 +329,36 @@ class Spline:
             slopes[-1] = slopes[0]
         return cls(knots, values, slopes)
 
-    def at(self, frames: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """(values, slopes per frame) at ``frames``."""
-        knots = np.asarray(self.knots, dtype=np.int64)
-        values = np.asarray(self.values, dtype=np.float64)
-        slopes = np.asarray(self.slopes, dtype=np.float64)
-        seg = np.clip(np.searchsorted(knots, frames, side="right") - 1, 0, len(knots) - 2)
-        d = (knots[seg + 1] - knots[seg]).astype(np.float64)
-        u = (frames - knots[seg]) / d
-        v0 = values[seg]
-        c1, c2, c3 = hermite_cubic(values[seg + 1] - v0, slopes[seg] * d, slopes[seg + 1] * d)
-        return cubic_at(u, v0, c1, c2, c3), cubic_slope_at(u, c1, c2, c3) / d
+    def dense(self) -> np.ndarray:
+        """The values at every frame from the first knot (0) to the last
+        (:func:`dense_curves` of this one)."""
+        return dense_curves([self], self.knots[-1] + 1)[0][0]
+
+
+def dense_curves(splines: list[Spline], frame_count: int) -> tuple[np.ndarray, np.ndarray]:
+    """(values, slopes per frame), each splines x frames, of ``splines`` (knots ascending
+    from 0 to frame_count - 1) at every integer frame: the library's Hermite segment, all
+    splines in one numpy pass."""
+    rows = len(splines)
+    f = frame_count
+    lengths = np.array([len(s.knots) for s in splines], dtype=np.int64)
+    first = np.r_[0, np.cumsum(lengths)[:-1]]
+    row_of_knot = np.repeat(np.arange(rows, dtype=np.int64), lengths)
+    knot = np.concatenate([np.asarray(s.knots, dtype=np.int64) for s in splines])
+    value = np.concatenate([np.asarray(s.values, dtype=np.float64) for s in splines])
+    slope = np.concatenate([np.asarray(s.slopes, dtype=np.float64) for s in splines])
+    frames = np.arange(f, dtype=np.int64)
+    wanted = (np.arange(rows, dtype=np.int64)[:, None] * f + frames).ravel()
+    seg = np.searchsorted(row_of_knot * f + knot, wanted, side="right") - 1
+    row = wanted // f
+    seg = np.clip(seg, first[row], first[row] + lengths[row] - 2)
+    k0, k1 = knot[seg], knot[seg + 1]
+    d = (k1 - k0).astype(np.float64)
+    u = (wanted - row * f - k0) / d
+    v0 = value[seg]
+    c1, c2, c3 = hermite_cubic(value[seg + 1] - v0, slope[seg] * d, slope[seg + 1] * d)
+    return (cubic_at(u, v0, c1, c2, c3).reshape(rows, f),
+            (cubic_slope_at(u, c1, c2, c3) / d).reshape(rows, f))
 
 
 def smooth_slopes(frames: list[int], values: list[float], loop: bool) -> list[float]:

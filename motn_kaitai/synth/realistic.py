@@ -47,11 +47,12 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
                       TRAILER_LEN, Axis, Channel, event_arg_size)
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
-from .exporter import dense_curves, reduce_keys
+from .exporter import reduce_keys
 from .motion import (BONE_KEYS, CODE3_TOPUP, CONTEXT_SPAN, CONTEXT_STATE, DENSITY_WEIGHTS,
                      END_EASE, FLAT_ENDS, RECORD_FRAMES, SETTLE, SPAN_KEYS, SPAN_WEIGHTS,
                      START_EASE, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, RecordStyle, Spline,
-                     blend, code3_slopes, gap_scale, pose_frames, quantile_draw, walk)
+                     blend, code3_slopes, dense_curves, gap_scale, pose_frames, quantile_draw,
+                     walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -297,17 +298,14 @@ class _Realistic:
     def keyed(self, plans: list[_Moving], fc: int, style: RecordStyle) -> list[_Keys]:
         """The keys of a record's moving tracks: the frames an exporter keeps of their dense
         curves (:func:`~motn_kaitai.synth.exporter.reduce_keys`), values and slopes from the curves there."""
-        values, slopes = dense_curves([p.spline.knots for p in plans],
-                                      [p.spline.values for p in plans],
-                                      [p.spline.slopes for p in plans], fc)
+        values, slopes = dense_curves([p.spline for p in plans], fc)
         forced = np.zeros((len(plans), fc), dtype=bool)
-        for row, p in enumerate(plans):
-            forced[row, p.zero_frames] = True
-        bones = np.array([p.bone for p in plans], dtype=np.int64)
-        weight = np.array([0.0 if p.apart else BONE_KEYS for p in plans])
         posed = np.zeros((len(plans), fc), dtype=bool)
         for row, p in enumerate(plans):
+            forced[row, p.zero_frames] = True
             posed[row, p.spline.knots] = True
+        bones = np.array([p.bone for p in plans], dtype=np.int64)
+        weight = np.array([0.0 if p.apart else BONE_KEYS for p in plans])
         keep = reduce_keys(values, slopes, np.array([p.n_inner for p in plans], dtype=np.int64),
                            forced, bones, weight, posed)
         if fc > 2:  # inside, the curve's central difference: what a frame-sampling exporter sees
@@ -456,11 +454,10 @@ class _Realistic:
         rig = int(_pick(rng, sp["rigs"]))
         fc = max(2, int(round(_quantile(rng, sp["frame_count"], self.quantiles))))
         n_angles = (stride - 6) // 2
-        frames = np.arange(fc)
-        root = [self.curve(fc, lv, sp_, False, False).at(frames)[0]
+        root = [self.curve(fc, lv, sp_, False, False).dense()
                 for lv, sp_ in ((0.0, 0.1), (1.0, 0.05), (0.0, 0.6))]
         angles = [self.curve(fc, rng.uniform(-0.3, 0.3), rng.uniform(0.0, 0.4), False,
-                             False).at(frames)[0] for _ in range(n_angles)]
+                             False).dense() for _ in range(n_angles)]
         # The bone mask must select exactly the frame's words (kinds.sampled_columns): the
         # retail file's two masks, bones 31/32/34/36 (16 words) and the rig-0xd set (49 words).
         mask = {32: 0x80000000 | 21 << 32, 98: 0xD62552A2 | 21 << 32}[stride]
@@ -480,21 +477,20 @@ class _Realistic:
         fc = max(2, int(round(_quantile(rng, pp["frame_count"], self.quantiles))))
         n_nodes = max(1, int(round(_quantile(rng, pp["nodes"], self.quantiles))))
         n = fc + 1
-        frames = np.arange(n)
         nodes, arrays = bytearray(), bytearray()
         ofs = RECORD_HEADER["prop"] + PROP_NODE_SIZE * n_nodes
         for k in range(n_nodes):
             scale_ofs = 0
             if k == 0:
                 scale_ofs = ofs + len(arrays)
-                scale = self.curve(n, 1.0, 0.1, True, True).at(frames)[0]
+                scale = self.curve(n, 1.0, 0.1, True, True).dense()
                 arrays += np.repeat(scale, 3).astype("<f2").tobytes()
             node = struct.pack("<H3e", scale_ofs, 1.0, 1.0, 1.0)
             for _ in range(3):
                 if rng.random() < 0.5:
                     angle_ofs = ofs + len(arrays)
                     a = self.curve(n, rng.uniform(-1, 1), rng.uniform(0.1, 1.5), True,
-                                   True).at(frames)[0]
+                                   True).dense()
                     arrays += struct.pack(f"<{n}h", *(_angle16(x) for x in a))
                     node += struct.pack("<Hh", angle_ofs, 0)
                 else:

@@ -220,13 +220,12 @@ def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
     for r, t in zip(kf, tables):
         lay = tuple(map(tuple, _layout(t)))
         rigs.setdefault(r.rig, Counter())[lay] += 1
-        end = start + t.n_tracks
         order = {(b, s): i for i, (b, s) in enumerate(zip(np.asarray(t.bone).tolist(),
                                                           np.asarray(t.slot).tolist()))}
         pick = [start + order[(b, s)] for b, m in lay for s in range(6) if m >> (5 - s) & 1]
         states.setdefault((r.rig, lay), []).append(
             np.where(all_zero[pick], 0, np.where(span[pick] > 0, 2, 1)))
-        start = end
+        start += t.n_tracks
     rig_list = []
     for rig, c in sorted(rigs.items()):
         layouts = []
