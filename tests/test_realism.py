@@ -60,11 +60,11 @@ def realistic_auc(real_features, realistic_features) -> tuple[float, float]:
             _auc(real_features, realistic_features, "tracks"))
 
 
-#: What the profile reaches now on this sample (docs/REALISM.md: 0.961 and 0.884; 0.952 and
-#: 0.892 before round three's third session, 0.975 and 0.906 before its second; a sample
-#: this small moves by about 0.02 with the draw): a guard against sliding back while the
-#: goal is open.
-RECORD_TODAY, TRACK_TODAY = 0.98, 0.90
+#: What the profile reaches now on this sample (docs/REALISM.md: 0.935 and 0.820; 0.961 and
+#: 0.884 before round three's fourth session, 0.952 and 0.892 before its third, 0.975 and
+#: 0.906 before its second; a sample this small moves by about 0.02 with the draw): a guard
+#: against sliding back while the goal is open.
+RECORD_TODAY, TRACK_TODAY = 0.96, 0.85
 
 
 def test_realistic_records_are_no_easier_to_tell_than_today(realistic_auc):
@@ -72,8 +72,8 @@ def test_realistic_records_are_no_easier_to_tell_than_today(realistic_auc):
     assert record <= RECORD_TODAY and track <= TRACK_TODAY, realistic_auc
 
 
-@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.961, "
-                   "track 0.884 on this sample (docs/REALISM.md); strict, so reaching the "
+@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.935, "
+                   "track 0.820 on this sample (docs/REALISM.md); strict, so reaching the "
                    "goal fails here until this mark goes")
 def test_realistic_records_reach_the_goal(realistic_auc):
     record, track = realistic_auc
@@ -123,7 +123,8 @@ def test_no_generated_track_follows_a_real_one(real_path):
     frame count and channel is at least 1 % of its range away at some frame. (Measured at the
     merge of issue 27's generator: the nearest pair was 1.8 % apart, a 17-frame ease-in, the
     generic shape any smooth generator draws; after round three's second session the nearest
-    were 3.2 %, 4.5 % and 4.7 %, after its third 1.6 %, 3.6 % and 5.0 %.)"""
+    were 3.2 %, 4.5 % and 4.7 %, after its third 1.6 %, 3.6 % and 5.0 %, after its fourth
+    1.25 %, 1.25 % and 2.0 %: eases between two values, the generic shape.)"""
     real = _moving_curves(motn_kaitai.load(real_path))
     made = _moving_curves(_generated("realistic", sequences=400))
     nearest = []

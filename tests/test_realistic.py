@@ -176,6 +176,19 @@ def test_same_arguments_same_bytes_and_options():
         generate(1, profile="pretty")
 
 
+def test_every_file_of_five_records_has_a_pair_a_loop_and_both_rare_kinds():
+    """What the module doc promises, whatever the seed draws (a seed once made the sampled
+    record's slot a loop, and the file had no sampled record)."""
+    for seed in range(12):
+        m = generate_realistic(seed, sequences=8)
+        kinds = {s.kind for s in m.sequences}
+        names = [s.name for s in m.sequences]
+        assert {"keyframed", "sampled", "prop"} <= kinds, (seed, kinds)
+        assert any(n.endswith("_LP") for n in names), seed
+        assert any(n.endswith(("_L", "_L_LP")) for n in names), seed
+        assert any(n.endswith(("_R", "_R_LP")) for n in names), seed
+
+
 def test_coverage_profile_options_keep_every_branch():
     from motn_kaitai.synth.generator import COVERAGE_FIXED
     assert len(generate(0, num_random=0).sequences) == COVERAGE_FIXED

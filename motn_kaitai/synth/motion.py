@@ -33,7 +33,7 @@ import numpy as np
 from ..evaluate import cubic_at, cubic_slope_at, hermite_cubic
 
 __all__ = ["RecordStyle", "blend", "gap_scale", "pose_frames", "BonePoses", "Spline", "dense_curves",
-           "quantile_draw", "quantile_mean", "code3_slopes", "smooth_slopes"]
+           "quantile_draw", "quantile_rank", "quantile_mean", "code3_slopes", "smooth_slopes"]
 
 #: Weight of the record's latent in a bone's draw, and of the bone's in a track's (state:
 #: unused or used; still: constant or moving; density: keys per frame; span: how far it moves).
@@ -46,6 +46,10 @@ SPAN_WEIGHTS = (0.45, 0.45)
 CONTEXT_STATE = 0.4
 #: Weight of a record's frame count's rank in its span draw: short clips move less.
 CONTEXT_SPAN = 0.3
+#: Weight of a record's frame count's rank in its still draw: long clips keep fewer tracks
+#: constant (the game's moving share, median per record, rises from 0.49 below 16 frames to
+#: 0.78 from 60; docs/REALISM.md).
+CONTEXT_STILL = 0.3
 #: Weight of a track's span draw in its density draw: tracks that move far take more keys.
 SPAN_KEYS = 0.4
 #: A track's slope at its first and last frame against its curve's: clips start about as fast
@@ -62,13 +66,14 @@ RECORD_SHARE, BONE_SHARE, MIRROR_SHARE = (0.2, 0.7), (0.1, 0.9), 0.85
 #: Pose gaps against key gaps (1: a bone poses about as often as its tracks key), the mean
 #: gap of :func:`pose_frames` at scale 1, and the bounds of the scale.
 POSES_PER_KEY, MEAN_GAP, GAP_SCALE_RANGE = 0.7, 7.3, (0.3, 4.0)
-#: Ranges of a record's style draws: share of short pose gaps, chance of a hold, of an end
-#: hold and of a return to the first pose.
-BURST, HOLD, END_HOLD, RETURN = (0.0, 0.3), (0.0, 0.6), (0.3, 0.95), (0.0, 0.5)
-#: Where, as a share of its poses, a returning bone is back at its first pose.
+#: Ranges of a record's style draws: share of short pose gaps, chance of a hold and of an end
+#: hold.
+BURST, HOLD, END_HOLD = (0.0, 0.3), (0.0, 0.6), (0.3, 0.95)
+#: Weight of the record's latent in a bone's return draw, and of the bone's in a track's: the
+#: game's records return to their first pose as wholes or not at all (docs/REALISM.md).
+RETURN_WEIGHTS = (0.9, 0.9)
+#: Where, as a share of its poses, a returning axis is back at its first pose.
 RETURN_AT = (0.4, 1.0)
-#: How far from its first pose a return ends, at most, as a share of the axis's range.
-RETURN_MISS = 0.02
 #: Share of its end-to-start drift that a walk gives back, drawn per walk (above 1 it swings
 #: back past its start: motion that goes out and comes back).
 BRIDGE = (0.0, 1.5)
@@ -93,6 +98,12 @@ CODE1_RATE = ([0.25, 0.45, 0.7, 1.0, 1.4, 1.8, 2.3], [0.0, 0.1, 0.25, 0.5, 0.75,
 #: Per record, the chance that a track keys frames of its own (quantiles, probabilities):
 #: most records key a bone's axes together, a few key each axis apart.
 APART = ([0.0, 0.0, 0.05, 0.2, 0.9], [0.0, 0.4, 0.7, 0.88, 1.0])
+#: A pose's tangent is at most this many times the gentler secant beside it (3 keeps a
+#: cubic monotone between monotone poses; 2 measured closer to the game's curves).
+CLAMP = 2.0
+#: Per record, the chance that a bone keys all its moving axes on the same frames (quantiles,
+#: probabilities): a third of the game's records have no such bone, a tenth mostly such bones.
+TOGETHER = ([0.0, 0.0, 0.1, 0.35, 0.7, 1.0], [0.0, 0.3, 0.5, 0.75, 0.9, 1.0])
 #: Weight of the record's ``flat`` draw in a track's first and last codes.
 FLAT_ENDS = 0.6
 #: Code-3 keys among the inner ones that are not code 1, on top of the profile's share: what
@@ -113,6 +124,19 @@ def quantile_draw(u: float, points: list[float], probabilities: list[float]) -> 
     p0, p1 = probabilities[i], probabilities[i + 1]
     t = (u - p0) / (p1 - p0) if p1 > p0 else 0.0
     return points[i] + t * (points[i + 1] - points[i])
+
+
+def quantile_rank(x: float, points: list[float], probabilities: list[float]) -> float:
+    """The probability, in [0, 1], at which :func:`quantile_draw` gives ``x`` (its inverse:
+    the piecewise-linear CDF; 0 below the first point, 1 above the last)."""
+    if not points or x <= points[0]:
+        return 0.0
+    if x >= points[-1]:
+        return 1.0
+    i = bisect.bisect_right(points, x) - 1
+    p = probabilities[i] + (probabilities[i + 1] - probabilities[i]) * (x - points[i]) / (
+        points[i + 1] - points[i])
+    return (p - probabilities[0]) / (probabilities[-1] - probabilities[0])
 
 
 def quantile_mean(points: list[float], probabilities: list[float]) -> float:
@@ -152,11 +176,13 @@ class RecordStyle:
     burst: float      #: share of short pose gaps
     hold: float       #: chance that a pose holds the previous one
     end_hold: float   #: chance that a bone settles into a hold at the end
-    ret: float        #: chance that a bone returns to its first pose at the end
+    ret: float        #: low: tracks return to their first value at the end
     code3: float      #: multiplier of the profile's code-3 share (0 for a third of records)
     code1: float = 1.0  #: multiplier of the profile's code-1 (flat tangent) share
     flat: float = 0.5   #: the uniform behind ``code1``: high, flat first and last keys too
     apart: float = 0.0  #: chance that a track keys frames of its own, not its bone's
+    together: float = 0.0  #: chance that a bone keys all its moving axes on the same frames
+    ends_only: bool = False  #: every track keyed at its first and last frame only
 
     @classmethod
     def draw(cls, rng: random.Random) -> RecordStyle:
@@ -165,9 +191,10 @@ class RecordStyle:
         code1 = quantile_draw(flat, *CODE1_RATE) / quantile_mean(*CODE1_RATE)
         return cls(state=rng.random(), still=rng.random(), density=rng.random(), span=rng.random(),
                    burst=rng.uniform(*BURST), hold=rng.uniform(*HOLD),
-                   end_hold=rng.uniform(*END_HOLD), ret=rng.uniform(*RETURN), code3=code3,
+                   end_hold=rng.uniform(*END_HOLD), ret=rng.random(), code3=code3,
                    code1=code1, flat=flat,
-                   apart=quantile_draw(rng.random(), *APART))
+                   apart=quantile_draw(rng.random(), *APART),
+                   together=quantile_draw(rng.random(), *TOGETHER))
 
 
 def gap_scale(keys_per_frame: float) -> float:
@@ -245,7 +272,6 @@ class BonePoses:
         self.axes: dict[tuple[str, str], list[float]] = {}
         #: Pose i repeats pose i - 1 (a hold): the bone's axes hold together.
         self.held = [False] + [rng.random() < style.hold for _ in range(n - 1)]
-        self.returns = n > 2 and rng.random() < style.ret
         #: The pose a return is back at the first by (the bone's axes return together).
         self.return_at = int(n * rng.uniform(*RETURN_AT) + 0.5)
         if n > 3 and rng.random() < style.end_hold:
@@ -253,11 +279,12 @@ class BonePoses:
         if n > 1 and all(self.held[1:]):  # a bone that never leaves its first pose is constant
             self.held[rng.randrange(1, n)] = False
 
-    def axis(self, loop: bool, key: tuple[str, str], moving_ends: tuple[bool, bool] = (False, False)
-             ) -> tuple[list[float], list[bool]]:
+    def axis(self, loop: bool, key: tuple[str, str], moving_ends: tuple[bool, bool] = (False, False),
+             returns: bool = False) -> tuple[list[float], list[bool]]:
         """One axis's raw poses and which of them hold: the bone's latent mixed with the axis's
         own (and, for a mirrored limb, with its partner's same axis, in or out of phase),
-        holds applied, a return (or a loop) closing on the first pose. ``moving_ends``: the
+        holds applied, a loop (or a return, when ``returns``) closing on the first pose
+        exactly. ``moving_ends``: the
         first or the last key has a slope (code 2 or 3), so the bone's holds at that end
         do not reach this axis (the game's tracks that hold at an end key it flat)."""
         rng = self.rng
@@ -278,10 +305,10 @@ class BonePoses:
                 if not held[i]:
                     break
                 held[i] = False
-        raw = self._closed(self._holding(free, held), loop, held)
+        raw = self._closed(self._holding(free, held), loop, held, returns)
         if max(raw) == min(raw):  # holds and the return left nothing to move: no holds then
             held = [False] * len(held)
-            raw = self._closed(free, loop, held)
+            raw = self._closed(free, loop, held, returns)
         return raw, held
 
     def _holding(self, raw: list[float], held: list[bool]) -> list[float]:
@@ -291,18 +318,17 @@ class BonePoses:
                 out[i] = out[i - 1]
         return out
 
-    def _closed(self, raw: list[float], loop: bool, held: list[bool]) -> list[float]:
+    def _closed(self, raw: list[float], loop: bool, held: list[bool], returns: bool
+                ) -> list[float]:
         """The last pose (and the hold it ends) back at the first, for a loop or a return."""
-        if not (loop or self.returns):
+        if not (loop or returns) or len(raw) < 3:
             return raw
         j = len(raw) - 1
         while j > 1 and held[j]:
             j -= 1
-        back = raw[0]
-        if not loop:  # a return comes back part-way through, near where it began (not to
-            j = min(j, max(2, self.return_at))  # the digit), and rests there
-            back += RETURN_MISS * (max(raw) - min(raw)) * self.rng.uniform(-1.0, 1.0)
-        return raw[:j] + [back] * (len(raw) - j)
+        if not loop:  # a return may come back part-way through, and rests there
+            j = min(j, max(2, self.return_at))
+        return raw[:j] + [raw[0]] * (len(raw) - j)
 
 
 class Spline:
@@ -365,7 +391,8 @@ def smooth_slopes(frames: list[int], values: list[float], loop: bool) -> list[fl
     """Per point the slope per frame of the secant between its two neighbours (Catmull-Rom,
     as the game's keys mostly have: their slope / neighbour difference per frame is 30 at
     the median, docs/WRITING.md); one-sided at the ends, periodic for a loop; 0 beside a
-    step."""
+    step; clamped as animation packages clamp tangents (flat at a turn, at most CLAMP
+    times the gentler secant beside it: no overshoot between poses)."""
     n = len(frames)
     if n < 2:
         return [0.0] * n
@@ -377,6 +404,22 @@ def smooth_slopes(frames: list[int], values: list[float], loop: bool) -> list[fl
     if loop and n > 2:
         h = frames[1] - frames[0] + frames[-1] - frames[-2]
         out[0] = out[-1] = (values[1] - values[0] + values[-1] - values[-2]) / h if h > 0 else 0.0
+    # clamped: flat at a turn of the poses, and never steeper than CLAMP times the gentler
+    # neighbouring secant, so the curve does not overshoot its poses
+    secants = [(v1 - v0) / (f1 - f0) if f1 > f0 else 0.0
+               for f0, f1, v0, v1 in zip(frames, frames[1:], values, values[1:])]
+    # each point's secants before and after (its one secant twice at an open end)
+    before = [secants[-1] if loop and n > 2 else secants[0], *secants]
+    after = [*secants, secants[0] if loop and n > 2 else secants[-1]]
+    for i, (left, right) in enumerate(zip(before, after)):
+        if left * right <= 0.0 and (0 < i < n - 1 or (loop and n > 2)):
+            out[i] = 0.0
+            continue
+        limit = CLAMP * (-left if left < 0 else left)
+        other = CLAMP * (-right if right < 0 else right)
+        limit = other if other < limit else limit
+        slope = out[i]
+        out[i] = limit if slope > limit else -limit if slope < -limit else slope
     return out
 
 

@@ -31,6 +31,7 @@ Only Python's ``random.Random`` makes choices, and curves use only IEEE-exact ar
 """
 from __future__ import annotations
 
+import bisect
 import random
 import struct
 from dataclasses import dataclass
@@ -48,10 +49,10 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
 from .exporter import reduce_keys
-from .motion import (BONE_KEYS, CODE3_TOPUP, CONTEXT_SPAN, CONTEXT_STATE, DENSITY_WEIGHTS,
-                     END_EASE, FLAT_ENDS, RECORD_FRAMES, SETTLE, SPAN_KEYS, SPAN_WEIGHTS,
+from .motion import (BONE_KEYS, CODE3_TOPUP, CONTEXT_SPAN, CONTEXT_STATE, CONTEXT_STILL, DENSITY_WEIGHTS,
+                     END_EASE, FLAT_ENDS, RECORD_FRAMES, RETURN_WEIGHTS, SETTLE, SPAN_KEYS, SPAN_WEIGHTS,
                      START_EASE, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, RecordStyle, Spline,
-                     blend, code3_slopes, dense_curves, gap_scale, pose_frames, quantile_draw,
+                     blend, code3_slopes, dense_curves, gap_scale, pose_frames, quantile_draw, quantile_rank,
                      walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
@@ -122,18 +123,20 @@ class _Moving:
     zero_frames: list[int]    #: frames of its leading/trailing code-0 runs (keyed, value 0)
     n_inner: int              #: keys it wants between the first and the last
     apart: bool               #: it keys on its own, not leaning on its bone's other axes
+    together: bool = False    #: its bone keys all its moving axes on the same frames
 
 
 @dataclass
 class _BoneDraws:
     """What the tracks of one bone share: its poses and its latent draws (state, still,
-    density, span; blended once more per track)."""
+    density, span, return; blended once more per track)."""
 
     poses: BonePoses
     state: float
     still: float
     density: float
     span: float
+    ret: float
 
 
 class _Realistic:
@@ -189,6 +192,12 @@ class _Realistic:
                     return quantile_draw(u, stats["density"], self.slot_quantiles)
         return quantile_draw(u, self.pooled_density, self.slot_quantiles)
 
+    def length_ratio(self, fc: int) -> float:
+        """How densely a clip of ``fc`` frames keys against the median (short and long clips
+        key sparsely: the profile's ``density_by_length``)."""
+        table = self.profile["density_by_length"]
+        return float(table["ratio"][bisect.bisect_right(table["bands"], fc)])
+
     def bone_draws(self, bone: int, rig: int, fc: int, style: RecordStyle,
                    shared_frames: list[int], shared_latent: list[float],
                    done: dict[int, BonePoses]) -> _BoneDraws:
@@ -199,6 +208,7 @@ class _Realistic:
         still = blend(style.still, rng.random(), STILL_WEIGHTS[0])
         density = blend(style.density, rng.random(), DENSITY_WEIGHTS[0])
         span = blend(style.span, rng.random(), SPAN_WEIGHTS[0])
+        ret = blend(style.ret, rng.random(), RETURN_WEIGHTS[0])
         partner = done.get(MIRRORED_BONES.get(bone, -1)) if rig_class(rig) == "human" else None
         if partner is not None:  # a mirrored limb poses on its partner's frames
             frames = partner.frames
@@ -209,7 +219,7 @@ class _Realistic:
                 rng, fc, style.burst, gap_scale(self.keys_per_frame(density, rig, bone)))
         poses = BonePoses(rng, frames, style, shared_latent if on_record else None, partner)
         done[bone] = poses
-        return _BoneDraws(poses, state, still, density, span)
+        return _BoneDraws(poses, state, still, density, span, ret)
 
     def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool, style: RecordStyle,
               draws: _BoneDraws, shares: tuple[float, float] | None = None) -> _Keys | _Moving:
@@ -236,24 +246,30 @@ class _Realistic:
         u_span = blend(draws.span, rng.random(), SPAN_WEIGHTS[1])
         span = quantile_draw(u_span, stats["span"], self.slot_quantiles)
         u_density = blend(u_span, blend(draws.density, rng.random(), DENSITY_WEIGHTS[1]), SPAN_KEYS)
-        density = quantile_draw(u_density, stats["density"], self.slot_quantiles)
+        density = quantile_draw(u_density, stats["density"], self.slot_quantiles) * \
+            self.length_ratio(fc)
+        returns = blend(draws.ret, rng.random(), RETURN_WEIGHTS[1]) < stats["returns"]
         return self.moving_track(bone, channel, axis, fc, rig, loop, level, span, density,
-                                 style, draws)
+                                 style, draws, returns)
 
     def moving_spline(self, fc: int, level: float, span: float, loop: bool, first: int, last: int,
-                      draws: _BoneDraws, key: tuple[str, str]) -> tuple[Spline, list[int]]:
-        """The axis's curve through its bone's poses, scaled to ``span`` from ``level``, and
-        the frames of its leading/trailing code-0 runs (poses made 0 and flat)."""
+                      draws: _BoneDraws, key: tuple[str, str], returns: bool,
+                      ends_only: bool = False) -> tuple[Spline, list[int]]:
+        """The axis's curve through its bone's poses, scaled to ``span`` from ``level`` (back
+        at its first value at the end when it ``returns``), and the frames of its
+        leading/trailing code-0 runs (poses made 0 and flat)."""
         rng = self.rng
         run = self.codes["zero_run_longer"]
-        zero_start = 0 if first else 2 if fc > 12 and rng.random() < run else 1
-        zero_end = (zero_start if loop else 0 if last else 2 if fc > 12 and rng.random() < run
+        longer = 12 if not ends_only else fc  # a run of two needs a key inside
+        zero_start = 0 if first else 2 if fc > longer and rng.random() < run else 1
+        zero_end = (zero_start if loop else 0 if last else 2 if fc > longer and rng.random() < run
                     else 1)
         poses = draws.poses
-        raw, held = poses.axis(loop, key, (first in (2, 3), last in (2, 3)))
+        returns = returns and not (loop or zero_start or zero_end or ends_only)
+        raw, held = poses.axis(loop, key, (first in (2, 3), last in (2, 3)), returns)
         n = len(poses.frames)
         zero_start, zero_end = min(zero_start, n - 1), min(zero_end, n - 1)
-        if not (loop or poses.returns) and n > 2:  # the clip settles: its last move is short
+        if not (loop or returns) and n > 2:  # the clip settles: its last move is short
             raw[-1] = raw[-2] + (raw[-1] - raw[-2]) * rng.uniform(*SETTLE)
         lo, hi = min(raw), max(raw)
         scale = span / (hi - lo) if hi > lo else 0.0
@@ -276,22 +292,26 @@ class _Realistic:
         return spline, sorted({poses.frames[i] for i in zeros})
 
     def moving_track(self, bone, channel, axis, fc, rig, loop, level, span, density,
-                     style: RecordStyle, draws: _BoneDraws) -> _Moving:
-        """A moving track before its keys are chosen: end codes as the profile's shares say,
-        its curve through its bone's poses, how many keys it wants, whether it keys apart."""
+                     style: RecordStyle, draws: _BoneDraws, returns: bool) -> _Moving:
+        """A moving track before its keys are chosen: end codes as the profile's shares say
+        (the last given the first), its curve through its bone's poses, how many keys it
+        wants, whether it keys apart."""
         rng = self.rng
         codes = self.codes
         first = _end_code(blend(style.flat, rng.random(), FLAT_ENDS), codes["first"])
-        last = _end_code(blend(style.flat, rng.random(), FLAT_ENDS), codes["last"])
         if first == 3 and rng.random() >= style.code3:  # code 3 keys keep to their records
             first = 2
-        if last == 3 and rng.random() >= style.code3:
+        row = list(codes["last_given_first"][first])  # the last leans on the first
+        if style.ends_only and first == 0:  # code 0 at both ends and no key between: unused
+            row[0] = 0.0
+        last = _end_code(rng.random(), row)
+        if last == 3 and first != 3 and rng.random() >= style.code3:
             last = 2
         if loop:
             last = first
         spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws,
-                                                 (channel, axis))
-        n_inner = int(density * max(fc - 2, 0) + rng.random())
+                                                 (channel, axis), returns, style.ends_only)
+        n_inner = 0 if style.ends_only else int(density * max(fc - 2, 0) + rng.random())
         apart = rng.random() < style.apart
         return _Moving(bone, channel, axis, span, first, last, spline, zero_frames, n_inner, apart)
 
@@ -300,14 +320,13 @@ class _Realistic:
         curves (:func:`~motn_kaitai.synth.exporter.reduce_keys`), values and slopes from the curves there."""
         values, slopes = dense_curves([p.spline for p in plans], fc)
         forced = np.zeros((len(plans), fc), dtype=bool)
-        posed = np.zeros((len(plans), fc), dtype=bool)
         for row, p in enumerate(plans):
             forced[row, p.zero_frames] = True
-            posed[row, p.spline.knots] = True
         bones = np.array([p.bone for p in plans], dtype=np.int64)
-        weight = np.array([0.0 if p.apart else BONE_KEYS for p in plans])
+        together = np.array([p.together for p in plans], dtype=bool)
+        weight = np.array([0.0 if p.apart and not p.together else BONE_KEYS for p in plans])
         keep = reduce_keys(values, slopes, np.array([p.n_inner for p in plans], dtype=np.int64),
-                           forced, bones, weight, posed)
+                           forced, bones, weight, together)
         if fc > 2:  # inside, the curve's central difference: what a frame-sampling exporter sees
             slopes[:, 1:-1] = (values[:, 2:] - values[:, :-2]) / 2
         rows, cols = np.nonzero(keep)  # row-major: each row's frames ascending
@@ -400,10 +419,23 @@ class _Realistic:
 
     # --- records ------------------------------------------------------------------------------
     def frame_count(self) -> tuple[int, float]:
-        """A record's frame count and the uniform it was drawn at (long records are busier)."""
-        u = self.rng.random()
-        fc = quantile_draw(u, self.profile["frame_count"], self.quantiles)
-        return max(2, int(round(fc))), u
+        """A record's frame count (a common one with its share, else from the others'
+        quantiles) and its rank among the profile's (long records are busier)."""
+        rng = self.rng
+        u = rng.random()
+        acc = 0.0
+        fc = None
+        for value, share in self.profile["frame_count_common"].items():
+            acc += share
+            if u < acc:
+                fc = int(value)
+                break
+        if fc is None:
+            rest = (u - acc) / (1.0 - acc) if acc < 1.0 else 0.0
+            fc = max(2, int(round(quantile_draw(rest, self.profile["frame_count_rest"],
+                                                self.quantiles))))
+        return fc, quantile_rank(fc + rng.uniform(-0.5, 0.5), self.profile["frame_count"],
+                                 self.quantiles)
 
     def size_rank(self, tracks: int) -> float:
         """A uniform draw at the rank of ``tracks`` among the profile's layouts (by records):
@@ -422,10 +454,13 @@ class _Realistic:
         rig = int(rig_entry["rig"])
         fc, u_frames = self.frame_count()
         style = RecordStyle.draw(rng)
+        ends = self.profile["ends_only_by_length"]  # a pose at each end, nothing between
+        style.ends_only = rng.random() < ends["share"][bisect.bisect_right(ends["bands"], fc)]
         n_tracks = sum(bin(mask).count("1") for _, mask in layout["bones"])
         context = blend(self.size_rank(n_tracks), u_frames, 0.5)
         style.state = blend(context, style.state, CONTEXT_STATE)
         style.span = blend(u_frames, style.span, CONTEXT_SPAN)
+        style.still = blend(u_frames, style.still, CONTEXT_STILL)
         shared_frames = pose_frames(rng, fc, style.burst,
                                     gap_scale(self.keys_per_frame(style.density)))
         shared_latent = walk(rng, shared_frames)
@@ -437,6 +472,9 @@ class _Realistic:
             drawn += [self.track(bone, slot, fc, rig, loop, style, draws, next(shares, None))
                       for slot in range(6) if mask >> (5 - slot) & 1]
         plans = [t for t in drawn if isinstance(t, _Moving)]
+        together = {bone: rng.random() < style.together for bone, _ in layout["bones"]}
+        for p in plans:
+            p.together = together[p.bone]
         keyed = iter(self.keyed(plans, fc, style) if plans else [])
         tracks = [next(keyed) if isinstance(t, _Moving) else t for t in drawn]
         arrays = many_track_arrays([k.channel == "rot" for k in tracks], [k.frames for k in tracks],
@@ -598,10 +636,12 @@ def generate_realistic(seed: int = 0, *, sequences: int | None = None,
             names = _name_group(rng, g.profile, k)
             if k == 1:  # every file shows a mirrored pair and a loop, however small
                 names = [f"GEN_MOTION_{k:04d}_L", f"GEN_MOTION_{k:04d}_R"]
-            loop = k == 2 or rng.random() < g.profile["names"]["loop"] * len(names)
+            # records 3 and 4 are the rare kinds, never loops (a loop is keyframed)
+            loop = k == 2 or (k not in (3, 4)
+                              and rng.random() < g.profile["names"]["loop"] * len(names))
             if loop:
                 names = [n + "_LP" for n in names]
-        if k in (3, 4) and not loop:  # every file of five records or more has both rare kinds
+        if k in (3, 4):  # every file of five records or more has both rare kinds
             rec = g.sampled() if k == 3 else g.prop()
         else:
             rec = g.keyframed(False) if k == 0 else g.record(loop)

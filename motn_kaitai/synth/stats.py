@@ -31,15 +31,22 @@ __all__ = ["build_profile", "measure", "key_arrays", "rig_class", "QUANTILES", "
            "mirror_name", "MEASURES"]
 
 #: Bumped when the profile's layout changes (the generator refuses other versions).
-PROFILE_VERSION = 1
+PROFILE_VERSION = 2
 #: Layouts of at least this many records carry their own unused and constant shares per track.
 LAYOUT_SHARES_MIN = 20
+#: A frame count this share of the keyframed records have, or more, is stored with its share
+#: (animators favour round lengths: 28, 20, 30, 60 frames ... docs/REALISM.md).
+COMMON_FRAME_COUNT = 0.01
+#: Frame counts that start the bands of ``density_by_length`` (after the first, from 2).
+LENGTH_BANDS = (16, 26, 36, 60)
+#: Frame counts that start the bands of ``ends_only_by_length`` (after the first, from 2).
+SHORT_BANDS = (8, 12, 16, 20, 26)
 #: The probabilities at which the profile stores each distribution's quantiles.
 QUANTILES = (0.0, 0.05, 0.1, 0.25, 0.5, 0.75, 0.9, 0.95, 0.99, 1.0)
 #: The probabilities of the per-slot quantiles (level, span, density).
 SLOT_QUANTILES = (0.05, 0.25, 0.5, 0.75, 0.95)
 #: The fields of a per-slot entry of the profile, in order.
-SLOT_FIELDS = ("tracks", "zero", "constant", "level", "span", "density")
+SLOT_FIELDS = ("tracks", "zero", "constant", "level", "span", "density", "returns")
 #: Per-slot names in block-1 order.
 SLOT_NAMES = tuple(f"{channel}.{axis}" for channel, axis in SLOTS)
 _MIRROR = re.compile(r"(?<![A-Z])([LR])(?=_|$|[0-9])")
@@ -135,14 +142,18 @@ def _layout(table: KeyTable) -> list[list[int]]:
 # --------------------------------------------------------------------------- the profile
 
 def _track_shapes(k: dict[str, np.ndarray], frame_counts: np.ndarray):
-    """Per track: all keys code 0, number of keys, value range, first value, frame count."""
+    """Per track: all keys code 0, number of keys, value range, first value, frame count, and
+    whether it ends where it began with a slope or a flat tangent at both ends (a return:
+    its first and last codes not 0, its last value its first)."""
     n = k["n_keys"]
     ko = np.r_[0, np.cumsum(n)]
     nonzero = np.add.reduceat(k["code"] > 0, ko[:-1]) if len(n) else np.zeros(0)
     vmax = np.maximum.reduceat(k["value"], ko[:-1]) if len(n) else np.zeros(0)
     vmin = np.minimum.reduceat(k["value"], ko[:-1]) if len(n) else np.zeros(0)
     first_value = k["value"][ko[:-1]] if len(n) else np.zeros(0)
-    return nonzero == 0, n, vmax - vmin, first_value, frame_counts
+    ends = (k["code"][ko[:-1]] > 0) & (k["code"][ko[1:] - 1] > 0) if len(n) else np.zeros(0, bool)
+    back = ends & (k["value"][ko[1:] - 1] == first_value) if len(n) else np.zeros(0, bool)
+    return nonzero == 0, n, vmax - vmin, first_value, frame_counts, ends, back
 
 
 def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
@@ -153,7 +164,7 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
     tables = [record_table(r) for r in kf]
     k = key_arrays(tables)
     fc_per_track = np.repeat([r.frame_count for r in kf], [t.n_tracks for t in tables])
-    all_zero, n_keys, span, level, fcs = _track_shapes(k, fc_per_track)
+    all_zero, n_keys, span, level, fcs, ends, back = _track_shapes(k, fc_per_track)
     rot_track = np.concatenate([np.asarray(t.slot) >= 3 for t in tables])
     level = np.where(rot_track, level * 2 * np.pi, level)  # API units: metres, radians
     span = np.where(rot_track, span * 2 * np.pi, span)
@@ -163,9 +174,11 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
 
     rig_list = _rig_layouts(kf, tables, all_zero, span)
 
-    slot_stats = _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs)
+    slot_stats = _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs,
+                             ends, back)
 
     codes, repeated, n = _code_stats(k, all_zero, n_keys, span)
+
 
     # names and sharing
     entries = [s.name for s in motn.sequences]
@@ -191,8 +204,10 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
         "source": {"bytes": size, "entries": len(entries), "records": len(recs)},
         "fps": 30,
         "frame_count": _q([r.frame_count for r in kf]),
+        **_frame_counts([r.frame_count for r in kf]),
         "rigs": rig_list,
         "slots": slot_stats,
+        **_length_stats(kf, tables, all_zero, span, n_keys, fcs),
         "codes": codes,
         "repeated_frames_per_key": round(float(repeated) / max(n, 1), 6),
         "kinds": {kind: _share(kinds.get(kind, 0), len(recs)) for kind in ("keyframed", "sampled", "prop")},
@@ -207,6 +222,36 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
                   "largest_group": _share(max(big, default=0), len(entries))},
         "extra": _extra_profile(motn, entries),
     }
+
+
+def _length_stats(kf: list[Record], tables: list[KeyTable], all_zero, span, n_keys, fcs
+                  ) -> dict[str, Any]:
+    """By length band: the share of records keyed only at their ends (short clips often are,
+    as wholes), and inner keys per frame against the median (the ends-only records aside)."""
+    moving_track = ~all_zero & (span > 0)
+    record_of = np.repeat(np.arange(len(kf)), [t.n_tracks for t in tables])
+    has_moving = np.bincount(record_of, weights=moving_track, minlength=len(kf)) > 0
+    inner_moving = np.bincount(record_of, weights=moving_track & (n_keys > 2), minlength=len(kf))
+    ends_only = has_moving & (inner_moving == 0)
+    short = np.searchsorted(SHORT_BANDS, [r.frame_count for r in kf], side="right")
+    ends_only_share = [_share(np.sum(ends_only & (short == b)), np.sum(has_moving & (short == b)))
+                       for b in range(len(SHORT_BANDS) + 1)]
+    moving = moving_track & (fcs > 2) & ~ends_only[record_of]
+    per_frame = np.maximum(n_keys - 2, 0) / np.maximum(fcs - 2, 1)
+    band = np.searchsorted(LENGTH_BANDS, fcs, side="right")
+    overall = float(np.median(per_frame[moving])) or 1.0
+    ratio = [_share(float(np.median(per_frame[moving & (band == b)])), overall)
+             if np.any(moving & (band == b)) else 1.0 for b in range(len(LENGTH_BANDS) + 1)]
+    return {"density_by_length": {"bands": list(LENGTH_BANDS), "ratio": ratio},
+            "ends_only_by_length": {"bands": list(SHORT_BANDS), "share": ends_only_share}}
+
+
+def _frame_counts(counts: list[int]) -> dict[str, Any]:
+    """The common frame counts with their shares, and quantiles of the others."""
+    c = Counter(counts)
+    common = {fc: n for fc, n in sorted(c.items()) if n >= COMMON_FRAME_COUNT * len(counts)}
+    return {"frame_count_common": {str(fc): _share(n, len(counts)) for fc, n in common.items()},
+            "frame_count_rest": _q([fc for fc in counts if fc not in common])}
 
 
 def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
@@ -241,9 +286,11 @@ def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
     return rig_list
 
 
-def _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs) -> dict[str, Any]:
+def _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs, ends, back
+                ) -> dict[str, Any]:
     """Per slot (a human-rig bone's channel; other rigs pooled per channel): how its tracks
-    look (counts, shares of empty and constant tracks, quantiles of level, span, key density)."""
+    look (counts, shares of empty and constant tracks, quantiles of level, span, key density,
+    and the share of moving tracks with nonzero end codes that end on their first value)."""
     slot_key = np.array([slot_name(c, b, s) for c, b, s in
                          zip(track_class.tolist(), bones.tolist(), slots.tolist())])
     inner_per_frame = np.maximum(n_keys - 2, 0) / np.maximum(fcs - 2, 1)
@@ -255,7 +302,8 @@ def _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs) -
         slot_stats[key] = [int(sel.sum()), _share(np.sum(sel & all_zero), sel.sum()),
                            _share(np.sum(valued & (span == 0)), valued.sum()),
                            _q(level[valued], SLOT_QUANTILES), _q(span[moving], SLOT_QUANTILES),
-                           _q(inner_per_frame[moving & (fcs > 2)], SLOT_QUANTILES)]
+                           _q(inner_per_frame[moving & (fcs > 2)], SLOT_QUANTILES),
+                           _share(np.sum(moving & back), np.sum(moving & ends))]
     return slot_stats
 
 
@@ -280,8 +328,12 @@ def _code_stats(k: dict[str, np.ndarray], all_zero, n_keys, span) -> tuple[dict[
         ((k["value"] >= k["value"][prv]) & (k["value"] >= k["value"][nxt]))
         | ((k["value"] <= k["value"][prv]) & (k["value"] <= k["value"][nxt])))
     moving_inner = inner_keys & moving_track & (code > 0)
+    # a moving track's last code given its first: the ends of a track are alike
+    last_given_first = np.zeros((4, 4), dtype=np.int64)
+    np.add.at(last_given_first, (code[first & moving_track], code[last & moving_track]), 1)
     codes = {
         "first": shares(first & moving_track), "inner": shares(inner_keys & moving_track),
+        "last_given_first": [[_share(x, row.sum()) for x in row] for row in last_given_first],
         "last": shares(last & moving_track),
         "constant_first": shares(first & valued_track & ~moving_track),
         "constant_last": shares(last & valued_track & ~moving_track),
@@ -415,7 +467,7 @@ def measure(motn: MotnFile) -> dict[str, float]:
     sel = both & (code == 2) & (dv > 0)
     per_frame = (value[nxt] - value[prv]) / gap
     fc_tracks = np.repeat([r.frame_count for r in kf], [t.n_tracks for t in tables])
-    all_zero, n_keys, span, _, _ = _track_shapes(k, fc_tracks)
+    all_zero, n_keys, span, *_ = _track_shapes(k, fc_tracks)
     moving = ~all_zero & (span > 0) & (fc_tracks > 2)
     counts = np.bincount(code, minlength=4)
     blocks = [parse_extra(b) for b in motn.extra_blocks]
