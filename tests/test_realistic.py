@@ -73,6 +73,35 @@ def test_realistic_figures_match_the_real_file(corpus, real_model):
     assert abs(cov["tracks_median"] - real["tracks_median"]) > 0.5 * real["tracks_median"]
 
 
+def _whole_record_figures(motn: motn_kaitai.MotnFile) -> tuple[list[int], list[float]]:
+    """Frame counts of the records whose every moving track is keyed only at its two ends,
+    and per record (five such tracks or more) the share of moving tracks with nonzero end
+    codes that end on their first value."""
+    ends_only, returns = [], []
+    for rec in {id(s.record): s.record for s in motn.sequences if s.kind == "keyframed"}.values():
+        moving = [t for t in rec.tracks if np.ptp(np.asarray(t.values)) > 0]
+        if moving and all(len(t.frames) == 2 for t in moving):
+            ends_only.append(rec.frame_count)
+        ended = [t for t in moving if t.flags[0] and t.flags[-1]]
+        if len(ended) >= 5:
+            returns.append(float(np.mean([t.values[0] == t.values[-1] for t in ended])))
+    return ends_only, returns
+
+
+def test_records_return_and_key_short_clips_as_wholes(corpus, real_model):
+    """As in the game's file, a record returns to its first pose in most of its tracks or in
+    hardly any, and some short clips key every track only at its ends (none from 26 frames,
+    where the profile's share is 0)."""
+    profile = stats.load_profile()
+    for motn in (real_model, *map(motn_kaitai.load, corpus)):
+        ends_only, returns = _whole_record_figures(motn)
+        assert np.quantile(returns, 0.5) <= 0.2 and np.quantile(returns, 0.9) >= 0.6, \
+            np.quantile(returns, (0.5, 0.9))
+        assert len(ends_only) >= 2 and max(ends_only) < 26, ends_only
+    bands, shares = profile["ends_only_by_length"]["bands"], profile["ends_only_by_length"]["share"]
+    assert shares[-1] == 0.0 and bands[-1] == 26 and shares[0] > 0.3
+
+
 def _bones_per_rig(data: bytes) -> dict[int, set[int]]:
     out: dict[int, set[int]] = {}
     for seq in motn_kaitai.load(data).sequences:
