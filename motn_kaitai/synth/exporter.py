@@ -91,6 +91,7 @@ def reduce_keys(values: np.ndarray, slopes: np.ndarray, inner_keys: np.ndarray,
     row_of = index // f
     inv_span = np.repeat(inv_span, f)
     weight = np.repeat(bone_weight, f)
+    any_together = bool(together.any())
     joined = np.repeat(together, f)
     together_frame = bone_frame * 2 + joined  # a bone's frame among its together rows
     n_joined = np.bincount(together_frame, minlength=2 * (int(bone_frame[-1]) + 1))
@@ -104,7 +105,7 @@ def reduce_keys(values: np.ndarray, slopes: np.ndarray, inner_keys: np.ndarray,
         shared = (np.bincount(bone_frame, weights=miss) / bone_rows)[bone_frame]
         score = (miss + BONE_MISS * weight_on * shared + tie * middle) * \
             (1.0 + weight * bone_keys[bone_frame]) * (1.0 + RECORD_KEYS * record_keys[frame_of])
-        if together.any():  # together rows score alike: their mean, so they pick alike
+        if any_together:  # together rows score alike: their mean, so they pick alike
             mean = np.bincount(together_frame, weights=score,
                                minlength=len(n_joined)) / np.maximum(n_joined, 1)
             score = np.where(joined, mean[together_frame], score)

@@ -192,11 +192,11 @@ class _Realistic:
                     return quantile_draw(u, stats["density"], self.slot_quantiles)
         return quantile_draw(u, self.pooled_density, self.slot_quantiles)
 
-    def length_ratio(self, fc: int) -> float:
-        """How densely a clip of ``fc`` frames keys against the median (short and long clips
-        key sparsely: the profile's ``density_by_length``)."""
-        table = self.profile["density_by_length"]
-        return float(table["ratio"][bisect.bisect_right(table["bands"], fc)])
+    def by_length(self, table: str, field: str, fc: int) -> float:
+        """The profile's ``table[field]`` entry for the length band of ``fc`` frames
+        (``density_by_length`` ratios, ``ends_only_by_length`` shares)."""
+        entry = self.profile[table]
+        return float(entry[field][bisect.bisect_right(entry["bands"], fc)])
 
     def bone_draws(self, bone: int, rig: int, fc: int, style: RecordStyle,
                    shared_frames: list[int], shared_latent: list[float],
@@ -247,7 +247,7 @@ class _Realistic:
         span = quantile_draw(u_span, stats["span"], self.slot_quantiles)
         u_density = blend(u_span, blend(draws.density, rng.random(), DENSITY_WEIGHTS[1]), SPAN_KEYS)
         density = quantile_draw(u_density, stats["density"], self.slot_quantiles) * \
-            self.length_ratio(fc)
+            self.by_length("density_by_length", "ratio", fc)  # long clips key sparsely
         returns = blend(draws.ret, rng.random(), RETURN_WEIGHTS[1]) < stats["returns"]
         return self.moving_track(bone, channel, axis, fc, rig, loop, level, span, density,
                                  style, draws, returns)
@@ -454,8 +454,8 @@ class _Realistic:
         rig = int(rig_entry["rig"])
         fc, u_frames = self.frame_count()
         style = RecordStyle.draw(rng)
-        ends = self.profile["ends_only_by_length"]  # a pose at each end, nothing between
-        style.ends_only = rng.random() < ends["share"][bisect.bisect_right(ends["bands"], fc)]
+        # a pose at each end, nothing between
+        style.ends_only = rng.random() < self.by_length("ends_only_by_length", "share", fc)
         n_tracks = sum(bin(mask).count("1") for _, mask in layout["bones"])
         context = blend(self.size_rank(n_tracks), u_frames, 0.5)
         style.state = blend(context, style.state, CONTEXT_STATE)
