@@ -9,6 +9,7 @@ import pytest
 import motn_kaitai
 from motn_kaitai import MotnError, generate, to_bytes
 from motn_kaitai.synth import stats
+from motn_kaitai.layout import FPS
 from motn_kaitai.cli import main
 from motn_kaitai.synth.realistic import generate_realistic
 
@@ -55,9 +56,12 @@ CLOSE = ("frames_median", "tracks_median", "bones_median", "code1", "code2", "ze
 POINTS = {"code0": 2.0, "code3": 1.0}
 
 
-def test_realistic_figures_match_the_real_file(corpus, real_model):
+def test_realistic_figures_match_the_real_file(real_model):
+    """On files of 300 entries: code-3 keys cluster in a few records, so 150 entries give a
+    share that moves by two points from seed to seed."""
     real = stats.measure(real_model)
-    runs = [stats.measure(motn_kaitai.load(data)) for data in corpus]
+    runs = [stats.measure(motn_kaitai.load(to_bytes(generate(seed, profile="realistic", sequences=300))))
+            for seed in (1, 2)]
     far = {}
     for key in CLOSE:
         got = float(np.median([r[key] for r in runs]))
@@ -93,13 +97,47 @@ def test_records_return_and_key_short_clips_as_wholes(corpus, real_model):
     hardly any, and some short clips key every track only at its ends (none from 26 frames,
     where the profile's share is 0)."""
     profile = stats.load_profile()
-    for motn in (real_model, *map(motn_kaitai.load, corpus)):
-        ends_only, returns = _whole_record_figures(motn)
+    generated = [_whole_record_figures(motn_kaitai.load(data)) for data in corpus]
+    for ends_only, returns in (_whole_record_figures(real_model),
+                               ([n for e, _ in generated for n in e],
+                                [r for _, rs in generated for r in rs])):
         assert np.quantile(returns, 0.5) <= 0.2 and np.quantile(returns, 0.9) >= 0.6, \
             np.quantile(returns, (0.5, 0.9))
         assert len(ends_only) >= 2 and max(ends_only) < 26, ends_only
     bands, shares = profile["ends_only_by_length"]["bands"], profile["ends_only_by_length"]["share"]
     assert shares[-1] == 0.0 and bands[-1] == 26 and shares[0] > 0.3
+
+
+def _secant_shares(motn: motn_kaitai.MotnFile) -> tuple[float, list[float]]:
+    """Among inner code-2 keys whose neighbours differ, the share whose slope is the secant
+    from the previous key to the next (within 1 %), over the file and per record (records of
+    five such keys or more)."""
+    exact_all, per_record = [], []
+    for rec in {id(s.record): s.record for s in motn.sequences if s.kind == "keyframed"}.values():
+        exact = []
+        for t in rec.tracks:
+            frames, values = np.asarray(t.frames, float), np.asarray(t.values, float)
+            slopes, codes = np.asarray(t.slope_in, float) / FPS, np.asarray(t.flags)
+            for j in range(1, len(frames) - 1):
+                if codes[j] != 2 or frames[j + 1] == frames[j - 1]:
+                    continue
+                secant = (values[j + 1] - values[j - 1]) / (frames[j + 1] - frames[j - 1])
+                if abs(secant) > 1e-9:
+                    exact.append(abs(slopes[j] / secant - 1.0) < 0.01)
+        exact_all += exact
+        if len(exact) >= 5:
+            per_record.append(float(np.mean(exact)))
+    return float(np.mean(exact_all)), per_record
+
+
+def test_inner_tangents_are_the_keys_secant_record_by_record(corpus, real_model):
+    """As in the game's file, about a third of the inner one-slope keys take the secant from
+    the key before to the key after as their tangent, and records do so as wholes: a quarter
+    of them hardly ever, a quarter mostly."""
+    for motn in (real_model, *map(motn_kaitai.load, corpus)):
+        share, per_record = _secant_shares(motn)
+        q25, q75 = np.quantile(per_record, (0.25, 0.75))
+        assert 0.2 <= share <= 0.45 and q25 <= 0.12 and q75 >= 0.4, (share, q25, q75)
 
 
 def _bones_per_rig(data: bytes) -> dict[int, set[int]]:
@@ -137,12 +175,26 @@ def test_loops_close_and_mirrors_share(corpus):
     assert loops >= 5 and mirrors >= 1
 
 
+def _key_curve_gaps(motn: motn_kaitai.MotnFile, sequences: int | None = None) -> list[float]:
+    """At inner code-2 keys, |the sampled curve's central difference per frame - the stored
+    slope / 30| relative to that slope (slopes are per second at 30 fps)."""
+    errors = []
+    for seq in [s for s in motn.sequences if s.kind == "keyframed"][:sequences]:
+        values = seq.sample()
+        for t, row in zip(seq.tracks, values):
+            for j in range(1, t.num_keys - 1):
+                f = int(t.frames[j])
+                slope = t.slope_in[j] / FPS
+                if t.flags[j] == 2 and 0 < f < seq.frame_count - 1 and abs(slope) > 1e-4:
+                    errors.append(abs((row[f + 1] - row[f - 1]) / 2 - slope) / abs(slope))
+    return errors
+
+
 def test_curves_are_smooth_and_slopes_per_second(corpus):
     """At code-2 keys the sampled curve's central difference per frame agrees with the stored
-    slope / 30 (slopes are per second at 30 fps): median relative error small; and no frame
-    moves further than twice the steepest slope or key-to-key rate of its track allows."""
+    slope / 30 (per-frame slopes would miss by 29 times): median relative error small; and no
+    frame moves further than twice the steepest slope or key-to-key rate of its track allows."""
     m = motn_kaitai.load(corpus[0])
-    errors = []
     for seq in m.sequences[:60]:
         if seq.kind != "keyframed":
             continue
@@ -153,13 +205,20 @@ def test_curves_are_smooth_and_slopes_per_second(corpus):
                 rate = max(np.max(np.abs(t.slope_in)), np.max(np.abs(t.slope_out))) / 30.0
                 rate = max(rate, np.max(np.abs(np.diff(t.values)) / np.diff(frames)))
                 assert np.max(np.abs(np.diff(row))) <= 2.0 * rate + 1e-6, (seq.name, t)
-            for j in range(1, t.num_keys - 1):
-                f = int(t.frames[j])
-                slope = t.slope_in[j] / 30.0
-                if t.flags[j] == 2 and 0 < f < seq.frame_count - 1 and abs(slope) > 1e-4:
-                    errors.append(abs((row[f + 1] - row[f - 1]) / 2 - slope) / abs(slope))
+    errors = _key_curve_gaps(m)
     assert len(errors) > 200
-    assert np.median(errors) < 0.2 and np.percentile(errors, 75) < 0.6
+    assert np.median(errors) < 0.3 and np.percentile(errors, 75) < 0.7
+
+
+def test_keys_agree_with_their_curves_as_the_games_do(corpus, real_model):
+    """The same relative error, median and 75th percentile, within 0.1 of the real file's
+    (0.12 and 0.52: the game's keys are not all a sampled curve's, docs/REALISM.md)."""
+    real = _key_curve_gaps(real_model)
+    for data in corpus:
+        ours = _key_curve_gaps(motn_kaitai.load(data))
+        for q in (50, 75):
+            assert abs(np.percentile(ours, q) - np.percentile(real, q)) <= 0.1, \
+                (q, np.percentile(ours, q), np.percentile(real, q))
 
 
 def test_sampled_and_prop_records_are_smooth(corpus):

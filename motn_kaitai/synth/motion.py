@@ -13,7 +13,7 @@ draws that structure; ``realistic`` turns its key frames, values and slopes into
 - :func:`pose_frames`: a bone's pose frames, bursty (a few frames apart, then long gaps).
 - :class:`BonePoses`: a bone's latent pose values on those frames, shared by its axes (and
   partly by its mirror and the whole record), with holds, returns and end holds.
-- :class:`Spline`: the C1 cubic through an axis's poses (:func:`smooth_slopes`), evaluated at
+- :class:`Spline`: the C1 cubic through an axis's poses (:func:`smooth_slopes`, eased per pose), evaluated at
   every frame by :func:`dense_curves` (the library's own Hermite segment,
   :func:`motn_kaitai.evaluate.hermite_cubic`): the dense curve whose keys ``exporter`` keeps
   where a key-reducing exporter would.
@@ -50,6 +50,10 @@ CONTEXT_SPAN = 0.3
 #: constant (the game's moving share, median per record, rises from 0.49 below 16 frames to
 #: 0.78 from 60; docs/REALISM.md).
 CONTEXT_STILL = 0.3
+#: Weight of a record's frame count's rank in its return draw: long clips return to their
+#: first value more often (the game's tracks back within 2 % of their range: 17 % below 16
+#: frames, 32 % from 40; docs/REALISM.md).
+CONTEXT_RETURN = 0.15
 #: Weight of a track's span draw in its density draw: tracks that move far take more keys.
 SPAN_KEYS = 0.4
 #: A track's slope at its first and last frame against its curve's: clips start about as fast
@@ -104,6 +108,18 @@ CLAMP = 2.0
 #: Per record, the chance that a bone keys all its moving axes on the same frames (quantiles,
 #: probabilities): a third of the game's records have no such bone, a tenth mostly such bones.
 TOGETHER = ([0.0, 0.0, 0.1, 0.35, 0.7, 1.0], [0.0, 0.3, 0.5, 0.75, 0.9, 1.0])
+#: Per record, the share of inner keys whose tangent is the keys' own secant, neighbour to
+#: neighbour (quantiles, probabilities): a quarter of the game's records have hardly any
+#: such key, a tenth mostly such keys (docs/REALISM.md).
+SECANT_RATE = ([0.0, 0.0, 0.03, 0.18, 0.5, 0.75, 0.9], [0.0, 0.2, 0.3, 0.5, 0.75, 0.9, 1.0])
+#: A pose's tangent against its smooth one, drawn per pose of a bone (quantiles,
+#: probabilities): an animator eases into some poses and pushes through others, so curves
+#: change speed at their poses as the game's do (rougher than one smooth spline; the keys
+#: still sample the curve, so their slopes agree with it: docs/REALISM.md).
+POSE_EASE = ([0.0, 0.3, 0.8, 1.0, 1.3, 2.0], [0.0, 0.1, 0.25, 0.5, 0.8, 1.0])
+#: Share of records that key every moving track on the same frames (the game's file: 4.3 %
+#: of its records key 80 % of their moving tracks or more on one set of inner frames).
+AS_ONE = 0.03
 #: Weight of the record's ``flat`` draw in a track's first and last codes.
 FLAT_ENDS = 0.6
 #: Code-3 keys among the inner ones that are not code 1, on top of the profile's share: what
@@ -183,6 +199,8 @@ class RecordStyle:
     apart: float = 0.0  #: chance that a track keys frames of its own, not its bone's
     together: float = 0.0  #: chance that a bone keys all its moving axes on the same frames
     ends_only: bool = False  #: every track keyed at its first and last frame only
+    secant: float = 0.0  #: share of inner keys whose tangent is the keys' own secant
+    as_one: bool = False  #: every moving track keyed on the same frames
 
     @classmethod
     def draw(cls, rng: random.Random) -> RecordStyle:
@@ -194,7 +212,8 @@ class RecordStyle:
                    end_hold=rng.uniform(*END_HOLD), ret=rng.random(), code3=code3,
                    code1=code1, flat=flat,
                    apart=quantile_draw(rng.random(), *APART),
-                   together=quantile_draw(rng.random(), *TOGETHER))
+                   together=quantile_draw(rng.random(), *TOGETHER),
+                   secant=quantile_draw(rng.random(), *SECANT_RATE))
 
 
 def gap_scale(keys_per_frame: float) -> float:
@@ -278,6 +297,8 @@ class BonePoses:
             self.held[-1] = True
         if n > 1 and all(self.held[1:]):  # a bone that never leaves its first pose is constant
             self.held[rng.randrange(1, n)] = False
+        #: Each pose's tangent against its smooth one (the bone's axes ease together).
+        self.ease = [quantile_draw(rng.random(), *POSE_EASE) for _ in range(n)]
 
     def axis(self, loop: bool, key: tuple[str, str], moving_ends: tuple[bool, bool] = (False, False),
              returns: bool = False) -> tuple[list[float], list[bool]]:
@@ -340,10 +361,12 @@ class Spline:
 
     @classmethod
     def through(cls, knots: list[int], values: list[float], *, loop: bool, flat_start: bool,
-                flat_end: bool, held: list[bool]) -> Spline:
-        """Smooth tangents (:func:`smooth_slopes`), flat where asked and at both ends of
-        every hold."""
+                flat_end: bool, held: list[bool], ease: list[float] | None = None) -> Spline:
+        """Smooth tangents (:func:`smooth_slopes`) times ``ease`` per knot, flat where asked
+        and at both ends of every hold."""
         slopes = smooth_slopes(knots, values, loop)
+        if ease is not None:
+            slopes = [s * e for s, e in zip(slopes, ease)]
         for i in range(1, len(knots)):
             if held[i] and values[i] == values[i - 1]:
                 slopes[i] = slopes[i - 1] = 0.0

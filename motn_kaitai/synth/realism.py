@@ -8,7 +8,8 @@
 The features are statistics of the curves and keys, never the curves themselves: key timing
 (density, spacing, bursts), key schedules shared with the bone's other axes and with the rest of
 the record, curve texture (holds, energy above 3 Hz, roughness, extrema, returns to the start
-value, easing at the ends), slopes (codes, code-3 in/out, stored slope against the curve),
+value, easing at the ends), slopes (codes, code-3 in/out, stored slope against the curve, by
+the curve's range and by the slope),
 correlation with the bone's other axes and with the mirrored limb, and per record the
 composition (unused, constant and moving tracks, keys per frame, code shares) with the spread of
 its tracks' figures. ``tools/realism`` prints the table that docs/REALISM.md quotes.
@@ -45,7 +46,7 @@ TRACK_FEATURES = (
     "end_return", "start_ease", "end_ease", "roughness", "extrema_per_frame", "code1_share",
     "code3_share", "first_code", "last_code", "code3_log_out_in", "keys_at_extrema",
     "slope_error", "peak_position", "step_kurtosis", "bone_correlation", "mirror_correlation",
-    "log_range",
+    "log_range", "key_curve_gap",
 )
 #: Spread of these track features is summarised per record (quartiles).
 _SPREAD = ("keys_per_frame", "gap_cv", "shared_with_bone", "hold_share", "energy_3hz",
@@ -215,6 +216,14 @@ def _track_row(t, row: np.ndarray, fc: int, inner: list[set[int]], i: int, sibli
     slope_err = 0.0
     if two.any():
         slope_err = float(np.median(np.abs(s_in[two] / FPS - grad[frames[two]])) / span)
+    # the stored slope against the curve's central difference, relative to the slope: keys
+    # sampled from a curve agree with it, keys with tangents of their own less so
+    agree = two & (np.abs(s_in) > 1e-9)
+    key_gap = -1.0
+    if agree.any():
+        f_two = frames[agree]
+        central = (row[f_two + 1] - row[f_two - 1]) / 2
+        key_gap = float(np.median(np.abs(central - s_in[agree] / FPS) / np.abs(s_in[agree] / FPS)))
     centred = step - step.mean() if len(step) else step
     var = float(np.mean(centred ** 2)) if len(step) > 3 else 0.0
     kurt = float(np.mean(centred ** 4) / var ** 2) if var > 0 else 0.0  # bursts of motion
@@ -229,6 +238,7 @@ def _track_row(t, row: np.ndarray, fc: int, inner: list[set[int]], i: int, sibli
         float(np.mean(codes_inner == 3)) if len(codes_inner) else 0.0, float(flags[0]), float(flags[-1]),
         ratio, at_ext, slope_err, float(np.argmax(np.abs(row - row[0])) / fc), kurt, bone_corr,
         _corr(row, mirror_row) if mirror_row is not None else -1.0, float(np.log(span)),
+        key_gap,
     ]
 
 

@@ -49,8 +49,9 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
 from .exporter import reduce_keys
-from .motion import (BONE_KEYS, CODE3_TOPUP, CONTEXT_SPAN, CONTEXT_STATE, CONTEXT_STILL, DENSITY_WEIGHTS,
-                     END_EASE, FLAT_ENDS, RECORD_FRAMES, RETURN_WEIGHTS, SETTLE, SPAN_KEYS, SPAN_WEIGHTS,
+from .motion import (AS_ONE, BONE_KEYS, CODE3_TOPUP, CONTEXT_RETURN, CONTEXT_SPAN, CONTEXT_STATE,
+                     CONTEXT_STILL, DENSITY_WEIGHTS, END_EASE, FLAT_ENDS, RECORD_FRAMES,
+                     RETURN_WEIGHTS, SETTLE, SPAN_KEYS, SPAN_WEIGHTS,
                      START_EASE, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, RecordStyle, Spline,
                      blend, code3_slopes, dense_curves, gap_scale, pose_frames, quantile_draw, quantile_rank,
                      walk)
@@ -282,7 +283,7 @@ class _Realistic:
             values = [v - v1 * min(max((f - f0) / (f1 - f0), 0.0), 1.0)
                       for v, f in zip(values, poses.frames)]
         spline = Spline.through(poses.frames, values, loop=loop, flat_start=first == 1,
-                                flat_end=last == 1, held=held)
+                                flat_end=last == 1, held=held, ease=poses.ease)
         if not loop:  # clips ease into their last frame more than out of their first
             spline.slopes[0] *= rng.uniform(*START_EASE)
             spline.slopes[-1] *= rng.uniform(*END_EASE)
@@ -322,8 +323,9 @@ class _Realistic:
         forced = np.zeros((len(plans), fc), dtype=bool)
         for row, p in enumerate(plans):
             forced[row, p.zero_frames] = True
-        bones = np.array([p.bone for p in plans], dtype=np.int64)
-        together = np.array([p.together for p in plans], dtype=bool)
+        # a record keyed as one: all its moving tracks one "bone", keyed on the same frames
+        bones = np.array([0 if style.as_one else p.bone for p in plans], dtype=np.int64)
+        together = np.array([style.as_one or p.together for p in plans], dtype=bool)
         weight = np.array([0.0 if p.apart and not p.together else BONE_KEYS for p in plans])
         keep = reduce_keys(values, slopes, np.array([p.n_inner for p in plans], dtype=np.int64),
                            forced, bones, weight, together)
@@ -349,6 +351,10 @@ class _Realistic:
             frames = sorted({*frames, int(np.argmax(away)) + 1})
             values = curve[frames].tolist()
             slopes = (curve_slopes[frames] * FPS).tolist()
+        for j in range(1, len(slopes) - 1):  # some keys take the keys' secant, not the curve's
+            df = frames[j + 1] - frames[j - 1]
+            if rng.random() < style.secant and df > 0:
+                slopes[j] = (values[j + 1] - values[j - 1]) / df * FPS
         c = self.inner_codes(values, style)
         c[0], c[-1] = p.first, p.last
         zero = set(p.zero_frames)
@@ -456,11 +462,13 @@ class _Realistic:
         style = RecordStyle.draw(rng)
         # a pose at each end, nothing between
         style.ends_only = rng.random() < self.by_length("ends_only_by_length", "share", fc)
+        style.as_one = rng.random() < AS_ONE
         n_tracks = sum(bin(mask).count("1") for _, mask in layout["bones"])
         context = blend(self.size_rank(n_tracks), u_frames, 0.5)
         style.state = blend(context, style.state, CONTEXT_STATE)
         style.span = blend(u_frames, style.span, CONTEXT_SPAN)
         style.still = blend(u_frames, style.still, CONTEXT_STILL)
+        style.ret = blend(1.0 - u_frames, style.ret, CONTEXT_RETURN)
         shared_frames = pose_frames(rng, fc, style.burst,
                                     gap_scale(self.keys_per_frame(style.density)))
         shared_latent = walk(rng, shared_frames)
