@@ -77,12 +77,17 @@ def test_realistic_figures_match_the_real_file(real_model):
     assert abs(cov["tracks_median"] - real["tracks_median"]) > 0.5 * real["tracks_median"]
 
 
+def _keyframed_records(motn: motn_kaitai.MotnFile) -> list[motn_kaitai.Record]:
+    """Each keyframed record its sequences name, once (mirrors and aliases share one)."""
+    return list({id(s.record): s.record for s in motn.sequences if s.kind == "keyframed"}.values())
+
+
 def _whole_record_figures(motn: motn_kaitai.MotnFile) -> tuple[list[int], list[float]]:
     """Frame counts of the records whose every moving track is keyed only at its two ends,
     and per record (five such tracks or more) the share of moving tracks with nonzero end
     codes that end on their first value."""
     ends_only, returns = [], []
-    for rec in {id(s.record): s.record for s in motn.sequences if s.kind == "keyframed"}.values():
+    for rec in _keyframed_records(motn):
         moving = [t for t in rec.tracks if np.ptp(np.asarray(t.values)) > 0]
         if moving and all(len(t.frames) == 2 for t in moving):
             ends_only.append(rec.frame_count)
@@ -113,7 +118,7 @@ def _secant_shares(motn: motn_kaitai.MotnFile) -> tuple[float, list[float]]:
     from the previous key to the next (within 1 %), over the file and per record (records of
     five such keys or more)."""
     exact_all, per_record = [], []
-    for rec in {id(s.record): s.record for s in motn.sequences if s.kind == "keyframed"}.values():
+    for rec in _keyframed_records(motn):
         exact = []
         for t in rec.tracks:
             frames, values = np.asarray(t.frames, float), np.asarray(t.values, float)

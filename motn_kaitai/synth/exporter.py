@@ -26,6 +26,8 @@ __all__ = ["reduce_keys"]
 #: Weight of the bone's mean miss at a frame beside the track's own (so that a bone's axes,
 #: even those with a key or two, pick the frames where the bone as a whole moves).
 BONE_MISS = 1.0
+#: How much more a frame weighs that some track of the record already keys (the game's
+#: records key many tracks on the same frames: schedule concurrency, docs/REALISM.md).
 RECORD_KEYS = 0.3
 #: Among frames that miss the curve equally (a flat stretch), the one farthest from a key wins.
 _TIE = 1e-6
@@ -74,7 +76,8 @@ def reduce_keys(values: np.ndarray, slopes: np.ndarray, inner_keys: np.ndarray,
     need = np.minimum(np.maximum(inner_keys - (have - 2), 0), f - have)
     new_bone = np.r_[True, bone_of_row[1:] != bone_of_row[:-1]]
     bone_index = np.cumsum(new_bone) - 1
-    if together.any():  # a bone keyed as one: its axes want the same number of keys
+    any_together = bool(together.any())
+    if any_together:  # a bone keyed as one: its axes want the same number of keys
         n_together = np.bincount(bone_index, weights=together)
         mean_need = np.bincount(bone_index, weights=need * together) / np.maximum(n_together, 1)
         need = np.where(together, (mean_need[bone_index] + 0.5).astype(np.int64), need)
@@ -91,7 +94,6 @@ def reduce_keys(values: np.ndarray, slopes: np.ndarray, inner_keys: np.ndarray,
     row_of = index // f
     inv_span = np.repeat(inv_span, f)
     weight = np.repeat(bone_weight, f)
-    any_together = bool(together.any())
     joined = np.repeat(together, f)
     together_frame = bone_frame * 2 + joined  # a bone's frame among its together rows
     n_joined = np.bincount(together_frame, minlength=2 * (int(bone_frame[-1]) + 1))

@@ -13,8 +13,8 @@ draws that structure; ``realistic`` turns its key frames, values and slopes into
 - :func:`pose_frames`: a bone's pose frames, bursty (a few frames apart, then long gaps).
 - :class:`BonePoses`: a bone's latent pose values on those frames, shared by its axes (and
   partly by its mirror and the whole record), with holds, returns and end holds.
-- :class:`Spline`: the C1 cubic through an axis's poses (:func:`smooth_slopes`, eased per pose), evaluated at
-  every frame by :func:`dense_curves` (the library's own Hermite segment,
+- :class:`Spline`: the C1 cubic through an axis's poses (:func:`smooth_slopes`, eased per
+  pose), evaluated at every frame by :func:`dense_curves` (the library's own Hermite segment,
   :func:`motn_kaitai.evaluate.hermite_cubic`): the dense curve whose keys ``exporter`` keeps
   where a key-reducing exporter would.
 

@@ -221,9 +221,9 @@ def _track_row(t, row: np.ndarray, fc: int, inner: list[set[int]], i: int, sibli
     agree = two & (np.abs(s_in) > 1e-9)
     key_gap = -1.0
     if agree.any():
-        f_two = frames[agree]
-        central = (row[f_two + 1] - row[f_two - 1]) / 2
-        key_gap = float(np.median(np.abs(central - s_in[agree] / FPS) / np.abs(s_in[agree] / FPS)))
+        at, stored = frames[agree], s_in[agree] / FPS
+        central = (row[at + 1] - row[at - 1]) / 2
+        key_gap = float(np.median(np.abs(central - stored) / np.abs(stored)))
     centred = step - step.mean() if len(step) else step
     var = float(np.mean(centred ** 2)) if len(step) > 3 else 0.0
     kurt = float(np.mean(centred ** 4) / var ** 2) if var > 0 else 0.0  # bursts of motion

@@ -51,10 +51,9 @@ from ..writer import encode_record
 from .exporter import reduce_keys
 from .motion import (AS_ONE, BONE_KEYS, CODE3_TOPUP, CONTEXT_RETURN, CONTEXT_SPAN, CONTEXT_STATE,
                      CONTEXT_STILL, DENSITY_WEIGHTS, END_EASE, FLAT_ENDS, RECORD_FRAMES,
-                     RETURN_WEIGHTS, SETTLE, SPAN_KEYS, SPAN_WEIGHTS,
-                     START_EASE, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, RecordStyle, Spline,
-                     blend, code3_slopes, dense_curves, gap_scale, pose_frames, quantile_draw, quantile_rank,
-                     walk)
+                     RETURN_WEIGHTS, SETTLE, SPAN_KEYS, SPAN_WEIGHTS, START_EASE, STATE_WEIGHTS,
+                     STILL_WEIGHTS, BonePoses, RecordStyle, Spline, blend, code3_slopes,
+                     dense_curves, gap_scale, pose_frames, quantile_draw, quantile_rank, walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]

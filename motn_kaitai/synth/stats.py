@@ -179,7 +179,6 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
 
     codes, repeated, n = _code_stats(k, all_zero, n_keys, span)
 
-
     # names and sharing
     entries = [s.name for s in motn.sequences]
     groups = [len(v) for v in names.values()]
