@@ -60,12 +60,12 @@ def realistic_auc(real_features, realistic_features) -> tuple[float, float]:
             _auc(real_features, realistic_features, "tracks"))
 
 
-#: What the profile reaches now on this sample (docs/REALISM.md: 0.904 and 0.793; before
-#: round three's fifth session 0.944 and 0.826 on its features, 0.944 and 0.811 on the
-#: fourth's; 0.961 and 0.884 before the fourth, 0.952 and 0.892 before the third, 0.975 and
-#: 0.906 before the second; a sample this small moves by about 0.02 with the draw): a guard
-#: against sliding back while the goal is open.
-RECORD_TODAY, TRACK_TODAY = 0.93, 0.82
+#: What the profile reaches now on this sample (docs/REALISM.md: 0.887 and 0.786; before
+#: round three's sixth session 0.904 and 0.793, before its fifth 0.944 and 0.826 on its
+#: features, 0.944 and 0.811 on the fourth's; 0.961 and 0.884 before the fourth, 0.952 and
+#: 0.892 before the third, 0.975 and 0.906 before the second; a sample this small moves by
+#: about 0.02 with the draw): a guard against sliding back while the goal is open.
+RECORD_TODAY, TRACK_TODAY = 0.91, 0.81
 
 
 def test_realistic_records_are_no_easier_to_tell_than_today(realistic_auc):
@@ -73,8 +73,8 @@ def test_realistic_records_are_no_easier_to_tell_than_today(realistic_auc):
     assert record <= RECORD_TODAY and track <= TRACK_TODAY, realistic_auc
 
 
-@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.904, "
-                   "track 0.793 on this sample (docs/REALISM.md); strict, so reaching the "
+@pytest.mark.xfail(strict=True, reason="issue 27 open: the profile is at record AUC 0.887, "
+                   "track 0.786 on this sample (docs/REALISM.md); strict, so reaching the "
                    "goal fails here until this mark goes")
 def test_realistic_records_reach_the_goal(realistic_auc):
     record, track = realistic_auc

@@ -226,6 +226,162 @@ def test_keys_agree_with_their_curves_as_the_games_do(corpus, real_model):
                 (q, np.percentile(ours, q), np.percentile(real, q))
 
 
+@pytest.fixture(scope="module")
+def wide() -> motn_kaitai.MotnFile:
+    """One realistic file of 600 entries: figures per record or per frame count that 150
+    entries leave too noisy."""
+    return motn_kaitai.load(to_bytes(generate(3, profile="realistic", sequences=600)))
+
+
+def _track_state(t: motn_kaitai.Track) -> int:
+    """0 unused (every key code 0), 1 constant (one value), 2 moving."""
+    if not np.any(np.asarray(t.flags)):
+        return 0
+    return 1 if np.ptp(np.asarray(t.values)) == 0 else 2
+
+
+def _state_histograms(motn: motn_kaitai.MotnFile) -> tuple[np.ndarray, np.ndarray, float]:
+    """In the file's most common layout (bone, channel and axis per track): per record the
+    number of unused tracks and of constant ones (each as shares of records, 0 to 8, 9 for
+    more), and the correlation of the two counts."""
+    by_layout: dict[tuple, list[list[int]]] = {}
+    for rec in _keyframed_records(motn):
+        layout = tuple((t.bone_id, t.channel, t.axis) for t in rec.tracks)
+        by_layout.setdefault(layout, []).append([_track_state(t) for t in rec.tracks])
+    states = np.array(max(by_layout.values(), key=len))
+    unused, constant = (states == 0).sum(axis=1), (states == 1).sum(axis=1)
+    hist = [np.bincount(np.minimum(c, 9), minlength=10) / len(c) for c in (unused, constant)]
+    return hist[0], hist[1], float(np.corrcoef(unused, constant)[0, 1])
+
+
+def test_records_leave_tracks_unused_or_constant_in_groups(wide, real_model):
+    """The game's records leave tracks unused or constant in groups (a hinge's other axes, a
+    still arm), not one by one: in its most common layout the numbers per record spread as
+    the game's (total variation of the histograms at most 0.15; a draw per track or bone
+    gave 0.25 for the unused), few records leave no track unused, and the two numbers are
+    hardly correlated (the profile's factor model, docs/REALISM.md)."""
+    real_unused, real_constant, real_corr = _state_histograms(real_model)
+    unused, constant, corr = _state_histograms(wide)
+    assert 0.5 * np.abs(unused - real_unused).sum() <= 0.15, (unused.round(3), real_unused.round(3))
+    assert 0.5 * np.abs(constant - real_constant).sum() <= 0.15, (constant.round(3),
+                                                                  real_constant.round(3))
+    assert unused[0] <= real_unused[0] + 0.05, (unused[0], real_unused[0])
+    assert abs(corr - real_corr) <= 0.2, (corr, real_corr)
+
+
+def test_state_factors_are_statistics_of_the_common_layouts():
+    """The profile's factor model: per layout of enough records one row of loadings for the
+    frame-count rank and two per track, each of STATE_FACTORS numbers, every row's
+    communality below 1 (a uniqueness remains)."""
+    profile = stats.load_profile()
+    models = profile["state_factors"]
+    assert models, "no layout has a factor model"
+    for name, rows in models.items():
+        rig, index = map(int, name.split("."))
+        layout = next(r for r in profile["rigs"] if r["rig"] == rig)["layouts"][index]
+        assert layout["records"] >= stats.STATE_FACTORS_MIN
+        tracks = sum(bin(mask).count("1") for _, mask in layout["bones"])
+        assert len(rows) == 1 + 2 * tracks and {len(r) for r in rows} == {stats.STATE_FACTORS}
+        assert max(sum(x * x for x in r) for r in rows) < 1.0
+
+
+def _last_segment_overshoot(motn: motn_kaitai.MotnFile) -> float:
+    """Share of the moving tracks' last key segments (3 frames or longer, keys apart) where
+    the sampled curve passes beyond both its keys by more than 1 % of the track's range."""
+    over = []
+    for seq in [s for s in motn.sequences if s.kind == "keyframed"]:
+        values = seq.sample()
+        for t, row in zip(seq.tracks, values):
+            span = np.ptp(row)
+            frames = np.asarray(t.frames)
+            if span <= 0 or len(frames) < 2 or frames[-1] - frames[-2] < 2:
+                continue
+            a, b = row[frames[-2]], row[frames[-1]]
+            if a == b:
+                continue
+            seg = row[frames[-2]:frames[-1] + 1]
+            over.append(max(seg.max() - max(a, b), min(a, b) - seg.min()) > 0.01 * span)
+    return float(np.mean(over))
+
+
+def test_last_segments_overshoot_as_the_games_do(wide, real_model):
+    """A sampled curve's keys overshoot their last key twice as often as the game's (0.25
+    of last segments against 0.125): some segments keep their cubic between their keys."""
+    real, ours = _last_segment_overshoot(real_model), _last_segment_overshoot(wide)
+    assert abs(ours - real) <= 0.06, (ours, real)
+
+
+def test_limit_overshoot_keeps_a_segment_between_its_keys():
+    from motn_kaitai.evaluate import cubic_at, hermite_cubic
+    from motn_kaitai.synth.realistic import limit_overshoot
+    frames, values = [0, 10, 20], [0.0, 1.0, 1.5]
+    s_in, s_out = [0.0, 30.0, 3.0], [0.0, 30.0, 3.0]  # 1 per frame: 10 steps per segment
+    limit_overshoot(frames, values, s_in, s_out, [1, 2, 1], 0, 3.0)
+    assert s_in[1] == s_out[1] and abs(s_in[1] / FPS * 10 - 3.0) < 1e-9  # one slope stays one
+    u = np.linspace(0, 1, 101)
+    curve = cubic_at(u, 0.0, *hermite_cubic(1.0, s_out[0] / FPS * 10, s_in[1] / FPS * 10))
+    assert curve.min() >= -1e-12 and curve.max() <= 1.0 + 1e-12
+    # a split key changes only the segment's side; a slope against the step is cut back
+    s_in, s_out = [0.0, 30.0, -30.0], [0.0, -30.0, 0.0]
+    limit_overshoot(frames, values, s_in, s_out, [1, 3, 3], 1, 3.0, against=0.3)
+    assert s_in[1] == 30.0 and abs(s_out[1] / FPS * 10 / 0.5 + 0.3) < 1e-9 and s_in[2] == -30.0
+
+
+def _out_and_back(rec: motn_kaitai.Record) -> bool:
+    """Every moving track keys the first frame, the middle one and the last, nothing else."""
+    mid = (rec.frame_count - 1) // 2
+    moving = [t for t in rec.tracks if _track_state(t) == 2]
+    return bool(moving) and all(np.asarray(t.frames).tolist() == [0, mid, rec.frame_count - 1]
+                                for t in moving)
+
+
+def test_out_and_back_records_as_in_the_games_60_frame_clips(wide, real_model):
+    """Nearly half of the game's 60-frame clips go out to one pose and back, keyed at frames
+    0, 29 and 59 only, mostly flat there, most of their tracks constant; other lengths hardly
+    ever. The profile's ``middle_pose`` holds the shares, and generated files follow them
+    (a file of 600 entries has about 25 such clips: a binomial bound)."""
+    shares = stats.load_profile()["middle_pose"]
+    assert shares["60"] > 0.3 and shares["rest"] < 0.01
+    for motn in (real_model, wide):
+        sixty = [r for r in _keyframed_records(motn) if r.frame_count == 60]
+        found = [r for r in sixty if _out_and_back(r)]
+        share = shares["60"]  # within three binomial deviations of the profile's share
+        assert len(sixty) >= 15 and len(found) >= 3 and abs(len(found) / len(sixty) - share) \
+            <= 3 * (share * (1 - share) / len(sixty)) ** 0.5, (len(found), len(sixty))
+        tracks = [t for r in found for t in r.tracks]
+        moving = [t for t in tracks if _track_state(t) == 2]
+        assert np.mean([t.flags[1] == 1 for t in moving]) >= 0.8
+        assert len(moving) <= 0.4 * len(tracks), (len(moving), len(tracks))
+
+
+def _split_constant_records(motn: motn_kaitai.MotnFile) -> tuple[float, float]:
+    """Share of records with a constant track that starts on a code-3 key, and how many
+    such tracks those records have on average."""
+    counts = [sum(_track_state(t) == 1 and t.flags[0] == 3 for t in rec.tracks)
+              for rec in _keyframed_records(motn)]
+    having = [c for c in counts if c]
+    return len(having) / len(counts), float(np.mean(having))
+
+
+def test_constant_tracks_start_split_in_a_few_records(wide, real_model):
+    """The game's constant tracks that start on a code-3 key (5 % of them) sit in a fifth
+    of its records, three or so to a record; drawn per track they were in twice as many
+    records, one or two to each."""
+    real_share, real_mean = _split_constant_records(real_model)
+    share, mean = _split_constant_records(wide)
+    assert abs(share - real_share) <= 0.08 and mean >= 2.0, (share, mean, real_share, real_mean)
+
+
+def test_flat_inner_keys_are_code_1(wide, real_model):
+    """The game hardly ever stores a flat inner tangent as code 2: flat keys are code 1."""
+    def flat_code2(motn: motn_kaitai.MotnFile) -> float:
+        flags = [(t.flags[j], t.slope_in[j]) for rec in _keyframed_records(motn)
+                 for t in rec.tracks for j in range(1, t.num_keys - 1)]
+        two = [s for c, s in flags if c == 2]
+        return float(np.mean([s == 0 for s in two]))
+    assert flat_code2(wide) <= flat_code2(real_model) + 0.01
+
+
 def test_sampled_and_prop_records_are_smooth(corpus):
     """Their decoded arrays move little from frame to frame compared with their range (the
     coverage profile's sampled angles are noise)."""

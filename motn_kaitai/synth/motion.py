@@ -105,6 +105,21 @@ APART = ([0.0, 0.0, 0.05, 0.2, 0.9], [0.0, 0.4, 0.7, 0.88, 1.0])
 #: A pose's tangent is at most this many times the gentler secant beside it (3 keeps a
 #: cubic monotone between monotone poses; 2 measured closer to the game's curves).
 CLAMP = 2.0
+#: A key segment's slopes in units of its step over its length: up to this length a cubic
+#: whose slopes follow its step stays between its two keys (Fritsch-Carlson's 3).
+MONOTONE = 3.0
+#: Share of the inner and of the last segments whose slopes are held to MONOTONE, and how far
+#: (same units) the slope into a last segment may point against its step: the keys of a
+#: sampled curve overshoot their last key twice as often as the game's (docs/REALISM.md).
+MONOTONE_RATES, AGAINST_LAST = (0.25, 0.6), 0.3
+#: Share of records whose constant tracks may start on a code-3 key: the game's such tracks
+#: (5 % of its constant ones) sit in a fifth of its records, about three to a record.
+SPLIT_CONSTANT = 0.27
+#: Out-and-back records (keys at the ends and the middle only, the profile's
+#: ``middle_pose``): the share of their tracks whose middle key is flat, how far their end
+#: codes lean to flat (a ``flat`` draw at least this), and how far their tracks lean to
+#: constant (latent units: the game's are 65 % constant, 20 % moving, 16 % unused).
+MIDDLE_FLAT, MIDDLE_ENDS_FLAT, MIDDLE_STILL = 0.94, 0.9, 2.0
 #: Per record, the chance that a bone keys all its moving axes on the same frames (quantiles,
 #: probabilities): a third of the game's records have no such bone, a tenth mostly such bones.
 TOGETHER = ([0.0, 0.0, 0.1, 0.35, 0.7, 1.0], [0.0, 0.3, 0.5, 0.75, 0.9, 1.0])
@@ -201,6 +216,8 @@ class RecordStyle:
     ends_only: bool = False  #: every track keyed at its first and last frame only
     secant: float = 0.0  #: share of inner keys whose tangent is the keys' own secant
     as_one: bool = False  #: every moving track keyed on the same frames
+    split_constant: bool = False  #: its constant tracks may start on a code-3 key
+    middle: bool = False  #: out and back: every moving track keyed at its ends and middle only
 
     @classmethod
     def draw(cls, rng: random.Random) -> RecordStyle:

@@ -32,9 +32,11 @@ Only Python's ``random.Random`` makes choices, and curves use only IEEE-exact ar
 from __future__ import annotations
 
 import bisect
+import math
 import random
 import struct
 from dataclasses import dataclass
+from statistics import NormalDist
 from typing import Any
 
 import numpy as np
@@ -49,11 +51,13 @@ from ..layout import (ENTRY_SIZE, EXTRA_COMMAND_SIZES, HEADER_SIZE, NAME_POINTER
 from ..model import MotnFile, Record, Sequence, Track
 from ..writer import encode_record
 from .exporter import reduce_keys
-from .motion import (AS_ONE, BONE_KEYS, CODE3_TOPUP, CONTEXT_RETURN, CONTEXT_SPAN, CONTEXT_STATE,
-                     CONTEXT_STILL, DENSITY_WEIGHTS, END_EASE, FLAT_ENDS, RECORD_FRAMES,
-                     RETURN_WEIGHTS, SETTLE, SPAN_KEYS, SPAN_WEIGHTS, START_EASE, STATE_WEIGHTS,
-                     STILL_WEIGHTS, BonePoses, RecordStyle, Spline, blend, code3_slopes,
-                     dense_curves, gap_scale, pose_frames, quantile_draw, quantile_rank, walk)
+from .motion import (AGAINST_LAST, AS_ONE, BONE_KEYS, CODE3_TOPUP, CONTEXT_RETURN, CONTEXT_SPAN,
+                     CONTEXT_STATE, CONTEXT_STILL, DENSITY_WEIGHTS, END_EASE, FLAT_ENDS,
+                     MIDDLE_ENDS_FLAT, MIDDLE_FLAT, MIDDLE_STILL, MONOTONE, MONOTONE_RATES,
+                     RECORD_FRAMES, RETURN_WEIGHTS, SETTLE, SPAN_KEYS, SPAN_WEIGHTS, SPLIT_CONSTANT,
+                     START_EASE, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, RecordStyle, Spline, blend,
+                     code3_slopes, dense_curves, gap_scale, pose_frames, quantile_draw, quantile_rank,
+                     walk)
 from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
@@ -139,6 +143,37 @@ class _BoneDraws:
     ret: float
 
 
+def limit_overshoot(frames: list[int], values: list[float], s_in: list[float],
+                    s_out: list[float], codes: list[int], i: int, limit: float,
+                    against: float | None = None) -> None:
+    """Cut back, in place, the slopes (per second) of segment ``i`` (keys ``i`` and
+    ``i + 1``), in units of its step over its length: where both follow the step, to a
+    length of at most ``limit`` (3: the cubic stays between the keys, Fritsch-Carlson);
+    with ``against``, a first slope pointing against the step to at most that. A key of
+    one slope (codes 0-2) keeps it one; a split key (code 3) changes the segment's side."""
+    h = frames[i + 1] - frames[i]
+    step = values[i + 1] - values[i]
+    if h <= 0 or step == 0:
+        return
+    a = s_out[i] / FPS * h / step
+    b = s_in[i + 1] / FPS * h / step
+    if against is not None and a < -against:
+        scales = [(i, "out", -against / a)]
+    elif a >= 0 and b >= 0 and a * a + b * b > limit * limit:
+        k = limit / (a * a + b * b) ** 0.5
+        scales = [(i, "out", k), (i + 1, "in", k)]
+    else:
+        return
+    for j, side, k in scales:
+        if codes[j] != 3 or side == "in":
+            s_in[j] *= k
+        if codes[j] != 3 or side == "out":
+            s_out[j] *= k
+
+
+_SQRT2 = math.sqrt(2.0)
+
+
 class _Realistic:
     """The generator's state: one seeded ``random.Random`` and the profile's tables.
 
@@ -164,6 +199,8 @@ class _Realistic:
                              for rig in profile["rigs"] for lay in rig["layouts"]]
         self.pooled_density = [sum(v["tracks"] * v["density"][q] for v in moving) / weight
                                for q in range(len(self.slot_quantiles))]
+        self.state_factors = {name: np.asarray(rows, dtype=np.float64)
+                              for name, rows in profile.get("state_factors", {}).items()}
 
     # --- curves of sampled and prop records ---------------------------------------------------
     def curve(self, fc: int, level: float, span: float, flat_start: bool, flat_end: bool) -> Spline:
@@ -214,7 +251,7 @@ class _Realistic:
             frames = partner.frames
             on_record = frames is shared_frames
         else:
-            on_record = rng.random() < RECORD_FRAMES
+            on_record = rng.random() < RECORD_FRAMES or style.middle
             frames = shared_frames if on_record else pose_frames(
                 rng, fc, style.burst, gap_scale(self.keys_per_frame(density, rig, bone)))
         poses = BonePoses(rng, frames, style, shared_latent if on_record else None, partner)
@@ -222,23 +259,31 @@ class _Realistic:
         return _BoneDraws(poses, state, still, density, span, ret)
 
     def track(self, bone: int, slot: int, fc: int, rig: int, loop: bool, style: RecordStyle,
-              draws: _BoneDraws, shares: tuple[float, float] | None = None) -> _Keys | _Moving:
+              draws: _BoneDraws, shares: tuple[float, float] | None = None,
+              state_draw: tuple[float, float] | None = None) -> _Keys | _Moving:
         """One track: unused (every key code 0), constant or moving, as the layout's shares
         for the track say where the profile has them (``shares``: unused, constant), else the
-        slot's (the bone's and the record's latent state tip the choice, the shares stay)."""
+        slot's. ``state_draw`` (uniforms for unused, constant) comes from the layout's factor
+        model where it has one; else the bone's and the record's latent state tip the choice.
+        Either way the shares stay."""
         rng = self.rng
         stats = self.slots.get(slot_name(rig_class(rig), bone, slot)) or \
             self.slots[slot_name("other", bone, slot)]
         zero, constant = shares if shares is not None else (stats["zero"], stats["constant"])
         channel, axis = SLOTS[slot]
         state = blend(draws.state, rng.random(), STATE_WEIGHTS[1])
+        still = blend(draws.still, rng.random(), STILL_WEIGHTS[1])  # constant, given it is used
+        if state_draw is not None:
+            state, still = state_draw
         if state < zero:
             return _Keys(bone, channel, axis, [0, fc - 1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0, 0])
         level = _quantile(rng, stats["level"], self.slot_quantiles)
-        still = blend(draws.still, rng.random(), STILL_WEIGHTS[1])  # constant, given it is used
         if fc < 2 or still < constant or not stats["span"]:
             codes = self.codes
-            first = int(_pick(rng, dict(zip("0123", codes["constant_first"]))))
+            shares = codes["constant_first"]  # code 3 only in the records that split them
+            split = shares[3] / SPLIT_CONSTANT if style.split_constant else 0.0
+            first = 3 if rng.random() < split else \
+                int(_pick(rng, dict(zip("012", shares[:3]))))
             last = int(_pick(rng, dict(zip("0123", codes["constant_last"]))))
             value = 0.0 if 0 in (first, last) else level
             return _Keys(bone, channel, axis, [0, fc - 1], [value, value], [0.0, 0.0], [0.0, 0.0],
@@ -248,7 +293,7 @@ class _Realistic:
         u_density = blend(u_span, blend(draws.density, rng.random(), DENSITY_WEIGHTS[1]), SPAN_KEYS)
         density = quantile_draw(u_density, stats["density"], self.slot_quantiles) * \
             self.by_length("density_by_length", "ratio", fc)  # long clips key sparsely
-        returns = blend(draws.ret, rng.random(), RETURN_WEIGHTS[1]) < stats["returns"]
+        returns = blend(draws.ret, rng.random(), RETURN_WEIGHTS[1]) < stats["returns"] or style.middle
         return self.moving_track(bone, channel, axis, fc, rig, loop, level, span, density,
                                  style, draws, returns)
 
@@ -309,10 +354,11 @@ class _Realistic:
             last = 2
         if loop:
             last = first
+        apart = rng.random() < style.apart
         spline, zero_frames = self.moving_spline(fc, level, span, loop, first, last, draws,
                                                  (channel, axis), returns, style.ends_only)
-        n_inner = 0 if style.ends_only else int(density * max(fc - 2, 0) + rng.random())
-        apart = rng.random() < style.apart
+        n_inner = 0 if style.ends_only or style.middle else \
+            int(density * max(fc - 2, 0) + rng.random())
         return _Moving(bone, channel, axis, span, first, last, spline, zero_frames, n_inner, apart)
 
     def keyed(self, plans: list[_Moving], fc: int, style: RecordStyle) -> list[_Keys]:
@@ -322,6 +368,8 @@ class _Realistic:
         forced = np.zeros((len(plans), fc), dtype=bool)
         for row, p in enumerate(plans):
             forced[row, p.zero_frames] = True
+        if style.middle:
+            forced[:, (fc - 1) // 2] = True
         # a record keyed as one: all its moving tracks one "bone", keyed on the same frames
         bones = np.array([0 if style.as_one else p.bone for p in plans], dtype=np.int64)
         together = np.array([style.as_one or p.together for p in plans], dtype=bool)
@@ -354,13 +402,20 @@ class _Realistic:
             df = frames[j + 1] - frames[j - 1]
             if rng.random() < style.secant and df > 0:
                 slopes[j] = (values[j + 1] - values[j - 1]) / df * FPS
-        c = self.inner_codes(values, style)
+        c = self.inner_codes(values, style, slopes)
+        if style.middle and len(c) == 3 and rng.random() < MIDDLE_FLAT:
+            c[1] = 1
         c[0], c[-1] = p.first, p.last
         zero = set(p.zero_frames)
         for j, f in enumerate(frames):  # code-0 runs where the curve was made 0 and flat
             if f in zero:
                 c[j] = 0
         s_in, s_out = self.key_slopes(c, values, slopes)
+        for i in range(len(frames) - 1):  # some segments kept between their keys
+            last = i == len(frames) - 2
+            if rng.random() < MONOTONE_RATES[last]:
+                limit_overshoot(frames, values, s_in, s_out, c, i, MONOTONE,
+                                AGAINST_LAST if last else None)
         if len(frames) > 3 and rng.random() < self.profile["repeated_frames_per_key"] * len(frames) * 1.3:
             j = rng.randrange(1, len(frames) - 2)  # a step: a second key on the same frame
             frames.insert(j + 1, frames[j])
@@ -373,26 +428,32 @@ class _Realistic:
         return _Keys(p.bone, p.channel, p.axis, frames, values, s_in, s_out,
                      [cc if cc != 2 else None for cc in c])
 
-    def inner_codes(self, values: list[float], style: RecordStyle) -> list[int]:
+    def inner_codes(self, values: list[float], style: RecordStyle, slopes: list[float]
+                    ) -> list[int]:
         """Codes of the keys between the first and the last: flat tangents (1) on a few
         tracks (the profile's share, tipped by the record's rate), a few keys each and
-        mostly at extrema; split tangents (3) at the record's own rate; else one slope (2)."""
+        mostly at extrema, keys whose ``slopes`` are 0 first (the game hardly ever stores a
+        flat tangent as code 2: they are code 1 on any track); split tangents (3) at the
+        record's own rate; else one slope (2)."""
         rng = self.rng
         codes = self.codes
         n = len(values)
         c = [2] * n
+        flat = [j for j in range(1, n - 1) if slopes[j] == 0.0]
         if n > 2 and rng.random() < min(codes["code1_tracks"] * style.code1, 0.95):
             wanted = int(quantile_draw(rng.random(), codes["code1_keys"], self.quantiles)
-                         + rng.random())
-            turns = [j for j in range(1, n - 1)
-                     if (values[j] - values[j - 1]) * (values[j + 1] - values[j]) <= 0]
-            others = [j for j in range(1, n - 1) if j not in turns]
+                         + rng.random()) - len(flat)
+            turns = [j for j in range(1, n - 1) if j not in flat and
+                     (values[j] - values[j - 1]) * (values[j + 1] - values[j]) <= 0]
+            others = [j for j in range(1, n - 1) if j not in turns and j not in flat]
             rng.shuffle(turns)
             rng.shuffle(others)
-            for _ in range(max(wanted, 1)):  # a turn, as the profile's share says, if any is left
-                pool = turns if rng.random() < codes["code1_at_extrema"] else others
+            for _ in range(max(wanted, 0 if flat else 1)):  # a turn, as the profile's share
+                pool = turns if rng.random() < codes["code1_at_extrema"] else others  # says
                 if pool:
                     c[pool.pop()] = 1
+        for j in flat:
+            c[j] = 1
         inner = codes["inner"]
         p3 = min(inner[3] / max(inner[2] + inner[3], 1e-9) * style.code3 * CODE3_TOPUP, 0.9)
         for j in range(1, n - 1):
@@ -450,33 +511,67 @@ class _Realistic:
         total = sum(w for _, w in self.layout_sizes) or 1
         return (below + self.rng.random() * equal) / total
 
+    def state_draws(self, name: str, u_frames: float, still: float = 0.0
+                    ) -> list[tuple[float, float]] | None:
+        """Per track of layout ``name`` (``"<rig>.<index>"``) the uniforms of its unused and
+        constant choices, drawn from the layout's factor model given the record's frame-count
+        rank (``stats._state_loadings``); None for a layout without one."""
+        loadings = self.state_factors.get(name)
+        if loadings is None:
+            return None
+        rng, normal = self.rng, NormalDist()
+        frame, rows = loadings[0], loadings[1:]
+        # the factors given the frame rank's normal score: mean frame * z, covariance
+        # I - frame frame^T, whose square root is I - c frame frame^T
+        z = normal.inv_cdf(min(max(u_frames, 1e-6), 1 - 1e-6))
+        norm2 = float(frame @ frame)
+        c = (1 - np.sqrt(1 - norm2)) / norm2 if 0 < norm2 < 1 else 0.0
+        g = np.array([rng.gauss(0.0, 1.0) for _ in frame])
+        factors = frame * z + g - c * frame * float(frame @ g)
+        own = np.array([rng.gauss(0.0, 1.0) for _ in rows])
+        latent = rows @ factors + np.sqrt(np.maximum(1 - (rows ** 2).sum(axis=1), 0.0)) * own
+        half = len(rows) // 2
+        latent[half:] -= still
+        u = [0.5 * (1.0 + math.erf(x / _SQRT2)) for x in latent.tolist()]  # normal.cdf, faster
+        return list(zip(u[:half], u[half:]))
+
     def keyframed(self, loop: bool) -> Record:
         rng = self.rng
         rigs = self.profile["rigs"]
         rig_entry = rng.choices(rigs, weights=[r["records"] for r in rigs])[0]
         layouts = rig_entry["layouts"]
-        layout = rng.choices(layouts, weights=[lay["records"] for lay in layouts])[0]
+        index = rng.choices(range(len(layouts)), weights=[lay["records"] for lay in layouts])[0]
+        layout = layouts[index]
         rig = int(rig_entry["rig"])
         fc, u_frames = self.frame_count()
         style = RecordStyle.draw(rng)
         # a pose at each end, nothing between
         style.ends_only = rng.random() < self.by_length("ends_only_by_length", "share", fc)
         style.as_one = rng.random() < AS_ONE
+        style.split_constant = rng.random() < SPLIT_CONSTANT
+        middle = self.profile.get("middle_pose", {})
+        style.middle = fc > 2 and not style.ends_only and \
+            rng.random() < middle.get(str(fc), middle.get("rest", 0.0))
+        if style.middle:  # out to a pose and back: flat keys, mostly
+            style.flat = max(style.flat, MIDDLE_ENDS_FLAT)
         n_tracks = sum(bin(mask).count("1") for _, mask in layout["bones"])
         context = blend(self.size_rank(n_tracks), u_frames, 0.5)
         style.state = blend(context, style.state, CONTEXT_STATE)
         style.span = blend(u_frames, style.span, CONTEXT_SPAN)
         style.still = blend(u_frames, style.still, CONTEXT_STILL)
         style.ret = blend(1.0 - u_frames, style.ret, CONTEXT_RETURN)
-        shared_frames = pose_frames(rng, fc, style.burst,
-                                    gap_scale(self.keys_per_frame(style.density)))
+        shared_frames = [0, (fc - 1) // 2, fc - 1] if style.middle else pose_frames(
+            rng, fc, style.burst, gap_scale(self.keys_per_frame(style.density)))
         shared_latent = walk(rng, shared_frames)
         done: dict[int, BonePoses] = {}
         drawn: list[_Keys | _Moving] = []
         shares = iter(zip(layout["zero"], layout["constant"]) if "zero" in layout else [])
+        states = iter(self.state_draws(f"{rig_entry['rig']}.{index}", u_frames,
+                                       MIDDLE_STILL if style.middle else 0.0) or [])
         for bone, mask in layout["bones"]:
             draws = self.bone_draws(bone, rig, fc, style, shared_frames, shared_latent, done)
-            drawn += [self.track(bone, slot, fc, rig, loop, style, draws, next(shares, None))
+            drawn += [self.track(bone, slot, fc, rig, loop, style, draws, next(shares, None),
+                                 next(states, None))
                       for slot in range(6) if mask >> (5 - slot) & 1]
         plans = [t for t in drawn if isinstance(t, _Moving)]
         together = {bone: rng.random() < style.together for bone, _ in layout["bones"]}

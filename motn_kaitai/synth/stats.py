@@ -16,6 +16,7 @@ import json
 import re
 import struct
 from collections import Counter
+from statistics import NormalDist
 from typing import Any
 
 import numpy as np
@@ -31,9 +32,13 @@ __all__ = ["build_profile", "measure", "key_arrays", "rig_class", "QUANTILES", "
            "mirror_name", "MEASURES"]
 
 #: Bumped when the profile's layout changes (the generator refuses other versions).
-PROFILE_VERSION = 2
+PROFILE_VERSION = 3
 #: Layouts of at least this many records carry their own unused and constant shares per track.
 LAYOUT_SHARES_MIN = 20
+#: Layouts of at least this many records also carry a factor model of which tracks a record
+#: leaves unused or constant (``state_factors``), with this many factors.
+STATE_FACTORS_MIN = 100
+STATE_FACTORS = 8
 #: A frame count this share of the keyframed records have, or more, is stored with its share
 #: (animators favour round lengths: 28, 20, 30, 60 frames ... docs/REALISM.md).
 COMMON_FRAME_COUNT = 0.01
@@ -41,6 +46,9 @@ COMMON_FRAME_COUNT = 0.01
 LENGTH_BANDS = (16, 26, 36, 60)
 #: Frame counts that start the bands of ``ends_only_by_length`` (after the first, from 2).
 SHORT_BANDS = (8, 12, 16, 20, 26)
+#: A common frame count whose records are out-and-back poses this often or more keeps its own
+#: share of them (``middle_pose``).
+MIDDLE_POSE_MIN = 0.05
 #: The probabilities at which the profile stores each distribution's quantiles.
 QUANTILES = (0.0, 0.05, 0.1, 0.25, 0.5, 0.75, 0.9, 0.95, 0.99, 1.0)
 #: The probabilities of the per-slot quantiles (level, span, density).
@@ -172,7 +180,7 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
     bones = np.concatenate([np.asarray(t.bone) for t in tables])
     slots = np.concatenate([np.asarray(t.slot) for t in tables])
 
-    rig_list = _rig_layouts(kf, tables, all_zero, span)
+    rig_list, state_factors = _rig_layouts(kf, tables, all_zero, span)
 
     slot_stats = _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs,
                              ends, back)
@@ -205,8 +213,10 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
         "frame_count": _q([r.frame_count for r in kf]),
         **_frame_counts([r.frame_count for r in kf]),
         "rigs": rig_list,
+        "state_factors": state_factors,
         "slots": slot_stats,
         **_length_stats(kf, tables, all_zero, span, n_keys, fcs),
+        "middle_pose": _middle_pose(kf, tables, all_zero, span),
         "codes": codes,
         "repeated_frames_per_key": round(float(repeated) / max(n, 1), 6),
         "kinds": {kind: _share(kinds.get(kind, 0), len(recs)) for kind in ("keyframed", "sampled", "prop")},
@@ -245,6 +255,35 @@ def _length_stats(kf: list[Record], tables: list[KeyTable], all_zero, span, n_ke
             "ends_only_by_length": {"bands": list(SHORT_BANDS), "share": ends_only_share}}
 
 
+def _middle_pose(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
+                 span: np.ndarray) -> dict[str, float]:
+    """Per common frame count (``"rest"``: the others), the share of records whose moving
+    tracks all key their first frame, the middle one ((frames - 1) // 2) and their last,
+    nothing else: an out-and-back pose (45 % of the game's 60-frame clips, docs/REALISM.md).
+    Frame counts below MIDDLE_POSE_MIN share of such records are pooled into ``"rest"``."""
+    moving = ~all_zero & (span > 0)
+    start = 0
+    found: Counter = Counter()
+    total: Counter = Counter()
+    for r, t in zip(kf, tables):
+        mid = (r.frame_count - 1) // 2
+        offsets = np.asarray(t.key_offsets)
+        frames = np.asarray(t.frames)
+        tracks = [i for i in range(t.n_tracks) if moving[start + i]]
+        hit = bool(tracks) and r.frame_count > 2 and all(
+            frames[offsets[i]:offsets[i + 1]].tolist() == [0, mid, r.frame_count - 1]
+            for i in tracks)
+        total[r.frame_count] += 1
+        found[r.frame_count] += hit
+        start += t.n_tracks
+    common = {fc for fc, n in total.items() if n >= COMMON_FRAME_COUNT * len(kf)}
+    out = {str(fc): _share(found[fc], total[fc]) for fc in sorted(common)
+           if found[fc] >= MIDDLE_POSE_MIN * total[fc]}
+    rest = [fc for fc in total if str(fc) not in out]
+    out["rest"] = _share(sum(found[fc] for fc in rest), sum(total[fc] for fc in rest))
+    return out
+
+
 def _frame_counts(counts: list[int]) -> dict[str, Any]:
     """The common frame counts with their shares, and quantiles of the others."""
     c = Counter(counts)
@@ -254,12 +293,15 @@ def _frame_counts(counts: list[int]) -> dict[str, Any]:
 
 
 def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
-                 span: np.ndarray) -> list[dict[str, Any]]:
+                 span: np.ndarray) -> tuple[list[dict[str, Any]], dict[str, list[list[float]]]]:
     """Per rig, how many records use it and their bone/channel layouts, most common first;
     a layout of at least LAYOUT_SHARES_MIN records also has, per track in layout order, the
-    share of its records that leave the track unused and, of the others, constant."""
+    share of its records that leave the track unused and, of the others, constant. Second,
+    per layout of at least STATE_FACTORS_MIN records (key ``"<rig>.<layout index>"``), the
+    loadings of ``_state_loadings``."""
     rigs: dict[int, Counter] = {}
     states: dict[tuple, list[np.ndarray]] = {}
+    lengths: dict[tuple, list[int]] = {}
     start = 0
     for r, t in zip(kf, tables):
         lay = tuple(map(tuple, _layout(t)))
@@ -269,20 +311,80 @@ def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
         pick = [start + order[(b, s)] for b, m in lay for s in range(6) if m >> (5 - s) & 1]
         states.setdefault((r.rig, lay), []).append(
             np.where(all_zero[pick], 0, np.where(span[pick] > 0, 2, 1)))
+        lengths.setdefault((r.rig, lay), []).append(r.frame_count)
         start += t.n_tracks
+    all_lengths = np.sort([r.frame_count for r in kf])
     rig_list = []
+    factors: dict[str, list[list[float]]] = {}
     for rig, c in sorted(rigs.items()):
         layouts = []
-        for lay, n in c.most_common():
+        for i, (lay, n) in enumerate(c.most_common()):
             entry: dict[str, Any] = {"records": n, "bones": [list(b) for b in lay]}
             if n >= LAYOUT_SHARES_MIN:
                 a = np.array(states[(rig, lay)])
                 used = (a > 0).sum(axis=0)
                 entry["zero"] = [_share(x, n) for x in (a == 0).sum(axis=0)]
                 entry["constant"] = [_share(x, u) for x, u in zip((a == 1).sum(axis=0), used)]
+            if n >= STATE_FACTORS_MIN:
+                fc = np.asarray(lengths[(rig, lay)])
+                ranks = (np.searchsorted(all_lengths, fc, "left")
+                         + np.searchsorted(all_lengths, fc, "right")) / (2 * len(all_lengths))
+                factors[f"{rig}.{i}"] = _state_loadings(np.array(states[(rig, lay)]), ranks)
             layouts.append(entry)
         rig_list.append({"rig": rig, "records": sum(c.values()), "layouts": layouts})
-    return rig_list
+    return rig_list, factors
+
+
+def _state_loadings(states: np.ndarray, frame_ranks: np.ndarray) -> list[list[float]]:
+    """Loadings (STATE_FACTORS per row) of a Gaussian factor model of a layout's records: row
+    0 their frame-count rank, then per track "unused", then per track "constant, given it is
+    used", each a latent normal that is below its threshold when the answer is yes.
+
+    Real records leave tracks unused or constant in groups (a hinge's other axes, a still
+    arm, a whole still record) and long records fewer of them: a record-level draw per track
+    or bone misses that (docs/REALISM.md). The correlations are those of the states' normal
+    scores (a two-valued score's mean on each side of its threshold; "constant" only where
+    the track is used), divided by the scores' variances, their first-order attenuation;
+    principal-axis factoring, each factor's largest loading positive. Statistics only.
+    """
+    normal = NormalDist()
+    n, tracks = states.shape
+    frame = np.array([normal.inv_cdf(min(max(u, 1e-6), 1 - 1e-6)) for u in frame_ranks])
+    columns, masks = [frame], [np.ones(n, dtype=bool)]
+    for answer, seen in ((states == 0, np.ones_like(states, dtype=bool)), (states == 1, states > 0)):
+        for t in range(tracks):
+            yes, mask = answer[:, t], seen[:, t]
+            p = float(yes[mask].mean()) if mask.any() else 0.0
+            if not 0.0 < p < 1.0:
+                columns.append(np.zeros(n))
+                masks.append(np.zeros(n, dtype=bool))
+                continue
+            cut = normal.inv_cdf(p)
+            density = normal.pdf(cut)
+            columns.append(np.where(mask, np.where(yes, -density / p, density / (1 - p)), 0.0))
+            masks.append(mask)
+    score, seen_m = np.array(columns).T, np.array(masks, dtype=np.float64).T
+    both = seen_m.T @ seen_m
+    cov = score.T @ score / np.maximum(both, 1.0)
+    var = np.diag(cov).copy()
+    live = (var > 1e-9) & (np.diag(both) > 0)
+    corr = np.where(np.outer(live, live) & (both >= 10),
+                    cov / np.maximum(np.outer(var, var), 1e-12), 0.0)
+    corr = np.clip(corr, -0.98, 0.98)
+    np.fill_diagonal(corr, 1.0)
+    k = min(STATE_FACTORS, len(corr))
+    communality = np.full(len(corr), 0.5)
+    for _ in range(60):
+        reduced = corr.copy()
+        np.fill_diagonal(reduced, communality)
+        values, vectors = np.linalg.eigh(reduced)
+        loadings = vectors[:, ::-1][:, :k] * np.sqrt(np.maximum(values[::-1][:k], 0.0))
+        communality = np.minimum((loadings ** 2).sum(axis=1), 0.95)
+    scale = np.sqrt(communality / np.maximum((loadings ** 2).sum(axis=1), 1e-12))
+    loadings = loadings * scale[:, None] * live[:, None]
+    signs = np.sign(loadings[np.abs(loadings).argmax(axis=0), np.arange(k)])
+    loadings = loadings * np.where(signs == 0, 1.0, signs)
+    return [[round(float(x), 2) + 0.0 for x in row] for row in loadings]
 
 
 def _slot_stats(track_class, bones, slots, all_zero, n_keys, span, level, fcs, ends, back
@@ -535,6 +637,14 @@ def profile_json(profile: dict[str, Any]) -> str:
             slot_items = list(value.items())
             lines += [f"    {json.dumps(k)}: {one(v)}" + ("," if i < len(slot_items) - 1 else "")
                       for i, (k, v) in enumerate(slot_items)]
+            lines.append("  }" + end)
+        elif key == "state_factors":  # one line per variable of a layout's model
+            lines.append('  "state_factors": {')
+            for i, (name, rows) in enumerate(value.items()):
+                lines.append(f"    {json.dumps(name)}: [")
+                lines += [f"      {one(r)}" + ("," if j < len(rows) - 1 else "")
+                          for j, r in enumerate(rows)]
+                lines.append("    ]" + ("," if i < len(value) - 1 else ""))
             lines.append("  }" + end)
         elif key == "rigs":
             lines.append('  "rigs": [')
