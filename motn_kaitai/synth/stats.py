@@ -8,7 +8,8 @@ a generated corpus with the game's file.
 
 Both look only at distinct records the sequence table names (orphans excluded) and at the
 extra-data blocks. ``build_profile`` keeps statistics only (counts, shares, quantiles, bone
-and channel sets): no bytes, names or curves of the measured file.
+and channel sets, loadings of factor models of which tracks records leave unused or
+constant): no bytes, names or curves of the measured file.
 """
 from __future__ import annotations
 
@@ -201,9 +202,9 @@ def build_profile(motn: MotnFile, size: int | None = None) -> dict[str, Any]:
 
     return {
         "about": ("Statistics of a MOTN file, computed by tools/corpus-stats for the realistic "
-                  "profile of `motn generate` (docs/WRITING.md). Only counts, shares, quantiles "
-                  "and bone/channel sets are stored: no bytes, names or curves of the measured "
-                  "file."),
+                  "profile of `motn generate` (docs/WRITING.md). Only counts, shares, quantiles, "
+                  "bone/channel sets and the loadings of factor models of track states are "
+                  "stored: no bytes, names or curves of the measured file."),
         "version": PROFILE_VERSION,
         "quantiles": list(QUANTILES),
         "slot_quantiles": list(SLOT_QUANTILES),
