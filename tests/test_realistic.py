@@ -337,14 +337,15 @@ def _out_and_back(rec: motn_kaitai.Record) -> bool:
 
 def test_out_and_back_records_as_in_the_games_60_frame_clips(wide, real_model):
     """Nearly half of the game's 60-frame clips go out to one pose and back, keyed at frames
-    0, 29 and 59 only, mostly flat there, most of their tracks constant; other lengths hardly
-    ever. The profile's ``middle_pose`` holds the shares, and generated files follow them
+    0, 29 and 59 only, mostly flat there, most of their tracks constant (none wholly
+    static); other lengths hardly ever. The profile's ``middle_pose`` holds the shares, and generated files follow them
     (a file of 600 entries has about 25 such clips: a binomial bound)."""
     shares = stats.load_profile()["middle_pose"]
     assert shares["60"] > 0.3 and shares["rest"] < 0.01
     for motn in (real_model, wide):
         sixty = [r for r in _keyframed_records(motn) if r.frame_count == 60]
         found = [r for r in sixty if _out_and_back(r)]
+        assert all(any(_track_state(t) == 2 for t in r.tracks) for r in sixty)  # all move
         share = shares["60"]  # within three binomial deviations of the profile's share
         assert len(sixty) >= 15 and len(found) >= 3 and abs(len(found) / len(sixty) - share) \
             <= 3 * (share * (1 - share) / len(sixty)) ** 0.5, (len(found), len(sixty))

@@ -172,6 +172,8 @@ def limit_overshoot(frames: list[int], values: list[float], s_in: list[float],
 
 
 _SQRT2 = math.sqrt(2.0)
+#: Draws an out-and-back record's track states may take until one of its tracks moves.
+MIDDLE_TRIES = 8
 
 
 class _Realistic:
@@ -566,8 +568,15 @@ class _Realistic:
         done: dict[int, BonePoses] = {}
         drawn: list[_Keys | _Moving] = []
         shares = iter(zip(layout["zero"], layout["constant"]) if "zero" in layout else [])
-        states = iter(self.state_draws(f"{rig_entry['rig']}.{index}", u_frames,
-                                       MIDDLE_STILL if style.middle else 0.0) or [])
+        name = f"{rig_entry['rig']}.{index}"
+        state_list = self.state_draws(name, u_frames, MIDDLE_STILL if style.middle else 0.0)
+        for _ in range(MIDDLE_TRIES if style.middle and "zero" in layout else 0):
+            if state_list is None or any(  # every one of the game's out-and-back clips moves
+                    u_zero >= zero and u_constant >= constant for (u_zero, u_constant), zero,
+                    constant in zip(state_list, layout["zero"], layout["constant"])):
+                break
+            state_list = self.state_draws(name, u_frames, MIDDLE_STILL)
+        states = iter(state_list or [])
         for bone, mask in layout["bones"]:
             draws = self.bone_draws(bone, rig, fc, style, shared_frames, shared_latent, done)
             drawn += [self.track(bone, slot, fc, rig, loop, style, draws, next(shares, None),
