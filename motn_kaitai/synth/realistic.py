@@ -58,7 +58,7 @@ from .motion import (AGAINST_LAST, AS_ONE, BONE_KEYS, CODE3_TOPUP, CONTEXT_RETUR
                      START_EASE, STATE_WEIGHTS, STILL_WEIGHTS, BonePoses, RecordStyle, Spline, blend,
                      code3_slopes, dense_curves, gap_scale, pose_frames, quantile_draw, quantile_rank,
                      walk)
-from .stats import SLOT_FIELDS, load_profile, rig_class, slot_name
+from .stats import SLOT_FIELDS, layout_name, load_profile, rig_class, slot_name
 
 __all__ = ["generate_realistic", "DEFAULT_SEQUENCES"]
 
@@ -171,6 +171,13 @@ def limit_overshoot(frames: list[int], values: list[float], s_in: list[float],
             s_out[j] *= k
 
 
+def _drawn_state(state: float, still: float, zero: float, constant: float) -> int:
+    """A track's state from its two uniforms and its shares: 0 unused (``state`` below the
+    unused share), 1 constant (``still`` below the constant share, given it is used), 2
+    moving."""
+    return 0 if state < zero else 1 if still < constant else 2
+
+
 _SQRT2 = math.sqrt(2.0)
 #: Draws an out-and-back record's track states may take until one of its tracks moves.
 MIDDLE_TRIES = 8
@@ -277,10 +284,11 @@ class _Realistic:
         still = blend(draws.still, rng.random(), STILL_WEIGHTS[1])  # constant, given it is used
         if state_draw is not None:
             state, still = state_draw
-        if state < zero:
+        drawn = _drawn_state(state, still, zero, constant)
+        if drawn == 0:
             return _Keys(bone, channel, axis, [0, fc - 1], [0.0, 0.0], [0.0, 0.0], [0.0, 0.0], [0, 0])
         level = _quantile(rng, stats["level"], self.slot_quantiles)
-        if fc < 2 or still < constant or not stats["span"]:
+        if fc < 2 or drawn == 1 or not stats["span"]:
             codes = self.codes
             shares = codes["constant_first"]  # code 3 only in the records that split them
             split = shares[3] / SPLIT_CONSTANT if style.split_constant else 0.0
@@ -441,7 +449,7 @@ class _Realistic:
         codes = self.codes
         n = len(values)
         c = [2] * n
-        flat = [j for j in range(1, n - 1) if slopes[j] == 0.0]
+        flat = {j for j in range(1, n - 1) if slopes[j] == 0.0}
         if n > 2 and rng.random() < min(codes["code1_tracks"] * style.code1, 0.95):
             wanted = int(quantile_draw(rng.random(), codes["code1_keys"], self.quantiles)
                          + rng.random()) - len(flat)
@@ -513,14 +521,11 @@ class _Realistic:
         total = sum(w for _, w in self.layout_sizes) or 1
         return (below + self.rng.random() * equal) / total
 
-    def state_draws(self, name: str, u_frames: float, still: float = 0.0
-                    ) -> list[tuple[float, float]] | None:
-        """Per track of layout ``name`` (``"<rig>.<index>"``) the uniforms of its unused and
-        constant choices, drawn from the layout's factor model given the record's frame-count
-        rank (``stats._state_loadings``); None for a layout without one."""
-        loadings = self.state_factors.get(name)
-        if loadings is None:
-            return None
+    def state_draws(self, loadings: np.ndarray, u_frames: float, still: float = 0.0
+                    ) -> list[tuple[float, float]]:
+        """Per track of a layout the uniforms of its unused and constant choices, drawn from
+        the layout's factor model (``loadings``, ``stats._state_loadings``) given the
+        record's frame-count rank; ``still`` lowers the constant latents (more constant)."""
         rng, normal = self.rng, NormalDist()
         frame, rows = loadings[0], loadings[1:]
         # the factors given the frame rank's normal score: mean frame * z, covariance
@@ -568,15 +573,17 @@ class _Realistic:
         done: dict[int, BonePoses] = {}
         drawn: list[_Keys | _Moving] = []
         shares = iter(zip(layout["zero"], layout["constant"]) if "zero" in layout else [])
-        name = f"{rig_entry['rig']}.{index}"
-        state_list = self.state_draws(name, u_frames, MIDDLE_STILL if style.middle else 0.0)
-        for _ in range(MIDDLE_TRIES if style.middle and "zero" in layout else 0):
-            if state_list is None or any(  # every one of the game's out-and-back clips moves
-                    u_zero >= zero and u_constant >= constant for (u_zero, u_constant), zero,
-                    constant in zip(state_list, layout["zero"], layout["constant"])):
-                break
-            state_list = self.state_draws(name, u_frames, MIDDLE_STILL)
-        states = iter(state_list or [])
+        loadings = self.state_factors.get(layout_name(rig_entry["rig"], index))
+        state_list: list[tuple[float, float]] = []
+        if loadings is not None:  # the layout's factor model, where the profile has one
+            state_list = self.state_draws(loadings, u_frames, MIDDLE_STILL if style.middle else 0.0)
+            # every one of the game's out-and-back clips moves: draw again until one of ours does
+            for _ in range(MIDDLE_TRIES if style.middle and "zero" in layout else 0):
+                if any(_drawn_state(*u, zero, constant) == 2 for u, zero, constant
+                       in zip(state_list, layout["zero"], layout["constant"])):
+                    break
+                state_list = self.state_draws(loadings, u_frames, MIDDLE_STILL)
+        states = iter(state_list)
         for bone, mask in layout["bones"]:
             draws = self.bone_draws(bone, rig, fc, style, shared_frames, shared_latent, done)
             drawn += [self.track(bone, slot, fc, rig, loop, style, draws, next(shares, None),

@@ -78,6 +78,12 @@ def _q(values, probabilities=QUANTILES) -> list[float]:
     return [float(f"{x:.4g}") for x in np.quantile(a, probabilities)]
 
 
+def layout_name(rig: int, index: int) -> str:
+    """The profile's key for a rig's layout (its index among the rig's, most used first) in
+    ``state_factors``: ``"0.1"``."""
+    return f"{rig}.{index}"
+
+
 def slot_name(cls: str, bone: int, slot: int) -> str:
     """The profile's key for a track: ``"human:9:rot.x"``; other rigs pool per channel
     (``"other:rot.x"``)."""
@@ -260,7 +266,7 @@ def _middle_pose(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
                  span: np.ndarray) -> dict[str, float]:
     """Per common frame count (``"rest"``: the others), the share of records whose moving
     tracks all key their first frame, the middle one ((frames - 1) // 2) and their last,
-    nothing else: an out-and-back pose (45 % of the game's 60-frame clips, docs/REALISM.md).
+    nothing else: an out-and-back pose (44 % of the game's 60-frame clips, docs/REALISM.md).
     Frame counts below MIDDLE_POSE_MIN share of such records are pooled into ``"rest"``."""
     moving = ~all_zero & (span > 0)
     start = 0
@@ -298,8 +304,8 @@ def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
     """Per rig, how many records use it and their bone/channel layouts, most common first;
     a layout of at least LAYOUT_SHARES_MIN records also has, per track in layout order, the
     share of its records that leave the track unused and, of the others, constant. Second,
-    per layout of at least STATE_FACTORS_MIN records (key ``"<rig>.<layout index>"``), the
-    loadings of ``_state_loadings``."""
+    per layout of at least STATE_FACTORS_MIN records (key ``layout_name``), the loadings of
+    ``_state_loadings``."""
     rigs: dict[int, Counter] = {}
     states: dict[tuple, list[np.ndarray]] = {}
     lengths: dict[tuple, list[int]] = {}
@@ -330,7 +336,7 @@ def _rig_layouts(kf: list[Record], tables: list[KeyTable], all_zero: np.ndarray,
                 fc = np.asarray(lengths[(rig, lay)])
                 ranks = (np.searchsorted(all_lengths, fc, "left")
                          + np.searchsorted(all_lengths, fc, "right")) / (2 * len(all_lengths))
-                factors[f"{rig}.{i}"] = _state_loadings(np.array(states[(rig, lay)]), ranks)
+                factors[layout_name(rig, i)] = _state_loadings(np.array(states[(rig, lay)]), ranks)
             layouts.append(entry)
         rig_list.append({"rig": rig, "records": sum(c.values()), "layouts": layouts})
     return rig_list, factors
